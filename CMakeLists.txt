@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(moorsim VERSION 0.1.0 DESCRIPTION "Mooring-line analysis: quasi-static and lumped-mass dynamics"
+        LANGUAGES CXX)
+
+option(MOORSIM_BUILD_TESTS "Build the test suite" ON)
+option(MOORSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MOORSIM_BUILD_APPS "Build the moorsim command-line tool" ON)
+option(MOORSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(MOORSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(MOORSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
+    "Python interpreter for the Python and CLI tests (Debian's, which sees the apt packages)")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(MoorsimTargets)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+
+# Where the validation data of ../shared lives (read in place by the validation tests).
+set(MOORSIM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared reference folder")
+
+if(MOORSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(src)
+if(MOORSIM_BUILD_APPS)
+  add_subdirectory(apps/moorsim)
+endif()
+
+if(MOORSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(MOORSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# Install: the public headers, the library and an exported CMake package.
+install(DIRECTORY include/moorsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS moorsim moorsim_model moorsim_statics moorsim_io moorsim_options
+        EXPORT moorsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT moorsimTargets NAMESPACE moorsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorsim)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/moorsimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/moorsimConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorsim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/moorsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moorsimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/moorsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorsim)

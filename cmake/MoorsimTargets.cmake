@@ -1,0 +1,35 @@
+# Shared compile settings, carried by an INTERFACE target rather than global flags.
+add_library(moorsim_options INTERFACE)
+add_library(moorsim::options ALIAS moorsim_options)
+target_compile_features(moorsim_options INTERFACE cxx_std_20)
+target_compile_options(moorsim_options INTERFACE
+  $<BUILD_INTERFACE:-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic>
+  $<$<BOOL:${MOORSIM_WERROR}>:$<BUILD_INTERFACE:-Werror>>)
+if(MOORSIM_SANITIZE)
+  target_compile_options(moorsim_options INTERFACE
+    $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer>)
+  target_link_options(moorsim_options INTERFACE
+    $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all>)
+endif()
+
+# moorsim_add_library(NAME SOURCES ... DEPS ...): one area of src/ as a static library.
+function(moorsim_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+  target_link_libraries(${name} PUBLIC moorsim_options ${ARG_DEPS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# moorsim_add_test(NAME SOURCES ... DEPS ...): one GoogleTest program registered with CTest.
+function(moorsim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    MOORSIM_SHARED_DIR="${MOORSIM_SHARED_DIR}" MOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()

@@ -1,0 +1,123 @@
+// moorsim: the mooring model, plain data validated once.
+//
+// Units and frames (stated once for the whole library):
+// - SI units throughout: m, kg, s, N, Pa, rad (the command-line tool takes angles in degrees and
+// says so).
+// - The world frame is right-handed with z pointing up; the still-water surface is z = 0 and the
+// seabed is the plane
+//   z = -depth. Gravity acts along -z.
+// - Vessel point positions are given in the vessel frame, relative to the vessel reference point; a
+// vessel pose is a
+//   translation of that point plus rotations about it (see moorsim/statics.hpp for the rotation
+//   convention).
+// - Forces reported on points are the forces the lines apply to that point (or vessel).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "moorsim/error.hpp"
+
+namespace moorsim {
+
+/// Fluid and seabed environment.
+struct Environment {
+  double gravity = 9.80665;       ///< gravitational acceleration, m/s^2 (positive)
+  double water_density = 1025.0;  ///< kg/m^3
+  double depth = 0.0;  ///< water depth, m: the seabed is the plane z = -depth (must be > 0)
+  double seabed_stiffness =
+      3.0e6;                      ///< seabed contact stiffness per unit area, Pa/m (dynamic model)
+  double seabed_damping = 3.0e5;  ///< seabed contact damping per unit area, Pa s/m (dynamic model)
+
+  /// Throws InputError naming the bad value.
+  void validate() const;
+};
+
+/// Properties of a line material (MAP's LINE DICTIONARY, MoorDyn's LINE TYPES).
+struct LineType {
+  std::string name;
+  double diameter = 0.0;         ///< volume-equivalent diameter, m (buoyancy and hydrodynamics)
+  double mass_per_length = 0.0;  ///< mass per unit length in air, kg/m
+  double axial_stiffness = 0.0;  ///< EA, N
+  double seabed_friction = 0.0;  ///< Coulomb friction coefficient against the seabed, -
+  double internal_damping =
+      0.0;  ///< axial internal damping BA, N s (negative: a damping ratio, MoorDyn style)
+  double added_mass_normal = 0.0;  ///< transverse added-mass coefficient Ca, -
+  double added_mass_axial = 0.0;   ///< tangential added-mass coefficient CaAx, -
+  double drag_normal = 0.0;        ///< transverse drag coefficient Cd, -
+  double drag_axial = 0.0;         ///< tangential drag coefficient CdAx, -
+  double bending_stiffness = 0.0;  ///< EI, N m^2 (lumped-mass model only)
+  SourceLocation source;           ///< where it was defined, for messages
+
+  /// Weight in water per unit length, N/m: (mass_per_length - rho * pi d^2 / 4) * g. Negative when
+  /// buoyant.
+  double submerged_weight_per_length(const Environment& env) const;
+  /// Throws InputError naming the bad value (with `source` when known).
+  void validate() const;
+};
+
+/// How a point moves.
+enum class PointKind {
+  Fixed,   ///< fixed in the world (an anchor); `position` is in the world frame
+  Vessel,  ///< rigidly attached to the vessel; `position` is in the vessel frame about its
+           ///< reference point
+  Free,    ///< a connection point solved for; `position` is the initial guess in the world frame
+};
+
+/// A point where lines end: anchor, fairlead or free connection (with clump mass or buoy).
+struct Point {
+  int id = 0;  ///< the deck's identifier (for messages and output)
+  PointKind kind = PointKind::Fixed;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< see PointKind
+  double mass = 0.0;                                   ///< point mass, kg
+  double volume = 0.0;                                 ///< displaced volume, m^3 (buoyancy rho g V)
+  Eigen::Vector3d external_force = Eigen::Vector3d::Zero();  ///< applied force, N (world frame)
+  SourceLocation source;
+
+  /// Net applied vertical-and-external force on the point: external_force + (rho V - m) g e_z.
+  Eigen::Vector3d applied_force(const Environment& env) const;
+  void validate() const;
+};
+
+/// A line between two points. End A is the `anchor` end, end B the `fairlead` end (the names say
+/// which end is which in the deck, not where they are: an anchor may sit above its fairlead).
+struct Line {
+  int id = 0;
+  int type = 0;                     ///< index into System::line_types
+  double unstretched_length = 0.0;  ///< m
+  int anchor = 0;                   ///< index into System::points (end A)
+  int fairlead = 0;                 ///< index into System::points (end B)
+  int segments = 20;                ///< number of lumped-mass segments (dynamic model)
+  bool omit_contact = false;        ///< never let this line rest on the seabed
+  bool linear_spring =
+      false;  ///< model as a weightless, tension-only linear spring (MAP's LINEAR_SPRING)
+  std::vector<std::string>
+      output_flags;  ///< MAP output flags as given (lower case), e.g. "tension_fair"
+  SourceLocation source;
+
+  void validate() const;
+};
+
+/// A complete mooring system.
+struct System {
+  Environment environment;
+  std::vector<LineType> line_types;
+  std::vector<Point> points;
+  std::vector<Line> lines;
+  /// Non-fatal remarks from reading the model (e.g. "file:12: option 'krylov_accelerator' has no
+  /// effect").
+  std::vector<std::string> warnings;
+
+  /// Validates every item and the references between them (indices in range, ends distinct, free
+  /// points attached, points above the seabed). Throws InputError naming the item, the value and
+  /// its source location.
+  void validate() const;
+
+  /// Number of points of each kind.
+  int count(PointKind kind) const;
+  /// Index of the point with deck identifier `id`, or -1.
+  int point_index(int id) const;
+};
+
+}  // namespace moorsim

@@ -1,0 +1,9 @@
+// moorsim: umbrella header of the C++ API. See docs/ for the user guide and the theory manual.
+#pragma once
+
+#include "moorsim/catenary.hpp"
+#include "moorsim/error.hpp"
+#include "moorsim/io.hpp"
+#include "moorsim/model.hpp"
+#include "moorsim/statics.hpp"
+#include "moorsim/version.hpp"

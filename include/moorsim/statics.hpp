@@ -1,0 +1,103 @@
+// moorsim: the multisegmented quasi-static (MSQS) solver and the vessel stiffness.
+//
+// Every line is an elastic catenary (moorsim/catenary.hpp) in the vertical plane through its ends.
+// The free points' positions are solved together as one Newton system whose Jacobian is assembled
+// analytically from the lines' 2x2 stiffnesses. Vessel points move rigidly with the vessel pose.
+//
+// Vessel pose: translation of the vessel reference point (the vessel-frame origin) and rotations
+// (roll, pitch, yaw) in rad, applied as R = Rz(yaw) Ry(pitch) Rx(roll) (roll first, about the world
+// axes). A vessel point at p (vessel frame) is at translation + R p in the world.
+//
+// Vessel load: (Fx, Fy, Fz, Mx, My, Mz), the force the lines apply to the vessel and its moment
+// about the vessel reference point where it is (translation), the convention of coupled platform
+// codes.
+//
+// Stiffness: K_ij = -d(load_i)/d(q_j), q = (surge, sway, heave, roll, pitch, yaw), where the
+// rotational perturbations are small rotations about world axes through the displaced reference
+// point, applied on top of the current pose; free points are re-equilibrated (static condensation).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "moorsim/catenary.hpp"
+#include "moorsim/model.hpp"
+
+namespace moorsim {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// Rigid-body pose of the vessel.
+struct Pose {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< m
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     ///< roll, pitch, yaw, rad
+  /// R = Rz(yaw) Ry(pitch) Rx(roll).
+  Eigen::Matrix3d rotation_matrix() const;
+  /// World position of a vessel-frame point.
+  Eigen::Vector3d to_world(const Eigen::Vector3d& vessel_point) const;
+};
+
+/// Settings of the network solve.
+struct StaticsOptions {
+  double force_tolerance =
+      1e-6;  ///< convergence: max |net force| on any free point, N (scaled, see docs)
+  int max_iterations = 200;  ///< Newton iterations at most
+  CatenaryOptions line;      ///< settings of each line solve
+  void validate() const;
+};
+
+/// Summary of a network solve.
+struct StaticsSummary {
+  SolverStatus status = SolverStatus::InvalidInput;
+  int iterations = 0;     ///< outer (network) Newton iterations
+  double residual = 0.0;  ///< max |net force| on a free point, N (0 when there are no free points)
+  std::string message;    ///< empty on success; else what failed (which line, which point)
+  bool converged() const { return status == SolverStatus::Converged; }
+};
+
+/// The solved state of one line in the world.
+struct LineStatics {
+  CatenarySolution catenary;
+  Eigen::Vector3d anchor_position = Eigen::Vector3d::Zero();    ///< world position of end A, m
+  Eigen::Vector3d fairlead_position = Eigen::Vector3d::Zero();  ///< world position of end B, m
+  Eigen::Vector3d force_on_anchor =
+      Eigen::Vector3d::Zero();  ///< force of the line on end A (world), N
+  Eigen::Vector3d force_on_fairlead =
+      Eigen::Vector3d::Zero();  ///< force of the line on end B (world), N
+  Eigen::Vector3d horizontal_direction =
+      Eigen::Vector3d::UnitX();  ///< unit horizontal vector from A toward B
+  /// True when the plane problem was solved with the ends swapped (end B below end A).
+  bool swapped = false;
+};
+
+/// Everything a solve produces and the warm start for the next one. Make it with
+/// make_statics_state().
+struct StaticsState {
+  Pose pose;
+  std::vector<Eigen::Vector3d> point_positions;  ///< world positions of every point, m
+  std::vector<Eigen::Vector3d> point_forces;  ///< net force of the lines on each point (world), N
+  std::vector<LineStatics> lines;
+  Vector6d vessel_load = Vector6d::Zero();  ///< see the header comment
+  StaticsSummary summary;
+
+  // Work storage of the solver (kept here so a warm re-solve allocates nothing).
+  Eigen::MatrixXd jacobian_;
+  Eigen::VectorXd residual_, step_, trial_;
+  std::vector<int> free_index_;  ///< per point: offset of its unknowns or -1
+};
+
+/// A state with every point at its deck position (free points at their initial guesses). Validates
+/// the system.
+StaticsState make_statics_state(const System& system);
+
+/// Solves the network for the vessel pose, starting from `state` (warm start), and fills it in.
+StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsState& state,
+                             const StaticsOptions& options = {});
+
+/// The 6x6 stiffness of the mooring about the vessel reference point at the solved `state` (see
+/// header comment).
+Matrix6d vessel_stiffness(const System& system, const StaticsState& state);
+
+}  // namespace moorsim

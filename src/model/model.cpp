@@ -1,0 +1,178 @@
+#include "moorsim/model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace moorsim {
+namespace {
+
+// Throws unless `value` is finite and satisfies the predicate; names the item and the value.
+template <typename Pred>
+void require(const SourceLocation& where, const std::string& item, const char* name, double value,
+             Pred ok, const char* constraint) {
+  if (!std::isfinite(value) || !ok(value)) {
+    throw InputError(where,
+                     fmt::format("{}: {} must be {}, got {}", item, name, constraint, value));
+  }
+}
+
+bool positive(double v) {
+  return v > 0.0;
+}
+bool non_negative(double v) {
+  return v >= 0.0;
+}
+bool any_finite(double) {
+  return true;
+}
+
+}  // namespace
+
+void Environment::validate() const {
+  const SourceLocation none;
+  require(none, "environment", "gravity", gravity, positive, "positive and finite");
+  require(none, "environment", "water_density", water_density, non_negative,
+          "non-negative and finite");
+  require(none, "environment", "depth", depth, positive, "positive and finite");
+  require(none, "environment", "seabed_stiffness", seabed_stiffness, non_negative,
+          "non-negative and finite");
+  require(none, "environment", "seabed_damping", seabed_damping, non_negative,
+          "non-negative and finite");
+}
+
+double LineType::submerged_weight_per_length(const Environment& env) const {
+  const double area = std::numbers::pi * diameter * diameter / 4.0;
+  return (mass_per_length - env.water_density * area) * env.gravity;
+}
+
+void LineType::validate() const {
+  const std::string item = fmt::format("line type '{}'", name);
+  if (name.empty()) throw InputError(source, "line type without a name");
+  require(source, item, "diameter", diameter, non_negative, "non-negative and finite");
+  require(source, item, "mass per length", mass_per_length, non_negative,
+          "non-negative and finite");
+  require(source, item, "axial stiffness EA", axial_stiffness, positive, "positive and finite");
+  require(source, item, "seabed friction coefficient", seabed_friction, non_negative,
+          "non-negative and finite");
+  require(source, item, "internal damping", internal_damping, any_finite, "finite");
+  require(source, item, "added-mass coefficient Ca", added_mass_normal, non_negative,
+          "non-negative and finite");
+  require(source, item, "axial added-mass coefficient CaAx", added_mass_axial, non_negative,
+          "non-negative and finite");
+  require(source, item, "drag coefficient Cd", drag_normal, any_finite, "finite");
+  require(source, item, "axial drag coefficient CdAx", drag_axial, any_finite, "finite");
+  require(source, item, "bending stiffness EI", bending_stiffness, non_negative,
+          "non-negative and finite");
+}
+
+Eigen::Vector3d Point::applied_force(const Environment& env) const {
+  Eigen::Vector3d f = external_force;
+  f.z() += (env.water_density * volume - mass) * env.gravity;
+  return f;
+}
+
+void Point::validate() const {
+  const std::string item = fmt::format("point {}", id);
+  for (int k = 0; k < 3; ++k) {
+    require(source, item, "position coordinate", position[k], any_finite, "finite");
+    require(source, item, "external force component", external_force[k], any_finite, "finite");
+  }
+  require(source, item, "mass", mass, non_negative, "non-negative and finite");
+  require(source, item, "volume", volume, non_negative, "non-negative and finite");
+}
+
+void Line::validate() const {
+  const std::string item = fmt::format("line {}", id);
+  require(source, item, "unstretched length", unstretched_length, positive, "positive and finite");
+  if (segments < 1 || segments > 100000) {
+    throw InputError(
+        source,
+        fmt::format("{}: number of segments must be between 1 and 100000, got {}", item, segments));
+  }
+}
+
+void System::validate() const {
+  environment.validate();
+  for (const auto& t : line_types)
+    t.validate();
+  for (std::size_t i = 0; i < line_types.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (line_types[i].name == line_types[j].name) {
+        throw InputError(line_types[i].source,
+                         fmt::format("line type '{}' defined twice (first at {})",
+                                     line_types[i].name, line_types[j].source.str()));
+      }
+    }
+  }
+  const double seabed_z = -environment.depth;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    p.validate();
+    for (std::size_t j = 0; j < i; ++j) {
+      if (points[j].id == p.id) {
+        throw InputError(p.source, fmt::format("point {} defined twice (first at {})", p.id,
+                                               points[j].source.str()));
+      }
+    }
+    // A fixed point below the seabed is a mistake; allow round-off.
+    if (p.kind == PointKind::Fixed && p.position.z() < seabed_z - 1e-6 * environment.depth) {
+      throw InputError(p.source, fmt::format("point {}: z = {} m lies below the seabed at z = {} m",
+                                             p.id, p.position.z(), seabed_z));
+    }
+  }
+  std::vector<int> attached(points.size(), 0);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Line& l = lines[i];
+    l.validate();
+    for (std::size_t j = 0; j < i; ++j) {
+      if (lines[j].id == l.id) {
+        throw InputError(l.source, fmt::format("line {} defined twice (first at {})", l.id,
+                                               lines[j].source.str()));
+      }
+    }
+    if (l.type < 0 || l.type >= static_cast<int>(line_types.size())) {
+      throw InputError(l.source,
+                       fmt::format("line {}: line type index {} out of range", l.id, l.type));
+    }
+    const int n = static_cast<int>(points.size());
+    if (l.anchor < 0 || l.anchor >= n || l.fairlead < 0 || l.fairlead >= n) {
+      throw InputError(l.source, fmt::format("line {}: end point index out of range", l.id));
+    }
+    if (l.anchor == l.fairlead) {
+      throw InputError(l.source,
+                       fmt::format("line {}: both ends are point {}", l.id, points[l.anchor].id));
+    }
+    const Point& a = points[l.anchor];
+    const Point& b = points[l.fairlead];
+    if (a.kind == b.kind && a.kind != PointKind::Free && (a.position - b.position).norm() < 1e-9) {
+      throw InputError(l.source,
+                       fmt::format("line {}: its end points {} and {} coincide", l.id, a.id, b.id));
+    }
+    ++attached[l.anchor];
+    ++attached[l.fairlead];
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].kind == PointKind::Free && attached[i] == 0) {
+      throw InputError(points[i].source,
+                       fmt::format("point {}: free point attached to no line", points[i].id));
+    }
+  }
+}
+
+int System::count(PointKind kind) const {
+  int n = 0;
+  for (const auto& p : points)
+    n += p.kind == kind ? 1 : 0;
+  return n;
+}
+
+int System::point_index(int id) const {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace moorsim

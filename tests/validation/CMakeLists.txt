@@ -1,0 +1,3 @@
+# Validation against ../shared/validation and closed-form results (see README.md here).
+moorsim_add_test(catenary_validation_test SOURCES catenary_validation_test.cpp DEPS moorsim_statics
+                 LABELS validation)
