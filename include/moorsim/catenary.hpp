@@ -57,7 +57,10 @@ const char* to_string(CatenaryProfileKind kind);
 
 /// Solver settings.
 struct CatenaryOptions {
-  double tolerance = 1e-12;  ///< convergence: |span residual| <= tolerance * max(L, XF, |ZF|)
+  /// Convergence: |span residual| <= tolerance * max(L, XF, |ZF|). Where round-off stops the
+  /// iteration short of this, it is still converged when within 1000 * tolerance (the reported
+  /// residual says how far it got).
+  double tolerance = 1e-15;
   int max_iterations = 100;  ///< Newton iterations at most
   /// Throws InputError naming the violated constraint.
   void validate() const;

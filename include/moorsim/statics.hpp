@@ -18,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <string>
 #include <vector>
 
@@ -82,10 +83,18 @@ struct StaticsState {
   Vector6d vessel_load = Vector6d::Zero();  ///< see the header comment
   StaticsSummary summary;
 
+  /// Per free point (in point order): true when it rests on the seabed (z held at -depth, sliding
+  /// freely).
+  std::vector<bool> point_grounded;
+
   // Work storage of the solver (kept here so a warm re-solve allocates nothing).
   Eigen::MatrixXd jacobian_;
-  Eigen::VectorXd residual_, step_, trial_;
-  std::vector<int> free_index_;  ///< per point: offset of its unknowns or -1
+  Eigen::VectorXd residual_, step_, unknowns_, trial_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::vector<int> free_index_;  ///< per point: offset of its 3 unknowns, or -1
+  std::vector<Eigen::Matrix3d>
+      line_blocks_;  ///< per line: dFA/drA, dFA/drB, dFB/drA, dFB/drB (world)
+  std::vector<LineStatics> trial_lines_;
 };
 
 /// A state with every point at its deck position (free points at their initial guesses). Validates

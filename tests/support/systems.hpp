@@ -1,0 +1,106 @@
+// Test helper: mooring systems built in code (the OC3-Hywind and OC4-DeepCwind decks of
+// ../shared/validation/map, and a two-segment variant of OC3), so solver tests do not depend on the
+// deck readers.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "moorsim/model.hpp"
+
+namespace moorsim::testing {
+
+struct RadialLine {
+  double anchor_radius, anchor_z, fairlead_radius, fairlead_z, length;
+};
+
+// Three identical lines at 0, 120 and 240 degrees (MAP's `repeat 240 120`, exact rotation).
+inline System three_line_system(const LineType& type, double depth, const RadialLine& geometry,
+                                double first_angle_rad = 0.0) {
+  System s;
+  s.environment.depth = depth;
+  s.line_types.push_back(type);
+  for (int k = 0; k < 3; ++k) {
+    const double a = first_angle_rad + k * 2.0 * std::numbers::pi / 3.0;
+    Point anchor;
+    anchor.id = 2 * k + 1;
+    anchor.kind = PointKind::Fixed;
+    anchor.position = {geometry.anchor_radius * std::cos(a), geometry.anchor_radius * std::sin(a),
+                       geometry.anchor_z};
+    Point fair;
+    fair.id = 2 * k + 2;
+    fair.kind = PointKind::Vessel;
+    fair.position = {geometry.fairlead_radius * std::cos(a), geometry.fairlead_radius * std::sin(a),
+                     geometry.fairlead_z};
+    s.points.push_back(anchor);
+    s.points.push_back(fair);
+    Line l;
+    l.id = k + 1;
+    l.type = 0;
+    l.unstretched_length = geometry.length;
+    l.anchor = 2 * k;
+    l.fairlead = 2 * k + 1;
+    s.lines.push_back(l);
+  }
+  return s;
+}
+
+inline System oc3() {
+  LineType t;
+  t.name = "Material";
+  t.diameter = 0.09;
+  t.mass_per_length = 77.7066;
+  t.axial_stiffness = 384.243e6;
+  t.seabed_friction = 0.001;
+  return three_line_system(t, 320.0, {853.87, -320.0, 5.2, -70.0, 902.2});
+}
+
+inline System oc4() {
+  LineType t;
+  t.name = "Material";
+  t.diameter = 0.0766;
+  t.mass_per_length = 113.35;
+  t.axial_stiffness = 7.536e8;
+  t.seabed_friction = 1.0;
+  // The deck gives Cartesian coordinates (418.8, 725.383) and (20.434, 35.393): keep them exactly.
+  System s = three_line_system(t, 200.0, {0, -200.0, 0, -14.0, 835.35});
+  const Eigen::Vector2d anchor(418.8, 725.383), fair(20.434, 35.393);
+  for (int k = 0; k < 3; ++k) {
+    // MAP's repeat 240 120: line 2 is line 1 turned +120 degrees, line 3 turned +240 degrees.
+    const double a = k * 2.0 * std::numbers::pi / 3.0;
+    const Eigen::Matrix2d r = Eigen::Rotation2Dd(a).toRotationMatrix();
+    s.points[2 * k].position.head<2>() = r * anchor;
+    s.points[2 * k + 1].position.head<2>() = r * fair;
+  }
+  return s;
+}
+
+// OC3 with every line split into two halves joined by a free point (mass kg, displaced volume m^3),
+// the free point starting on the chord halfway between anchor and fairlead.
+inline System oc3_two_segment(double mass = 0.0, double volume = 0.0) {
+  const System one = oc3();
+  System s = one;
+  s.lines.clear();
+  for (int k = 0; k < 3; ++k) {
+    Point mid;
+    mid.id = 7 + k;
+    mid.kind = PointKind::Free;
+    mid.mass = mass;
+    mid.volume = volume;
+    mid.position = 0.5 * (one.points[2 * k].position + one.points[2 * k + 1].position);
+    s.points.push_back(mid);
+    Line lower = one.lines[k], upper = one.lines[k];
+    lower.id = 2 * k + 1;
+    upper.id = 2 * k + 2;
+    lower.unstretched_length = upper.unstretched_length = 0.5 * one.lines[k].unstretched_length;
+    lower.fairlead = 6 + k;
+    upper.anchor = 6 + k;
+    s.lines.push_back(lower);
+    s.lines.push_back(upper);
+  }
+  return s;
+}
+
+}  // namespace moorsim::testing
