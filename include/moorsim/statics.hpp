@@ -95,6 +95,7 @@ struct StaticsState {
   std::vector<Eigen::Matrix3d>
       line_blocks_;  ///< per line: dFA/drA, dFA/drB, dFB/drA, dFB/drB (world)
   std::vector<LineStatics> trial_lines_;
+  std::vector<bool> grounded_before_;
 };
 
 /// A state with every point at its deck position (free points at their initial guesses). Validates

@@ -95,7 +95,7 @@ double span_scale(const Oriented& p) {
 
 // ---- straight line (weightless or linear spring) ----
 void solve_straight(const Oriented& p, CatenarySolution& s) {
-  const double d = std::hypot(p.xf, p.zf);
+  const double d = hypot2(p.xf, p.zf);
   s.iterations = 0;
   s.residual = 0.0;
   s.status = SolverStatus::Converged;
@@ -286,7 +286,7 @@ EvalU evaluate_u(const Oriented& p, double h, double vb, double va) {
   // Jacobian (at fixed L) already accounts for through LB = L - V/w = 0 terms; recompute directly
   // here.
   const auto piece = [&](double v) {
-    const double sv = std::hypot(h, v);
+    const double sv = hypot2(h, v);
     Eigen::Matrix2d j;
     j(0, 0) = asinh_ratio(v, h) / p.w - v / (p.w * sv) + v / (p.w * p.ea);  // dx/dH
     j(0, 1) = h / (p.w * sv) + h / (p.w * p.ea);                            // dx/dV
@@ -404,7 +404,7 @@ void solve_u(const Oriented& p, const CatenaryOptions& opt, double h, double vb,
 
 // Peyrot and Goulois' initial guess (as in MAP), with an elastic estimate for taut lines.
 Eigen::Vector2d initial_guess(const Oriented& p) {
-  const double chord = std::hypot(p.xf, p.zf);
+  const double chord = hypot2(p.xf, p.zf);
   double lambda;
   if (p.xf <= 0.0) {
     lambda = 1e6;
@@ -499,11 +499,11 @@ void solve_oriented(const Oriented& p, const CatenaryOptions& opt, const Eigen::
     solve_vertical(p, opt, s);
     return;
   }
-  Eigen::Vector2d hv = initial_guess(p);
-  if (initial != nullptr && std::isfinite((*initial)[0]) && std::isfinite((*initial)[1]) &&
-      (*initial)[0] > 0.0) {
-    hv = initial->head<2>();
-  }
+  const Eigen::Vector2d cold = initial_guess(p);
+  Eigen::Vector2d hv = cold;
+  const bool warm = initial != nullptr && std::isfinite((*initial)[0]) &&
+                    std::isfinite((*initial)[1]) && (*initial)[0] > 0.0;
+  if (warm) hv = initial->head<2>();
   double h = hv.x(), v = hv.y();
   const bool on_seabed = p.contact_possible() && p.clearance <= 1e-9 * span_scale(p);
   if (on_seabed) {
@@ -513,16 +513,30 @@ void solve_oriented(const Oriented& p, const CatenaryOptions& opt, const Eigen::
       finish_slack_on_seabed(p, lh, s);
       return;
     }
-    if (v <= 0.0) v = 0.5 * p.w * p.length;
-    newton_hv(
-        p, opt, [&](double hh, double vv) { return evaluate_contact(p, hh, vv); }, 0.0, h, v, s);
-    const Eval2 e = evaluate_contact(p, h, v);
+    // Start off the V = 0 singularity (a line lying flat has dz/dV = 0 there).
+    if (v <= 1e-6 * p.w * p.length) v = warm ? 1e-3 * p.w * p.length : 0.5 * p.w * p.length;
+    const auto contact = [&](double hh, double vv) { return evaluate_contact(p, hh, vv); };
+    newton_hv(p, opt, contact, 0.0, h, v, s);
+    if (!s.converged() && warm) {  // a poor warm start: begin again from the analytic guess
+      h = cold.x();
+      v = cold.y() > 0.0 ? cold.y() : 0.5 * p.w * p.length;
+      newton_hv(p, opt, contact, 0.0, h, v, s);
+    }
+    // A line lying flat (V -> 0) has a square-root vertical response, z ~ V^2: its vertical
+    // stiffness is unbounded. Report the stiffness at a small lift instead, so that a network
+    // Newton step can lift the end.
+    const Eval2 e = evaluate_contact(p, h, std::max(v, 1e-6 * p.w * p.length));
     finish_hv(p, h, v, e.jac, true, s);
     return;
   }
-  newton_hv(
-      p, opt, [&](double hh, double vv) { return evaluate_suspended(p, hh, vv); },
-      -std::numeric_limits<double>::infinity(), h, v, s);
+  const auto suspended = [&](double hh, double vv) { return evaluate_suspended(p, hh, vv); };
+  const double no_bound = -std::numeric_limits<double>::infinity();
+  newton_hv(p, opt, suspended, no_bound, h, v, s);
+  if (!s.converged() && warm) {
+    h = cold.x();
+    v = cold.y();
+    newton_hv(p, opt, suspended, no_bound, h, v, s);
+  }
   if (p.contact_possible() && s.converged() && lowest_point_height(p, h, v) < -p.clearance) {
     // The suspended shape would pass below the seabed: the middle rests on it.
     const double va = -(v - p.w * p.length);
@@ -544,7 +558,7 @@ void solve_oriented(const Oriented& p, const CatenaryOptions& opt, const Eigen::
 // A hanging piece of unstretched length v/w rising from a touchdown point with horizontal tension
 // h.
 Eigen::Vector2d hanging_piece(double h, double v, double w, double ea) {
-  const double z = v * v / (w * (std::hypot(h, v) + h)) + v * v / (2.0 * ea * w);
+  const double z = v * v / (w * (hypot2(h, v) + h)) + v * v / (2.0 * ea * w);
   const double x = h > 0.0 ? h / w * asinh_ratio(v, h) + h * (v / w) / ea : 0.0;
   return {x, z};
 }
@@ -560,7 +574,7 @@ CatenaryProfileSample sample_oriented(const Oriented& p, const CatenarySolution&
       const double f = arc / length;
       q.horizontal = f * p.xf;
       q.vertical = f * p.zf;
-      q.tension = std::hypot(h, v);
+      q.tension = hypot2(h, v);
       return q;
     }
     case CatenaryProfileKind::Suspended: {
@@ -570,11 +584,11 @@ CatenaryProfileSample sample_oriented(const Oriented& p, const CatenarySolution&
         q.horizontal =
             h > 0.0 ? arc * asinh_difference_ratio(vs / h, va / h, w * arc / h) + h * arc / ea
                     : 0.0;
-        const double den = std::hypot(h, vs) + std::hypot(h, va);
+        const double den = hypot2(h, vs) + hypot2(h, va);
         q.vertical =
             (den > 0.0 ? arc * (vs + va) / den : 0.0) + (va * arc + 0.5 * w * arc * arc) / ea;
       }
-      q.tension = std::hypot(h, vs);
+      q.tension = hypot2(h, vs);
       return q;
     }
     case CatenaryProfileKind::SeabedContact: {
@@ -607,7 +621,7 @@ CatenaryProfileSample sample_oriented(const Oriented& p, const CatenarySolution&
       const Eigen::Vector2d piece = hanging_piece(h, w * (arc - lb), w, ea);
       q.horizontal = grounded_x(lb) + piece.x();
       q.vertical = piece.y();
-      q.tension = std::hypot(h, w * (arc - lb));
+      q.tension = hypot2(h, w * (arc - lb));
       return q;
     }
     case CatenaryProfileKind::UShape: {
@@ -620,7 +634,7 @@ CatenaryProfileSample sample_oriented(const Oriented& p, const CatenarySolution&
         const Eigen::Vector2d pa = hanging_piece(h, w * (la - arc), w, ea);
         q.horizontal = piece_a.x() - pa.x();
         q.vertical = -p.clearance + pa.y();
-        q.tension = std::hypot(h, w * (la - arc));
+        q.tension = hypot2(h, w * (la - arc));
       } else if (arc <= la + lg) {
         const double f = lg > 0.0 ? (arc - la) / lg : 0.0;
         q.horizontal = piece_a.x() + f * (x_ground_end - piece_a.x());
@@ -630,7 +644,7 @@ CatenaryProfileSample sample_oriented(const Oriented& p, const CatenarySolution&
         const Eigen::Vector2d pb = hanging_piece(h, w * (arc - la - lg), w, ea);
         q.horizontal = x_ground_end + pb.x();
         q.vertical = -p.clearance + pb.y();
-        q.tension = std::hypot(h, w * (arc - la - lg));
+        q.tension = hypot2(h, w * (arc - la - lg));
       }
       return q;
     }

@@ -8,17 +8,23 @@
 
 namespace moorsim::detail {
 
+/// sqrt(a^2 + b^2) without std::hypot's overflow guard (several times faster; forces and lengths
+/// here are far from overflow).
+inline double hypot2(double a, double b) {
+  return std::sqrt(a * a + b * b);
+}
+
 /// (asinh(a) - asinh(b)) / (a - b), accurate for any a, b including a - b -> 0; d = a - b is passed
 /// exactly.
 inline double asinh_difference_ratio(double a, double b, double d) {
-  if (d == 0.0) return 1.0 / std::hypot(1.0, a);
+  if (d == 0.0) return 1.0 / hypot2(1.0, a);
   if (a + b < 0.0) {  // asinh is odd: work where a + b >= 0
     const double t = a;
     a = -b;
     b = -t;
   }
-  const double sa = std::hypot(1.0, a);
-  const double sb = std::hypot(1.0, b);
+  const double sa = hypot2(1.0, a);
+  const double sb = hypot2(1.0, b);
   // asinh(a) - asinh(b) = log1p(d (1 + (a + b)/(sa + sb)) / (b + sb)).
   const double factor = 1.0 + (a + b) / (sa + sb);
   const double den = b >= 0.0 ? b + sb : 1.0 / (sb - b);
@@ -31,7 +37,7 @@ inline double asinh_difference_ratio(double a, double b, double d) {
 inline double asinh_ratio(double v, double h) {
   const double r = v / h;
   if (std::abs(r) < 1e150) return std::asinh(r);
-  const double sv = std::hypot(h, v);
+  const double sv = hypot2(h, v);
   return std::copysign(std::log(std::abs(v) + sv) - std::log(h), v);
 }
 
@@ -48,8 +54,8 @@ inline SuspendedSpans suspended_spans(double h, double v, double w, double lengt
   SuspendedSpans s;
   const double wl = w * length;
   const double va = v - wl;
-  const double sv = std::hypot(h, v);
-  const double sa = std::hypot(h, va);
+  const double sv = hypot2(h, v);
+  const double sa = hypot2(h, va);
   const double ratio = asinh_difference_ratio(v / h, va / h, wl / h);
   s.x = length * ratio + h * length / ea;
   s.z = length * (v + va) / (sv + sa) + (v * length - 0.5 * wl * length) / ea;
@@ -83,7 +89,7 @@ inline ContactSpans contact_spans(double h, double v, double w, double length, d
                                   double cb) {
   ContactSpans s;
   const double lb = length - v / w;
-  const double sv = std::hypot(h, v);
+  const double sv = hypot2(h, v);
   const double as = asinh_ratio(v, h);
   s.grounded = lb;
   s.x = lb + h / w * as + h * length / ea;

@@ -16,6 +16,7 @@
 namespace moorsim {
 
 Eigen::Matrix3d Pose::rotation_matrix() const {
+  if (rotation.isZero(0.0)) return Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d rx =
       Eigen::AngleAxisd(rotation.x(), Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Matrix3d ry =
@@ -50,7 +51,7 @@ void evaluate_line(const System& system, int index, const Eigen::Vector3d& ra,
   const LineType& type = system.line_types[static_cast<std::size_t>(line.type)];
   const Environment& env = system.environment;
   const Eigen::Vector3d d = rb - ra;
-  const double xf = std::hypot(d.x(), d.y());
+  const double xf = std::sqrt(d.x() * d.x() + d.y() * d.y());
   CatenaryProblem p;
   p.horizontal_span = xf;
   p.vertical_span = d.z();
@@ -112,7 +113,8 @@ void place_points(const System& system, const Pose& pose, StaticsState& state) {
 // Solves every line at the current point positions; fills the free-point residual (and Jacobian
 // when asked). Returns false, with a message, if a line cannot be solved.
 bool evaluate_network(const System& system, const StaticsOptions& options, StaticsState& state,
-                      std::vector<LineStatics>& lines, bool with_jacobian, std::string* message) {
+                      std::vector<LineStatics>& lines, bool with_jacobian, std::string* message,
+                      SolverStatus* failed_status = nullptr) {
   const Environment& env = system.environment;
   Eigen::VectorXd& res = state.residual_;
   res.setZero();
@@ -129,6 +131,7 @@ bool evaluate_network(const System& system, const StaticsOptions& options, Stati
     evaluate_line(system, static_cast<int>(l), state.point_positions[a], state.point_positions[b],
                   options.line, lines[l], blocks);
     if (!lines[l].catenary.converged()) {
+      if (failed_status != nullptr) *failed_status = lines[l].catenary.status;
       if (message != nullptr) {
         *message = fmt::format(
             "line {}: catenary solve failed ({}{}{})", line.id, to_string(lines[l].catenary.status),
@@ -192,6 +195,7 @@ StaticsState make_statics_state(const System& system) {
   s.point_positions.resize(np);
   s.point_forces.assign(np, Eigen::Vector3d::Zero());
   s.point_grounded.assign(np, false);
+  s.grounded_before_.assign(np, false);
   s.free_index_.assign(np, -1);
   int n = 0;
   for (std::size_t i = 0; i < np; ++i) {
@@ -240,13 +244,19 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
   }
 
   std::string message;
-  if (!detail::evaluate_network(system, options, state, state.lines, n > 0, &message)) {
-    sum.status = SolverStatus::NoDescent;
+  SolverStatus line_status = SolverStatus::Converged;
+  if (!detail::evaluate_network(system, options, state, state.lines, n > 0, &message,
+                                &line_status)) {
+    // A line that cannot be posed at all (an end below the seabed, ...) is bad input; otherwise the
+    // solve failed.
+    sum.status = line_status == SolverStatus::InvalidInput ? SolverStatus::InvalidInput
+                                                           : SolverStatus::NoDescent;
     sum.message = message;
     detail::finish(system, state);
     return sum;
   }
   double rnorm = detail::max_abs(state.residual_);
+  double merit = state.residual_.norm();  // the line search decreases the 2-norm
   // Largest move of a free point per iteration: a quarter of the shortest line.
   double max_move = std::numeric_limits<double>::infinity();
   for (const Line& l : system.lines)
@@ -282,6 +292,7 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
       if (released) {
         detail::evaluate_network(system, options, state, state.lines, true, &message);
         rnorm = detail::max_abs(state.residual_);
+        merit = state.residual_.norm();
       }
     }
     if (rnorm <= options.force_tolerance) {
@@ -308,8 +319,10 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
       const int k = state.free_index_[i];
       if (k >= 0) state.unknowns_.segment<3>(k) = state.point_positions[i];
     }
+    state.grounded_before_ = state.point_grounded;
     bool accepted = false;
     for (int ls = 0; ls < 30; ++ls) {
+      state.point_grounded = state.grounded_before_;
       state.trial_ = state.unknowns_ + alpha * state.step_;
       for (std::size_t i = 0; i < system.points.size(); ++i) {
         const int k = state.free_index_[i];
@@ -328,15 +341,18 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
       }
       if (detail::evaluate_network(system, options, state, state.trial_lines_, true, nullptr)) {
         const double trial_norm = detail::max_abs(state.residual_);
-        if (trial_norm < rnorm || trial_norm <= options.force_tolerance) {
+        const double trial_merit = state.residual_.norm();
+        if (trial_merit < merit || trial_norm <= options.force_tolerance) {
           std::swap(state.lines, state.trial_lines_);
           rnorm = trial_norm;
+          merit = trial_merit;
           accepted = true;
           break;
         }
       }
       alpha *= 0.5;
     }
+    if (!accepted) state.point_grounded = state.grounded_before_;
     if (!accepted && rnorm <= 1e-11 * force_scale) {
       // At the round-off floor of the line forces no step decreases the residual any more:
       // converged as far as double precision allows (the residual reported says how far).

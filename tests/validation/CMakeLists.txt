@@ -1,3 +1,4 @@
 # Validation against ../shared/validation and closed-form results (see README.md here).
 moorsim_add_test(catenary_validation_test SOURCES catenary_validation_test.cpp DEPS moorsim_statics
                  LABELS validation)
+moorsim_add_test(map_validation_test SOURCES map_validation_test.cpp DEPS moorsim_io LABELS validation)

@@ -1,0 +1,12 @@
+# The moorsim command-line tool: target moorsim_cli, installed as `moorsim`.
+find_package(CLI11 REQUIRED)
+
+add_executable(moorsim_cli main.cpp statics_command.cpp report.cpp json.cpp)
+set_target_properties(moorsim_cli PROPERTIES OUTPUT_NAME moorsim)
+target_link_libraries(moorsim_cli PRIVATE moorsim::moorsim moorsim_options CLI11::CLI11 fmt::fmt)
+
+install(TARGETS moorsim_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(MOORSIM_BUILD_TESTS)
+  moorsim_add_test(cli_json_test SOURCES json_test.cpp json.cpp DEPS moorsim_options fmt::fmt LABELS unit)
+endif()

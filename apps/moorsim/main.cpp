@@ -1,0 +1,60 @@
+// moorsim: the command-line tool. One function per subcommand (statics_command.cpp, ...); this file
+// parses the command line, dispatches, and turns exceptions into messages on stderr and exit
+// statuses (exit_status.hpp). The tool is the only part of moorsim that prints.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "exit_status.hpp"
+#include "moorsim/error.hpp"
+#include "moorsim/version.hpp"
+#include "statics_command.hpp"
+
+namespace {
+
+void print_error(const char* what) {
+  fmt::print(stderr, "moorsim: error: {}\n", what);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace moorsim::cli;
+
+  CLI::App app{"moorsim: mooring-line analysis (quasi-static catenary solver)", "moorsim"};
+  app.set_version_flag("--version", fmt::format("moorsim {}", moorsim::kVersion));
+  app.require_subcommand(1);
+
+  StaticsArguments statics_args;
+  CLI::App* statics = add_statics_command(app, statics_args);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // --help and --version are "errors" with exit code 0: print them as CLI11 does.
+    if (error.get_exit_code() == 0) return app.exit(error);
+    print_error(error.what());
+    fmt::print(stderr, "Run 'moorsim --help' or 'moorsim statics --help' for usage.\n");
+    return kExitBadInput;
+  }
+
+  try {
+    if (statics->parsed()) return run_statics_command(statics_args);
+    print_error("no subcommand given");
+    return kExitBadInput;
+  } catch (const moorsim::SolverError& error) {
+    print_error(error.what());
+    return kExitNoConvergence;
+  } catch (const moorsim::Error& error) {
+    // InputError (what() is "file:line: message") and every other error of reading and validating.
+    print_error(error.what());
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "moorsim: internal error: {}\n", error.what());
+    return kExitInternalError;
+  } catch (...) {
+    fmt::print(stderr, "moorsim: internal error: unknown exception\n");
+    return kExitInternalError;
+  }
+}

@@ -1,0 +1,287 @@
+#include "report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <string_view>
+#include <vector>
+
+#include "json.hpp"
+
+namespace moorsim::cli {
+namespace {
+
+// Significant digits of the numbers in the text tables: enough to compare with references at 1e-10.
+constexpr int kTextDigits = 12;
+
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0.0) return "0";  // no "-0" in tables
+  return fmt::format("{:.{}g}", x, kTextDigits);
+}
+
+// H, V, T of the force a line applies to one of its ends.
+struct EndForce {
+  double horizontal = 0.0;  // H = hypot(Fx, Fy)
+  double vertical = 0.0;    // V = Fz (negative: pulls the point down)
+  double total = 0.0;       // T = |F|
+};
+
+EndForce end_force(const Eigen::Vector3d& force) {
+  return {std::hypot(force.x(), force.y()), force.z(), force.norm()};
+}
+
+const char* kind_name(PointKind kind) {
+  switch (kind) {
+    case PointKind::Fixed:
+      return "fixed";
+    case PointKind::Vessel:
+      return "vessel";
+    case PointKind::Free:
+      return "free";
+  }
+  return "unknown";
+}
+
+// A plain text table: a header row, a rule, the rows. Columns are right-aligned except those marked
+// left.
+class Table {
+ public:
+  Table(std::vector<std::string> headers, std::vector<bool> left_aligned = {})
+      : headers_(std::move(headers)), left_(std::move(left_aligned)) {
+    left_.resize(headers_.size(), false);
+  }
+
+  void add_row(std::vector<std::string> cells) {
+    cells.resize(headers_.size());
+    rows_.push_back(std::move(cells));
+  }
+
+  std::string str() const {
+    std::vector<std::size_t> widths(headers_.size());
+    for (std::size_t j = 0; j < headers_.size(); ++j) {
+      widths[j] = headers_[j].size();
+      for (const auto& row : rows_)
+        widths[j] = std::max(widths[j], row[j].size());
+    }
+    std::string out;
+    const auto append_row = [&](const std::vector<std::string>& cells) {
+      std::string line = " ";
+      for (std::size_t j = 0; j < cells.size(); ++j) {
+        line += "  ";
+        line += left_[j] ? fmt::format("{:<{}}", cells[j], widths[j])
+                         : fmt::format("{:>{}}", cells[j], widths[j]);
+      }
+      while (!line.empty() && line.back() == ' ')
+        line.pop_back();
+      out += line;
+      out += '\n';
+    };
+    append_row(headers_);
+    std::vector<std::string> rule;
+    for (const std::size_t w : widths)
+      rule.emplace_back(w, '-');
+    append_row(rule);
+    for (const auto& row : rows_)
+      append_row(row);
+    return out;
+  }
+
+ private:
+  std::vector<std::string> headers_;
+  std::vector<bool> left_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+constexpr std::array<const char*, 6> kDofNames = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::string status_line(const StaticsSummary& summary) {
+  std::string line = fmt::format("solver: {}, {} iteration{}, residual {} N",
+                                 to_string(summary.status), summary.iterations,
+                                 summary.iterations == 1 ? "" : "s", number_text(summary.residual));
+  std::string_view message = summary.message;
+  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+    message.remove_suffix(1);
+  if (!message.empty()) line += fmt::format(" ({})", message);
+  return line;
+}
+
+}  // namespace
+
+std::string statics_text_report(const StaticsReport& report) {
+  const System& system = report.deck.system;
+  const StaticsState& state = report.state;
+  const Environment& env = system.environment;
+  std::string out;
+
+  out += fmt::format(
+      "moorsim statics: {} ({} deck: {} line{}, {} fixed, {} vessel, {} free point{})\n",
+      report.deck_path, report.deck.format, system.lines.size(),
+      system.lines.size() == 1 ? "" : "s", system.count(PointKind::Fixed),
+      system.count(PointKind::Vessel), system.count(PointKind::Free),
+      system.count(PointKind::Free) == 1 ? "" : "s");
+  out +=
+      fmt::format("environment: depth {} m, gravity {} m/s^2, water density {} kg/m^3\n",
+                  number_text(env.depth), number_text(env.gravity), number_text(env.water_density));
+  const Vector6d& q = report.offset_cli;
+  out += fmt::format(
+      "vessel offset: surge {} m, sway {} m, heave {} m, roll {} deg, pitch {} deg, yaw {} deg\n",
+      number_text(q[0]), number_text(q[1]), number_text(q[2]), number_text(q[3]), number_text(q[4]),
+      number_text(q[5]));
+  out += status_line(report.summary);
+  out += "\n\n";
+
+  // Lines: H, V, T at each end, the length resting on the seabed and the profile kind.
+  out += "Lines: forces the line applies to its ends, N (V < 0: the line pulls the point down)\n";
+  Table lines({"line", "fairlead H", "fairlead V", "fairlead T", "anchor H", "anchor V", "anchor T",
+               "on seabed (m)", "profile"},
+              {false, false, false, false, false, false, false, false, true});
+  for (std::size_t i = 0; i < system.lines.size() && i < state.lines.size(); ++i) {
+    const LineStatics& line = state.lines[i];
+    const EndForce fair = end_force(line.force_on_fairlead);
+    const EndForce anch = end_force(line.force_on_anchor);
+    lines.add_row({fmt::format("{}", system.lines[i].id), number_text(fair.horizontal),
+                   number_text(fair.vertical), number_text(fair.total),
+                   number_text(anch.horizontal), number_text(anch.vertical),
+                   number_text(anch.total), number_text(line.catenary.seabed_length),
+                   to_string(line.catenary.kind)});
+  }
+  out += lines.str();
+
+  // Free points: their solved positions.
+  if (system.count(PointKind::Free) > 0) {
+    out += "\nFree points: equilibrium positions, m (world frame)\n";
+    Table points({"point", "x", "y", "z", "on seabed"}, {false, false, false, false, true});
+    for (std::size_t i = 0; i < system.points.size() && i < state.point_positions.size(); ++i) {
+      if (system.points[i].kind != PointKind::Free) continue;
+      const Eigen::Vector3d& p = state.point_positions[i];
+      const bool grounded = i < state.point_grounded.size() && state.point_grounded[i];
+      points.add_row({fmt::format("{}", system.points[i].id), number_text(p.x()),
+                      number_text(p.y()), number_text(p.z()), grounded ? "yes" : "no"});
+    }
+    out += points.str();
+  }
+
+  // Vessel: the load of the lines and, if asked for, the stiffness.
+  if (system.count(PointKind::Vessel) > 0) {
+    const Eigen::Vector3d& ref = state.pose.translation;
+    out += fmt::format(
+        "\nVessel load: force (N) and moment (N m) of the lines on the vessel, about its "
+        "reference point at ({}, {}, {}) m\n",
+        number_text(ref.x()), number_text(ref.y()), number_text(ref.z()));
+    Table load({"Fx", "Fy", "Fz", "Mx", "My", "Mz"});
+    std::vector<std::string> row;
+    for (int k = 0; k < 6; ++k)
+      row.push_back(number_text(state.vessel_load[k]));
+    load.add_row(std::move(row));
+    out += load.str();
+  }
+  if (report.stiffness) {
+    out +=
+        "\nVessel stiffness K_ij = -dF_i/dq_j (N/m, N/rad, N m/m, N m/rad; rotations in rad "
+        "about world axes through the reference point)\n";
+    std::vector<std::string> headers = {""};
+    headers.insert(headers.end(), kDofNames.begin(), kDofNames.end());
+    Table stiffness(std::move(headers), {true});
+    for (int i = 0; i < 6; ++i) {
+      std::vector<std::string> row = {kDofNames[static_cast<std::size_t>(i)]};
+      for (int j = 0; j < 6; ++j)
+        row.push_back(number_text((*report.stiffness)(i, j)));
+      stiffness.add_row(std::move(row));
+    }
+    out += stiffness.str();
+  } else if (report.stiffness_requested) {
+    out += "\nVessel stiffness: not computed (the statics did not converge)\n";
+  }
+  return out;
+}
+
+std::string statics_json_report(const StaticsReport& report) {
+  const System& system = report.deck.system;
+  const StaticsState& state = report.state;
+  const StaticsSummary& summary = report.summary;
+  const auto vec3 = [](JsonWriter& json, const Eigen::Vector3d& v) {
+    const std::array<double, 3> values = {v.x(), v.y(), v.z()};
+    json.array(values);
+  };
+  const auto end = [&](JsonWriter& json, const Eigen::Vector3d& force) {
+    const EndForce f = end_force(force);
+    json.begin_object();
+    json.key("H").value(f.horizontal);
+    json.key("V").value(f.vertical);
+    json.key("T").value(f.total);
+    json.key("force");
+    vec3(json, force);
+    json.end_object();
+  };
+
+  JsonWriter json;
+  json.begin_object();
+
+  json.key("status").begin_object();
+  json.key("converged").value(summary.converged());
+  json.key("termination").value(to_string(summary.status));
+  json.key("iterations").value(summary.iterations);
+  json.key("residual").value(summary.residual);
+  json.key("message").value(summary.message);
+  json.end_object();
+
+  json.key("lines").begin_array();
+  for (std::size_t i = 0; i < system.lines.size() && i < state.lines.size(); ++i) {
+    const LineStatics& line = state.lines[i];
+    json.begin_object();
+    json.key("id").value(system.lines[i].id);
+    json.key("fairlead");
+    end(json, line.force_on_fairlead);
+    json.key("anchor");
+    end(json, line.force_on_anchor);
+    json.key("seabed_length").value(line.catenary.seabed_length);
+    json.key("profile").value(to_string(line.catenary.kind));
+    json.end_object();
+  }
+  json.end_array();
+
+  json.key("points").begin_array();
+  for (std::size_t i = 0; i < system.points.size(); ++i) {
+    json.begin_object();
+    json.key("id").value(system.points[i].id);
+    json.key("kind").value(kind_name(system.points[i].kind));
+    json.key("position");
+    vec3(json,
+         i < state.point_positions.size() ? state.point_positions[i] : Eigen::Vector3d::Zero());
+    json.key("force");
+    vec3(json, i < state.point_forces.size() ? state.point_forces[i] : Eigen::Vector3d::Zero());
+    json.end_object();
+  }
+  json.end_array();
+
+  const std::array<double, 6> load = {state.vessel_load[0], state.vessel_load[1],
+                                      state.vessel_load[2], state.vessel_load[3],
+                                      state.vessel_load[4], state.vessel_load[5]};
+  json.key("vessel_load").array(load);
+
+  if (report.stiffness_requested) {
+    json.key("stiffness");
+    if (report.stiffness) {
+      json.begin_array();
+      for (int i = 0; i < 6; ++i) {
+        const std::array<double, 6> row = {(*report.stiffness)(i, 0), (*report.stiffness)(i, 1),
+                                           (*report.stiffness)(i, 2), (*report.stiffness)(i, 3),
+                                           (*report.stiffness)(i, 4), (*report.stiffness)(i, 5)};
+        json.array(row);
+      }
+      json.end_array();
+    } else {
+      json.null();
+    }
+  }
+
+  json.end_object();
+  return json.str() + "\n";
+}
+
+}  // namespace moorsim::cli

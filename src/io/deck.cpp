@@ -1,0 +1,56 @@
+// read_deck: recognises a deck's format from its content and hands it to the matching reader.
+#include <fmt/format.h>
+
+#include <string>
+#include <string_view>
+
+#include "io/text.hpp"
+#include "moorsim/io.hpp"
+
+namespace moorsim {
+namespace {
+
+using DeckParser = Deck (*)(std::string_view text, const std::string& name,
+                            const ReadOptions& options);
+
+// The readers by format name (as detail::detect_deck_format() names them). nullptr: recognised, not
+// yet readable.
+struct DeckReader {
+  std::string_view format;
+  std::string_view description;
+  DeckParser parse;
+};
+
+constexpr DeckReader kReaders[] = {
+    {"map", "MAP (MAP++) deck", &parse_map_deck},
+    {"moordyn", "MoorDyn deck", nullptr},
+};
+
+}  // namespace
+
+Deck read_deck(const std::string& path, const ReadOptions& options) {
+  const std::string text = detail::read_text_file(path);
+  // Refuse binary and empty files with their own message before guessing a format.
+  const auto lines = detail::split_lines(text, path);
+  bool empty = true;
+  for (const auto& line : lines)
+    empty = empty && detail::trim(line.text).empty();
+  if (empty) throw InputError(SourceLocation{path, 1}, "the deck is empty");
+
+  const std::string format = detail::detect_deck_format(text);
+  for (const DeckReader& reader : kReaders) {
+    if (reader.format != format) continue;
+    if (reader.parse == nullptr) {
+      throw InputError(
+          SourceLocation{path, 0},
+          fmt::format("this looks like a {}, which moorsim cannot read yet", reader.description));
+    }
+    return reader.parse(text, path, options);
+  }
+  throw InputError(
+      SourceLocation{path, 0},
+      "unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE PROPERTIES, "
+      "LINE PROPERTIES, SOLVER OPTIONS)");
+}
+
+}  // namespace moorsim

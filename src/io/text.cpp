@@ -1,0 +1,268 @@
+#include "io/text.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace moorsim::detail {
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n';
+}
+
+char lower(char c) {
+  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+// A byte that has no place in a text deck. Bytes >= 0x80 are allowed (UTF-8, code pages).
+bool is_binary_byte(unsigned char c) {
+  if (c == '\t' || c == '\v' || c == '\f') return false;
+  return c < 0x20 || c == 0x7f;
+}
+
+}  // namespace
+
+std::vector<TextLine> split_lines(std::string_view text, const std::string& file) {
+  constexpr std::string_view bom = "\xEF\xBB\xBF";
+  if (text.substr(0, bom.size()) == bom) text.remove_prefix(bom.size());
+
+  std::vector<TextLine> lines;
+  std::size_t start = 0;
+  int number = 1;
+  const std::size_t n = text.size();
+  while (start < n) {
+    std::size_t end = start;
+    while (end < n && text[end] != '\n' && text[end] != '\r') {
+      const auto c = static_cast<unsigned char>(text[end]);
+      if (is_binary_byte(c)) {
+        throw InputError(SourceLocation{file, number},
+                         fmt::format("binary data (byte 0x{:02X} at column {}): not a text deck", c,
+                                     end - start + 1));
+      }
+      ++end;
+    }
+    lines.push_back(TextLine{number, text.substr(start, end - start)});
+    ++number;
+    // One line ending: LF, CRLF or a lone CR.
+    if (end < n && text[end] == '\r') {
+      ++end;
+      if (end < n && text[end] == '\n') ++end;
+    } else if (end < n && text[end] == '\n') {
+      ++end;
+    }
+    start = end;
+  }
+  return lines;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    throw InputError(
+        SourceLocation{path, 0},
+        fmt::format("cannot open file: {}", err != 0 ? std::strerror(err) : "unknown error"));
+  }
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(SourceLocation{path, 0}, "cannot read file");
+  return content;
+}
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_space(line[i]))
+      ++i;
+    const std::size_t begin = i;
+    while (i < line.size() && !is_space(line[i]))
+      ++i;
+    if (i > begin) fields.push_back(line.substr(begin, i - begin));
+  }
+  return fields;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front()))
+    s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back()))
+    s.remove_suffix(1);
+  return s;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (lower(a[i]) != lower(b[i])) return false;
+  }
+  return true;
+}
+
+bool istarts_with(std::string_view s, std::string_view prefix) {
+  return s.size() >= prefix.size() && iequals(s.substr(0, prefix.size()), prefix);
+}
+
+bool icontains(std::string_view haystack, std::string_view needle) {
+  if (needle.empty()) return true;
+  for (std::size_t i = 0; i + needle.size() <= haystack.size(); ++i) {
+    if (iequals(haystack.substr(i, needle.size()), needle)) return true;
+  }
+  return false;
+}
+
+std::string to_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    c = lower(c);
+  return out;
+}
+
+NumberStatus parse_number(std::string_view token, double& value) {
+  // from_chars accepts no leading '+'; allow exactly one before a digit or a point.
+  if (!token.empty() && token.front() == '+') {
+    token.remove_prefix(1);
+    if (token.empty() || token.front() == '+' || token.front() == '-')
+      return NumberStatus::NotNumber;
+  }
+  if (token.empty()) return NumberStatus::NotNumber;
+  // Only the characters of a decimal number: this rejects "inf", "nan", hex and Fortran "1.0D8" up
+  // front, but remembers whether the token spelled a non-finite value so the message can say so.
+  bool has_digit = false;
+  for (char c : token) {
+    const bool digit = c >= '0' && c <= '9';
+    has_digit = has_digit || digit;
+    if (!digit && c != '.' && c != 'e' && c != 'E' && c != '+' && c != '-') {
+      std::string_view body = token;
+      if (body.front() == '-') body.remove_prefix(1);
+      if (iequals(body, "inf") || iequals(body, "infinity") || istarts_with(body, "nan")) {
+        return NumberStatus::NotFinite;
+      }
+      return NumberStatus::NotNumber;
+    }
+  }
+  if (!has_digit) return NumberStatus::NotNumber;
+  double v = 0.0;
+  const char* first = token.data();
+  const char* last = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
+  if (ptr != last) return NumberStatus::NotNumber;
+  if (ec == std::errc::result_out_of_range) {
+    // Overflow is not finite; underflow is a tiny number (0 or subnormal): take what strtod gives.
+    const std::string copy(token);
+    errno = 0;
+    v = std::strtod(copy.c_str(), nullptr);
+    if (!std::isfinite(v) || std::abs(v) == HUGE_VAL) return NumberStatus::NotFinite;
+  } else if (ec != std::errc()) {
+    return NumberStatus::NotNumber;
+  }
+  if (!std::isfinite(v)) return NumberStatus::NotFinite;
+  value = v;
+  return NumberStatus::Ok;
+}
+
+std::optional<double> to_number(std::string_view token) {
+  double v = 0.0;
+  if (parse_number(token, v) != NumberStatus::Ok) return std::nullopt;
+  return v;
+}
+
+std::optional<int> to_integer(std::string_view token) {
+  if (!token.empty() && token.front() == '+') {
+    token.remove_prefix(1);
+    if (token.empty() || token.front() == '-') return std::nullopt;
+  }
+  if (token.empty()) return std::nullopt;
+  int v = 0;
+  const char* last = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), last, v, 10);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  return v;
+}
+
+std::string quoted(std::string_view token) {
+  std::string out = "'";
+  for (char ch : token) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c >= 0x7f) {
+      out += fmt::format("\\x{:02X}", c);
+    } else {
+      out += ch;
+    }
+  }
+  out += "'";
+  return out;
+}
+
+double require_number(std::string_view token, const SourceLocation& where,
+                      std::string_view column) {
+  double v = 0.0;
+  switch (parse_number(token, v)) {
+    case NumberStatus::Ok:
+      return v;
+    case NumberStatus::NotFinite:
+      throw InputError(
+          where, fmt::format("column {}: expected a finite number, got {}", column, quoted(token)));
+    case NumberStatus::NotNumber:
+      break;
+  }
+  throw InputError(where,
+                   fmt::format("column {}: expected a number, got {}", column, quoted(token)));
+}
+
+int require_integer(std::string_view token, const SourceLocation& where, std::string_view column) {
+  if (const auto v = to_integer(token)) return *v;
+  throw InputError(where,
+                   fmt::format("column {}: expected an integer, got {}", column, quoted(token)));
+}
+
+std::string located(const SourceLocation& where, std::string_view message) {
+  const std::string prefix = where.str();
+  return prefix.empty() ? std::string(message) : fmt::format("{}: {}", prefix, message);
+}
+
+std::string detect_deck_format(std::string_view text) {
+  bool map_sections = false;
+  bool moordyn_sections = false;
+  bool moordyn_title = false;
+  bool after_node_properties = false;
+  int number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = trim(text.substr(start, end - start));
+    start = end + 1;
+    ++number;
+    if (line.empty()) continue;
+    if (number <= 5 && icontains(line, "moordyn")) moordyn_title = true;
+    if (after_node_properties) {
+      // MoorDyn v1 shares MAP's section names; its node table has drag columns (CdA, CA) that MAP's
+      // has not.
+      after_node_properties = false;
+      if (icontains(line, "CdA")) moordyn_sections = true;
+    }
+    if (line.size() < 2 || line[0] != '-' || line[1] != '-') continue;
+    if (icontains(line, "LINE TYPES") || icontains(line, "POINTS") ||
+        icontains(line, "CONNECTION PROPERTIES") || icontains(line, "ROD TYPES") ||
+        icontains(line, "BODIES") || icontains(line, "OUTPUTS")) {
+      moordyn_sections = true;
+    }
+    if (icontains(line, "LINE DICTIONARY") || icontains(line, "NODE PROPERTIES") ||
+        icontains(line, "LINE PROPERTIES") || icontains(line, "SOLVER OPTIONS")) {
+      map_sections = true;
+    }
+    if (icontains(line, "NODE PROPERTIES")) after_node_properties = true;
+  }
+  if (moordyn_title || moordyn_sections) return "moordyn";
+  if (map_sections) return "map";
+  return "";
+}
+
+}  // namespace moorsim::detail

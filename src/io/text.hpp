@@ -1,0 +1,87 @@
+// moorsim io internals: text helpers shared by the deck readers.
+//
+// Everything here is strict on purpose: a number is a whole token ("1.0abc" is not 1.0), NaN and
+// infinity are rejected, and a file with NUL bytes or other control characters is refused as
+// binary. Bytes >= 0x80 (UTF-8 or a legacy code page such as Windows-1252) are passed through
+// untouched: they may appear in names, header and unit rows (MAP decks write "(mˆ3)"), and a data
+// column that holds them fails its number parse and is reported by name.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "moorsim/error.hpp"
+
+namespace moorsim::detail {
+
+/// One line of a text: its 1-based number and its content without the line ending.
+struct TextLine {
+  int number = 0;
+  std::string_view text;
+};
+
+/// Splits `text` into lines. Accepts LF, CRLF and lone CR endings and drops a leading UTF-8
+/// byte-order mark; there is no line-length limit. The views point into `text`. Throws InputError
+/// at "file:line" when a line holds a NUL byte or a control character other than tab, vertical tab
+/// and form feed (binary content).
+std::vector<TextLine> split_lines(std::string_view text, const std::string& file);
+
+/// Reads a whole file as bytes. Throws InputError(file) when it cannot be opened or read.
+std::string read_text_file(const std::string& path);
+
+/// The whitespace-separated fields of a line (space, tab, CR, vertical tab, form feed separate;
+/// runs count as one).
+std::vector<std::string_view> split_fields(std::string_view line);
+
+/// `s` without leading and trailing whitespace.
+std::string_view trim(std::string_view s);
+
+/// ASCII case-insensitive comparisons.
+bool iequals(std::string_view a, std::string_view b);
+bool icontains(std::string_view haystack, std::string_view needle);
+bool istarts_with(std::string_view s, std::string_view prefix);
+
+/// ASCII lower case.
+std::string to_lower(std::string_view s);
+
+/// Outcome of a strict number parse.
+enum class NumberStatus {
+  Ok,         ///< a finite number spanning the whole token
+  NotNumber,  ///< not a number ("12.3x", "", "abc", "1.0D8")
+  NotFinite,  ///< NaN, infinity or a value that overflows a double
+};
+
+/// Strict parse of a decimal floating-point token: an optional sign, digits with an optional point,
+/// an optional exponent; nothing else. On Ok, `value` holds the number.
+NumberStatus parse_number(std::string_view token, double& value);
+
+/// The number in `token`, or std::nullopt unless parse_number() says Ok.
+std::optional<double> to_number(std::string_view token);
+
+/// Strict parse of a decimal integer token (optional sign, digits only, fits in an int).
+std::optional<int> to_integer(std::string_view token);
+
+/// `token` in single quotes for a message, with bytes outside printable ASCII written as \xNN.
+std::string quoted(std::string_view token);
+
+/// The finite number in `token`. Throws InputError(where, "column <column>: expected a number, got
+/// '<token>'"), or "... expected a finite number ..." for NaN and infinity.
+double require_number(std::string_view token, const SourceLocation& where, std::string_view column);
+
+/// The integer in `token`. Throws InputError(where, "column <column>: expected an integer, got
+/// '<token>'").
+int require_integer(std::string_view token, const SourceLocation& where, std::string_view column);
+
+/// "file:line: message" (or "file: message" when the line is unknown), the form of
+/// System::warnings.
+std::string located(const SourceLocation& where, std::string_view message);
+
+/// Recognises a deck format from its content: "map" for a MAP (MAP++) deck, "moordyn" for a MoorDyn
+/// v1 or v2 deck,
+/// "" when it is neither. Looks only at the section lines ("--- NAME ---") and the first lines of
+/// the text.
+std::string detect_deck_format(std::string_view text);
+
+}  // namespace moorsim::detail
