@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "moorsim/dynamics_options.hpp"
 #include "moorsim/model.hpp"
 #include "moorsim/statics.hpp"
 
@@ -28,6 +29,9 @@ struct Deck {
   /// pose translation t); MAP's moment is moorsim's plus (t - reference_position) x (total force).
   /// Vessel point positions are not shifted by it.
   Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();
+  /// MoorDyn decks: the dynamic settings of the OPTIONS section and the requested output channels.
+  DynamicsOptions dynamics;
+  std::vector<OutputChannel> outputs;
 };
 
 /// Reads a MAP (MAP++) input deck: LINE DICTIONARY, NODE PROPERTIES, LINE PROPERTIES, SOLVER
@@ -36,6 +40,12 @@ Deck read_map_deck(const std::string& path, const ReadOptions& options = {});
 /// Parses MAP deck text; `name` stands for the file in messages.
 Deck parse_map_deck(std::string_view text, const std::string& name,
                     const ReadOptions& options = {});
+
+/// Reads a MoorDyn deck of any layout (current v2, the older OpenFAST style, the first generation).
+Deck read_moordyn_deck(const std::string& path, const ReadOptions& options = {});
+/// Parses MoorDyn deck text; `name` stands for the file in messages.
+Deck parse_moordyn_deck(std::string_view text, const std::string& name,
+                        const ReadOptions& options = {});
 
 /// Reads any supported deck, recognising the format from its content.
 Deck read_deck(const std::string& path, const ReadOptions& options = {});

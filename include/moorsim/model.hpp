@@ -73,6 +73,9 @@ struct Point {
   double mass = 0.0;                                   ///< point mass, kg
   double volume = 0.0;                                 ///< displaced volume, m^3 (buoyancy rho g V)
   Eigen::Vector3d external_force = Eigen::Vector3d::Zero();  ///< applied force, N (world frame)
+  double drag_area = 0.0;  ///< CdA: drag coefficient times frontal area, m^2 (dynamic model)
+  double added_mass =
+      0.0;  ///< Ca: added-mass coefficient on the displaced volume, - (dynamic model)
   SourceLocation source;
 
   /// Net applied vertical-and-external force on the point: external_force + (rho V - m) g e_z.

@@ -1,0 +1,1 @@
+moorsim_add_library(moorsim_dynamics SOURCES options.cpp DEPS moorsim_statics moorsim_model)
