@@ -2,6 +2,7 @@
 #pragma once
 
 #include "moorsim/catenary.hpp"
+#include "moorsim/dynamics.hpp"
 #include "moorsim/dynamics_options.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/io.hpp"

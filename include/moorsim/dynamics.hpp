@@ -1,0 +1,156 @@
+// moorsim: the lumped-mass (LM) dynamic line model (paper eq. 5-19, 25-26, 36; docs/theory.md,
+// "Lumped-mass model").
+//
+// Each line of N segments has N+1 nodes; node 0 is end A (at the line's `anchor` point), node N is
+// end B (at its `fairlead` point). Interior nodes and free points are integrated; fixed points
+// stay; vessel (coupled) points move as the caller prescribes. Forces are written with unit tangent
+// vectors instead of the paper's Euler angles.
+//
+// Conventions of the reported forces (as MoorDyn's, see ../shared/validation/README.md):
+// - the net force on an end node includes its share of the line's weight, drag and seabed contact,
+// not only the
+//   segment tension;
+// - the tension reported for an interior node is the magnitude of the average of the (tension +
+// internal damping)
+//   vectors of the two segments meeting there;
+// - the net force on a point is the sum of the attached end nodes' net forces plus the point's own
+// weight,
+//   buoyancy, drag and external force.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "moorsim/dynamics_options.hpp"
+#include "moorsim/model.hpp"
+#include "moorsim/statics.hpp"
+
+namespace moorsim {
+
+/// Prescribed kinematics of the vessel (coupled) points, in the order they appear in
+/// System::points.
+struct CoupledKinematics {
+  std::vector<Eigen::Vector3d> positions;   ///< world positions, m
+  std::vector<Eigen::Vector3d> velocities;  ///< world velocities, m/s
+};
+
+/// Everything that changes during a simulation. Made by DynamicModel::make_state().
+struct DynamicState {
+  double time = 0.0;  ///< s
+  /// Continuous states (paper eq. 35): per line, the interior node positions then velocities (3
+  /// (N-1) each); then per free point its position and velocity.
+  Eigen::VectorXd x;
+  CoupledKinematics coupled;  ///< coupled-point kinematics at `time`
+
+  // Results of the last force evaluation (at `time`, `x`, `coupled`), for outputs.
+  std::vector<std::vector<Eigen::Vector3d>> node_positions;   ///< per line, N+1 nodes
+  std::vector<std::vector<Eigen::Vector3d>> node_velocities;  ///< per line
+  std::vector<std::vector<Eigen::Vector3d>>
+      node_accelerations;                                 ///< per line (zero at prescribed ends)
+  std::vector<std::vector<Eigen::Vector3d>> node_forces;  ///< per line: net force on each node, N
+  std::vector<std::vector<double>>
+      segment_tensions;  ///< per line: (tension + damping) along each segment, N
+  std::vector<Eigen::Vector3d> point_forces;         ///< per point: net force (see header), N
+  std::vector<Eigen::Vector3d> point_positions;      ///< per point, m
+  std::vector<Eigen::Vector3d> point_velocities;     ///< per point, m/s
+  std::vector<Eigen::Vector3d> point_accelerations;  ///< per point, m/s^2
+
+  // Work storage of the integrator (so that a step allocates nothing).
+  Eigen::VectorXd k1_, k2_, k3_, k4_, xtmp_;
+  CoupledKinematics coupled_tmp_, coupled_start_;
+  std::vector<Eigen::Matrix3d> point_mass_;
+};
+
+/// Summary of the initial-condition phase.
+struct InitialConditionSummary {
+  bool relaxed = false;       ///< dynamic relaxation ran
+  bool converged = false;     ///< it met threshIC before TmaxIC
+  double simulated_time = 0;  ///< s of relaxation
+  int lines_straight = 0;     ///< lines whose catenary start failed and started straight
+  std::string message;
+};
+
+/// The immutable lumped-mass model of a system. Thread-compatible: many states may be advanced
+/// concurrently.
+class DynamicModel {
+ public:
+  /// Validates the system and the options; throws InputError naming the bad value.
+  DynamicModel(System system, DynamicsOptions options);
+
+  const System& system() const { return system_; }
+  const DynamicsOptions& options() const { return options_; }
+  /// Size of DynamicState::x.
+  Eigen::Index state_size() const { return state_size_; }
+  /// Index of the vessel points (order of CoupledKinematics).
+  const std::vector<int>& coupled_points() const { return coupled_points_; }
+
+  /// Coupled-point kinematics of a rigid vessel at `pose` moving with zero velocity.
+  CoupledKinematics vessel_kinematics(const Pose& pose) const;
+
+  /// A state with every line on its catenary between the points' deck positions (free points where
+  /// the deck puts them, coupled points at `coupled`), at rest. Lines whose catenary fails start
+  /// straight.
+  DynamicState make_state(const CoupledKinematics& coupled,
+                          InitialConditionSummary* summary = nullptr) const;
+
+  /// Dynamic relaxation (MoorDyn's IC generation): simulates with the coupled points held and drag
+  /// scaled by CdScaleIC until the end tensions change by less than threshIC between checks dtIC
+  /// apart, or TmaxIC passes. Time is reset to 0 afterwards.
+  InitialConditionSummary relax(DynamicState& state) const;
+
+  /// Evaluates the state derivative at (state.time, state.x, state.coupled) and fills the state's
+  /// output fields.
+  void evaluate(DynamicState& state) const;
+
+  /// Advances by `dt_coupling` with the coupled points moving linearly from state.coupled to `next`
+  /// (velocities of `next` taken as given). Sub-steps with the mooring step, reduced so that
+  /// dt_coupling holds a whole number of them. Throws SolverError if the state becomes non-finite
+  /// (naming line, node, time and the largest stable step).
+  void step(DynamicState& state, const CoupledKinematics& next, double dt_coupling) const;
+
+  /// The mooring step actually used for a coupling step (dtM reduced to divide dt_coupling).
+  double substep(double dt_coupling) const;
+
+  /// Largest stable explicit step estimated from all stiff terms (axial waves with internal
+  /// damping, seabed stiffness and damping) for the configured scheme, and a description of the
+  /// limiting term.
+  double stable_step_estimate(std::string* limiting_term = nullptr) const;
+
+  /// Value of an output channel from the last evaluation of `state`. Throws InputError for a
+  /// channel naming an unknown line, node or point.
+  double channel_value(const DynamicState& state, const OutputChannel& channel) const;
+
+  /// Per-line precomputed data (public for tests and benchmarks; see docs/theory.md).
+  struct LineData {
+    int segments = 0;
+    double segment_length = 0;  ///< unstretched, m
+    double ea = 0;              ///< N
+    double damping = 0;         ///< BA in N s (from the ratio when given negative)
+    double diameter = 0;
+    double mass_per_length = 0;
+    double added_mass_normal = 0, added_mass_axial = 0;
+    double drag_normal = 0, drag_axial = 0;
+    std::vector<TensionStrainPoint> tension_curve;
+    int anchor = 0, fairlead = 0;  ///< point indices
+    Eigen::Index offset = 0;       ///< start of this line's states in x
+  };
+  const std::vector<LineData>& lines() const { return lines_; }
+
+ private:
+  void derivative(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
+                  Eigen::VectorXd& dxdt, DynamicState& out, double drag_scale) const;
+  void integrate(DynamicState& state, const CoupledKinematics& next, double dt_coupling,
+                 double drag_scale) const;
+  void check_finite(const DynamicState& state) const;
+
+  System system_;
+  DynamicsOptions options_;
+  std::vector<LineData> lines_;
+  std::vector<int> coupled_points_;
+  std::vector<int> coupled_index_;         ///< per point: index in CoupledKinematics or -1
+  std::vector<Eigen::Index> free_offset_;  ///< per point: offset of its states in x or -1
+  Eigen::Index state_size_ = 0;
+};
+
+}  // namespace moorsim

@@ -1,0 +1,640 @@
+// The lumped-mass line model (docs/theory.md, "Lumped-mass model"): nodal forces per eq. 5 with
+// tangent vectors, closed-form inversion of the 3x3 nodal mass with added mass, explicit RK2/RK4
+// integration, dynamic relaxation.
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+
+namespace moorsim {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// Current velocity at height z (linear interpolation, constant beyond the samples).
+Vec3 current_at(const Environment& env, double z) {
+  const auto& c = env.current;
+  if (c.empty()) return Vec3::Zero();
+  if (z <= c.front().first) return c.front().second;
+  if (z >= c.back().first) return c.back().second;
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    if (z <= c[k].first) {
+      const double f = (z - c[k - 1].first) / (c[k].first - c[k - 1].first);
+      return (1.0 - f) * c[k - 1].second + f * c[k].second;
+    }
+  }
+  return c.back().second;
+}
+
+// Tension from the strain: EA * strain, or the line type's tension curve (linear between its
+// points, extended with the last slope); zero in compression (eq. 17).
+double axial_tension(const DynamicModel::LineData& line, double strain) {
+  if (strain <= 0.0) return 0.0;
+  const auto& curve = line.tension_curve;
+  if (curve.empty()) return line.ea * strain;
+  if (strain <= curve.front().strain) return curve.front().tension * strain / curve.front().strain;
+  for (std::size_t k = 1; k < curve.size(); ++k) {
+    if (strain <= curve[k].strain) {
+      const double f = (strain - curve[k - 1].strain) / (curve[k].strain - curve[k - 1].strain);
+      return (1.0 - f) * curve[k - 1].tension + f * curve[k].tension;
+    }
+  }
+  if (curve.size() == 1) return curve.front().tension * strain / curve.front().strain;
+  const auto& a = curve[curve.size() - 2];
+  const auto& b = curve.back();
+  return b.tension + (strain - b.strain) * (b.tension - a.tension) / (b.strain - a.strain);
+}
+
+// Largest h with |R(h lambda)| <= 1 for the stability polynomial of the scheme, for the eigenvalues
+// of m x'' + c x' + k x = 0.
+double stable_step(double m, double c, double k, TimeScheme scheme) {
+  if (!(m > 0.0) || (k <= 0.0 && c <= 0.0)) return std::numeric_limits<double>::infinity();
+  const std::complex<double> disc = std::sqrt(std::complex<double>(c * c - 4.0 * m * k, 0.0));
+  const std::complex<double> lambdas[2] = {(-c + disc) / (2.0 * m), (-c - disc) / (2.0 * m)};
+  // RK2 amplifies an undamped oscillation at every step (|R(i y)|^2 = 1 + y^4/4): for an undamped
+  // term the limit is where the amplification per step reaches 1e-3 (drag then keeps it in check);
+  // otherwise |R| <= 1.
+  const double growth = c > 0.0 ? 1e-12 : 1e-3;
+  const auto stable = [&](double h) {
+    for (const auto& l : lambdas) {
+      const std::complex<double> z = h * l;
+      std::complex<double> r = 1.0 + z + z * z / 2.0;
+      if (scheme == TimeScheme::RK4) r += z * z * z / 6.0 + z * z * z * z / 24.0;
+      if (std::abs(r) > 1.0 + growth) return false;
+    }
+    return true;
+  };
+  const double scale = std::max(std::abs(lambdas[0]), std::abs(lambdas[1]));
+  double hi = 4.0 / scale;  // beyond every explicit RK stability region
+  double lo = 0.0;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+DynamicModel::DynamicModel(System system, DynamicsOptions options)
+    : system_(std::move(system)), options_(std::move(options)) {
+  system_.validate();
+  options_.validate();
+  const Environment& env = system_.environment;
+  const auto np = system_.points.size();
+  coupled_index_.assign(np, -1);
+  free_offset_.assign(np, -1);
+  Eigen::Index offset = 0;
+  for (const Line& l : system_.lines) {
+    const LineType& t = system_.line_types[static_cast<std::size_t>(l.type)];
+    LineData d;
+    d.segments = l.segments;
+    if (d.segments < 1)
+      throw InputError(l.source, fmt::format("line {}: needs at least one segment", l.id));
+    d.segment_length = l.unstretched_length / d.segments;
+    d.ea = t.axial_stiffness;
+    d.diameter = t.diameter;
+    d.mass_per_length = t.mass_per_length;
+    // eq. 19: internal damping b; a negative input is a damping ratio of the segment's axial mode
+    // (MoorDyn's convention): b = zeta * l_segment * sqrt(EA * m).
+    d.damping = t.internal_damping >= 0.0 ? t.internal_damping
+                                          : -t.internal_damping * d.segment_length *
+                                                std::sqrt(t.axial_stiffness * t.mass_per_length);
+    d.added_mass_normal = t.added_mass_normal;
+    d.added_mass_axial = t.added_mass_axial;
+    d.drag_normal = t.drag_normal;
+    d.drag_axial = t.drag_axial;
+    d.tension_curve = t.tension_curve;
+    d.anchor = l.anchor;
+    d.fairlead = l.fairlead;
+    d.offset = offset;
+    offset += 6 * (d.segments - 1);
+    lines_.push_back(d);
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const Point& p = system_.points[i];
+    if (p.kind == PointKind::Vessel) {
+      coupled_index_[i] = static_cast<int>(coupled_points_.size());
+      coupled_points_.push_back(static_cast<int>(i));
+    } else if (p.kind == PointKind::Free) {
+      free_offset_[i] = offset;
+      offset += 6;
+    }
+  }
+  state_size_ = offset;
+  (void)env;
+}
+
+CoupledKinematics DynamicModel::vessel_kinematics(const Pose& pose) const {
+  CoupledKinematics k;
+  for (const int i : coupled_points_) {
+    k.positions.push_back(pose.to_world(system_.points[static_cast<std::size_t>(i)].position));
+    k.velocities.push_back(Vec3::Zero());
+  }
+  return k;
+}
+
+DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
+                                      InitialConditionSummary* summary) const {
+  if (coupled.positions.size() != coupled_points_.size() ||
+      coupled.velocities.size() != coupled_points_.size()) {
+    throw InputError(fmt::format("coupled kinematics for {} points given, the system has {}",
+                                 coupled.positions.size(), coupled_points_.size()));
+  }
+  for (std::size_t k = 0; k < coupled.positions.size(); ++k) {
+    if (!coupled.positions[k].allFinite() || !coupled.velocities[k].allFinite()) {
+      throw InputError(
+          fmt::format("coupled point {}: non-finite position or velocity",
+                      system_.points[static_cast<std::size_t>(coupled_points_[k])].id));
+    }
+  }
+  DynamicState s;
+  s.x.setZero(state_size_);
+  s.coupled = coupled;
+  const Environment& env = system_.environment;
+  // Where the points start: fixed and free at their deck positions, coupled as given.
+  std::vector<Vec3> at(system_.points.size());
+  for (std::size_t i = 0; i < system_.points.size(); ++i) {
+    at[i] = coupled_index_[i] >= 0 ? coupled.positions[static_cast<std::size_t>(coupled_index_[i])]
+                                   : system_.points[i].position;
+    if (free_offset_[i] >= 0) s.x.segment<3>(free_offset_[i]) = at[i];
+  }
+  int straight = 0;
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    const Line& line = system_.lines[l];
+    const LineType& type = system_.line_types[static_cast<std::size_t>(line.type)];
+    const Vec3 ra = at[static_cast<std::size_t>(d.anchor)],
+               rb = at[static_cast<std::size_t>(d.fairlead)];
+    const Vec3 span = rb - ra;
+    const double xf = std::hypot(span.x(), span.y());
+    CatenaryProblem p;
+    p.horizontal_span = xf;
+    p.vertical_span = span.z();
+    p.unstretched_length = line.unstretched_length;
+    p.axial_stiffness = type.axial_stiffness;
+    p.weight_per_length = type.submerged_weight_per_length(env);
+    p.seabed_friction = 0.0;
+    p.seabed_clearance = std::max(ra.z() + env.depth, 0.0);
+    const CatenarySolution c = solve_catenary(p);
+    std::vector<CatenaryProfileSample> prof;
+    if (c.converged()) prof = catenary_profile(p, c, d.segments + 1);
+    const Vec3 eh = xf > 0.0 ? Vec3(span.x() / xf, span.y() / xf, 0.0) : Vec3::UnitX();
+    const bool ok = !prof.empty() && xf > 0.0;
+    if (!ok) ++straight;
+    for (int i = 1; i < d.segments; ++i) {
+      const Vec3 r = ok ? Vec3(ra + prof[static_cast<std::size_t>(i)].horizontal * eh +
+                               prof[static_cast<std::size_t>(i)].vertical * Vec3::UnitZ())
+                        : Vec3(ra + span * (static_cast<double>(i) / d.segments));
+      s.x.segment<3>(d.offset + 3 * (i - 1)) = r;
+    }
+  }
+  // Work storage and output arrays.
+  const auto nl = lines_.size();
+  s.node_positions.resize(nl);
+  s.node_velocities.resize(nl);
+  s.node_accelerations.resize(nl);
+  s.node_forces.resize(nl);
+  s.segment_tensions.resize(nl);
+  for (std::size_t l = 0; l < nl; ++l) {
+    const auto n = static_cast<std::size_t>(lines_[l].segments);
+    s.node_positions[l].assign(n + 1, Vec3::Zero());
+    s.node_velocities[l].assign(n + 1, Vec3::Zero());
+    s.node_accelerations[l].assign(n + 1, Vec3::Zero());
+    s.node_forces[l].assign(n + 1, Vec3::Zero());
+    s.segment_tensions[l].assign(n, 0.0);
+  }
+  const auto np = system_.points.size();
+  s.point_forces.assign(np, Vec3::Zero());
+  s.point_positions.assign(np, Vec3::Zero());
+  s.point_velocities.assign(np, Vec3::Zero());
+  s.point_accelerations.assign(np, Vec3::Zero());
+  for (Eigen::VectorXd* v : {&s.k1_, &s.k2_, &s.k3_, &s.k4_, &s.xtmp_})
+    v->setZero(state_size_);
+  s.coupled_tmp_ = coupled;
+  s.coupled_start_ = coupled;
+  s.point_mass_.assign(np, Mat3::Zero());
+  if (summary != nullptr) summary->lines_straight = straight;
+  evaluate(s);
+  return s;
+}
+
+void DynamicModel::evaluate(DynamicState& state) const {
+  derivative(state.time, state.x, state.coupled, state.k4_, state, 1.0);
+}
+
+void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
+                              const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
+                              DynamicState& out, double drag_scale) const {
+  const Environment& env = system_.environment;
+  const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
+  const bool has_current = !env.current.empty();
+  const auto np = system_.points.size();
+
+  // Point kinematics and the point's own loads (weight, buoyancy, external force, drag, added
+  // mass).
+  std::vector<Mat3>& point_mass = out.point_mass_;
+  for (std::size_t i = 0; i < np; ++i) {
+    const Point& p = system_.points[i];
+    Vec3 r, v;
+    if (coupled_index_[i] >= 0) {
+      r = coupled.positions[static_cast<std::size_t>(coupled_index_[i])];
+      v = coupled.velocities[static_cast<std::size_t>(coupled_index_[i])];
+    } else if (free_offset_[i] >= 0) {
+      r = x.segment<3>(free_offset_[i]);
+      v = x.segment<3>(free_offset_[i] + 3);
+    } else {
+      r = p.position;
+      v.setZero();
+    }
+    out.point_positions[i] = r;
+    out.point_velocities[i] = v;
+    Vec3 f = p.applied_force(env);
+    if (p.drag_area > 0.0) {
+      const Vec3 u = (has_current ? current_at(env, r.z()) : Vec3::Zero()) - v;
+      f += drag_scale * 0.5 * rho * p.drag_area * u.norm() * u;
+    }
+    out.point_forces[i] = f;
+    point_mass[i] = (p.mass + rho * p.volume * p.added_mass) * Mat3::Identity();
+  }
+
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    const int n = d.segments;
+    auto& r = out.node_positions[l];
+    auto& v = out.node_velocities[l];
+    auto& f = out.node_forces[l];
+    auto& a = out.node_accelerations[l];
+    auto& seg = out.segment_tensions[l];
+    const auto ia = static_cast<std::size_t>(d.anchor), ib = static_cast<std::size_t>(d.fairlead);
+    r[0] = out.point_positions[ia];
+    v[0] = out.point_velocities[ia];
+    r[static_cast<std::size_t>(n)] = out.point_positions[ib];
+    v[static_cast<std::size_t>(n)] = out.point_velocities[ib];
+    const Eigen::Index base = d.offset;
+    const Eigen::Index vel_base = base + 3 * (n - 1);
+    for (int i = 1; i < n; ++i) {
+      r[static_cast<std::size_t>(i)] = x.segment<3>(base + 3 * (i - 1));
+      v[static_cast<std::size_t>(i)] = x.segment<3>(vel_base + 3 * (i - 1));
+    }
+    const double l0 = d.segment_length;
+    const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
+    // eq. 26: submerged weight per unit length; Morison drag factors per unit length.
+    const double wet_weight = (d.mass_per_length - rho * area) * g;
+    const double drag_n = drag_scale * 0.5 * rho * d.drag_normal * d.diameter;
+    const double drag_t = drag_scale * 0.5 * rho * d.drag_axial * std::numbers::pi * d.diameter;
+    const double contact_k = env.seabed_stiffness * d.diameter,
+                 contact_c = env.seabed_damping * d.diameter;
+
+    // Segments: eq. 16-19 with the unit tangent q = (r_{i+1} - r_i) / |r_{i+1} - r_i|. Each
+    // segment's force (tension + internal damping, along q) is added to node i and taken from node
+    // i+1.
+    for (auto& fi : f)
+      fi.setZero();
+    Vec3 q_prev = Vec3::UnitZ();
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Vec3 dr = r[k + 1] - r[k];
+      const double length = dr.norm();
+      const Vec3 q = length > 0.0 ? Vec3(dr / length) : q_prev;
+      const double strain = length / l0 - 1.0;                                  // eq. 16
+      const double strain_rate = q.dot(v[k + 1] - v[k]) / l0;                   // d(strain)/dt
+      const double force = axial_tension(d, strain) + d.damping * strain_rate;  // eq. 17, 19
+      seg[k] = force;
+      f[k] += force * q;  // eq. 18: t_i = T_{i+1} q_{i+1} - T_i q_i, here per segment
+      f[k + 1] -= force * q;
+      q_prev = q;
+    }
+    // Nodes: weight and buoyancy (eq. 26), drag on the relative velocity (eq. 25), seabed contact,
+    // and the acceleration M^-1 F with the 3x3 nodal mass (structural + added mass, normal and
+    // tangential).
+    for (int i = 0; i <= n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double share = (i == 0 || i == n) ? 0.5 * l0 : l0;
+      Vec3 q;
+      if (i == 0) {
+        q = r[1] - r[0];
+      } else if (i == n) {
+        q = r[k] - r[k - 1];
+      } else {
+        q = r[k + 1] - r[k - 1];
+      }
+      const double qn = q.norm();
+      q = qn > 0.0 ? Vec3(q / qn) : Vec3::UnitZ();
+      Vec3& fi = f[k];
+      fi.z() -= wet_weight * share;
+      Vec3 u = -v[k];
+      if (has_current) u += current_at(env, r[k].z());
+      const double uq = u.dot(q);
+      const Vec3 ut = uq * q;
+      const Vec3 un = u - ut;
+      fi += (drag_n * share * un.norm()) * un + (drag_t * share * std::abs(uq)) * ut;
+      const double pen = seabed_z - r[k].z();
+      if (pen > 0.0) fi.z() += (contact_k * pen - contact_c * v[k].z()) * share;
+      // Nodal mass: m I + rho V (Ca (I - q q^T) + CaAx q q^T) = alpha I + beta q q^T.
+      const double volume = area * share;
+      const double alpha = d.mass_per_length * share + rho * volume * d.added_mass_normal;
+      const double beta = rho * volume * (d.added_mass_axial - d.added_mass_normal);
+      if (i > 0 && i < n) {
+        // (alpha I + beta q q^T)^-1 = (I - beta / (alpha + beta) q q^T) / alpha
+        const Vec3 acc = (fi - (beta / (alpha + beta) * q.dot(fi)) * q) / alpha;
+        a[k] = acc;
+        dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
+        dxdt.segment<3>(vel_base + 3 * (i - 1)) = acc;
+      } else {
+        const std::size_t pi = i == 0 ? ia : ib;
+        out.point_forces[pi] += fi;
+        point_mass[pi] += alpha * Mat3::Identity() + beta * q * q.transpose();
+      }
+    }
+  }
+  // Free points: integrate with their own and the attached end nodes' masses.
+  for (std::size_t i = 0; i < np; ++i) {
+    const Eigen::Index off = free_offset_[i];
+    if (off < 0) {
+      out.point_accelerations[i].setZero();
+      continue;
+    }
+    const Vec3 acc = point_mass[i].inverse() * out.point_forces[i];
+    out.point_accelerations[i] = acc;
+    dxdt.segment<3>(off) = out.point_velocities[i];
+    dxdt.segment<3>(off + 3) = acc;
+  }
+  // End-node accelerations follow their points.
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    auto& a = out.node_accelerations[l];
+    a.front() = out.point_accelerations[static_cast<std::size_t>(lines_[l].anchor)];
+    a.back() = out.point_accelerations[static_cast<std::size_t>(lines_[l].fairlead)];
+  }
+}
+
+double DynamicModel::substep(double dt_coupling) const {
+  if (!(dt_coupling > 0.0) || !std::isfinite(dt_coupling)) {
+    throw InputError(fmt::format("coupling step must be positive and finite, got {}", dt_coupling));
+  }
+  const double n = std::ceil(dt_coupling / options_.time_step - 1e-9);
+  return dt_coupling / std::max(n, 1.0);
+}
+
+void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, double dt_coupling,
+                             double drag_scale) const {
+  const double h = substep(dt_coupling);
+  const int steps = static_cast<int>(std::lround(dt_coupling / h));
+  CoupledKinematics& start = s.coupled_start_;
+  for (std::size_t k = 0; k < start.positions.size(); ++k) {  // copied in place: no allocation
+    start.positions[k] = s.coupled.positions[k];
+    start.velocities[k] = s.coupled.velocities[k];
+  }
+  const auto interpolate = [&](double tau, CoupledKinematics& into) {
+    const double f = tau / dt_coupling;
+    for (std::size_t k = 0; k < start.positions.size(); ++k) {
+      into.positions[k] = (1.0 - f) * start.positions[k] + f * next.positions[k];
+      into.velocities[k] = (1.0 - f) * start.velocities[k] + f * next.velocities[k];
+    }
+  };
+  const double t0 = s.time;
+  for (int j = 0; j < steps; ++j) {
+    const double tau = j * h;
+    interpolate(tau, s.coupled);
+    if (options_.scheme == TimeScheme::RK2) {
+      // Midpoint rule: k1 at the start, k2 at the half step, x += h k2.
+      derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
+      s.xtmp_ = s.x + 0.5 * h * s.k1_;
+      interpolate(tau + 0.5 * h, s.coupled_tmp_);
+      derivative(t0 + tau + 0.5 * h, s.xtmp_, s.coupled_tmp_, s.k2_, s, drag_scale);
+      s.x += h * s.k2_;
+    } else {
+      derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
+      interpolate(tau + 0.5 * h, s.coupled_tmp_);
+      s.xtmp_ = s.x + 0.5 * h * s.k1_;
+      derivative(t0 + tau + 0.5 * h, s.xtmp_, s.coupled_tmp_, s.k2_, s, drag_scale);
+      s.xtmp_ = s.x + 0.5 * h * s.k2_;
+      derivative(t0 + tau + 0.5 * h, s.xtmp_, s.coupled_tmp_, s.k3_, s, drag_scale);
+      interpolate(tau + h, s.coupled_tmp_);
+      s.xtmp_ = s.x + h * s.k3_;
+      derivative(t0 + tau + h, s.xtmp_, s.coupled_tmp_, s.k4_, s, drag_scale);
+      s.x += (h / 6.0) * (s.k1_ + 2.0 * s.k2_ + 2.0 * s.k3_ + s.k4_);
+    }
+    s.time = t0 + (j + 1) * h;
+    check_finite(s);
+  }
+  s.time = t0 + dt_coupling;
+  for (std::size_t k = 0; k < next.positions.size(); ++k) {
+    s.coupled.positions[k] = next.positions[k];
+    s.coupled.velocities[k] = next.velocities[k];
+  }
+}
+
+void DynamicModel::check_finite(const DynamicState& s) const {
+  constexpr double kLimit =
+      1e12;  // |coordinate| or |velocity| beyond this is an explosion, not a motion
+  for (Eigen::Index k = 0; k < s.x.size(); ++k) {
+    if (std::isfinite(s.x[k]) && std::abs(s.x[k]) < kLimit) continue;
+    // Locate the entry: a line node or a free point.
+    std::string where;
+    for (std::size_t l = 0; l < lines_.size() && where.empty(); ++l) {
+      const auto n = lines_[l].segments;
+      const Eigen::Index rel = k - lines_[l].offset;
+      if (rel >= 0 && rel < 6 * (n - 1)) {
+        const auto node = (rel % (3 * (n - 1))) / 3 + 1;
+        where = fmt::format("line {} node {}", system_.lines[l].id, node);
+      }
+    }
+    for (std::size_t i = 0; i < system_.points.size() && where.empty(); ++i) {
+      if (free_offset_[i] >= 0 && k >= free_offset_[i] && k < free_offset_[i] + 6) {
+        where = fmt::format("point {}", system_.points[i].id);
+      }
+    }
+    std::string term;
+    const double dt_stable = stable_step_estimate(&term);
+    throw SolverError(fmt::format(
+        "the state became {} at {} at t = {:.6g} s; the mooring step {:.6g} s exceeds the "
+        "largest stable step {:.3g} s (limited by {}): reduce dtM",
+        std::isfinite(s.x[k]) ? "unbounded" : "non-finite", where, s.time, options_.time_step,
+        dt_stable, term));
+  }
+}
+
+void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
+                        double dt_coupling) const {
+  if (next.positions.size() != coupled_points_.size() ||
+      next.velocities.size() != coupled_points_.size()) {
+    throw InputError(fmt::format("coupled kinematics for {} points given, the system has {}",
+                                 next.positions.size(), coupled_points_.size()));
+  }
+  for (std::size_t k = 0; k < next.positions.size(); ++k) {
+    if (!next.positions[k].allFinite() || !next.velocities[k].allFinite()) {
+      throw InputError(fmt::format("coupled point {}: non-finite position or velocity at t = {}",
+                                   system_.points[static_cast<std::size_t>(coupled_points_[k])].id,
+                                   state.time + dt_coupling));
+    }
+  }
+  integrate(state, next, dt_coupling, 1.0);
+  evaluate(state);
+}
+
+InitialConditionSummary DynamicModel::relax(DynamicState& s) const {
+  InitialConditionSummary sum;
+  if (options_.ic_max_time <= 0.0) return sum;
+  sum.relaxed = true;
+  CoupledKinematics held = s.coupled;
+  for (auto& v : held.velocities)
+    v.setZero();
+  s.coupled = held;
+  // Tensions at both ends of every line, compared between checks dtIC apart.
+  const auto end_tensions = [&] {
+    std::vector<double> t;
+    for (const auto& f : s.node_forces) {
+      t.push_back(f.front().norm());
+      t.push_back(f.back().norm());
+    }
+    return t;
+  };
+  derivative(s.time, s.x, s.coupled, s.k4_, s, options_.ic_drag_scale);
+  std::vector<double> previous = end_tensions();
+  int calm_checks = 0;
+  while (sum.simulated_time < options_.ic_max_time - 1e-9) {
+    const double chunk =
+        std::min(options_.ic_check_interval, options_.ic_max_time - sum.simulated_time);
+    integrate(s, held, chunk, options_.ic_drag_scale);
+    sum.simulated_time += chunk;
+    derivative(s.time, s.x, s.coupled, s.k4_, s, options_.ic_drag_scale);
+    const std::vector<double> now = end_tensions();
+    double change = 0.0;
+    for (std::size_t k = 0; k < now.size(); ++k) {
+      change = std::max(change, std::abs(now[k] - previous[k]) / std::max(now[k], 1e-9));
+    }
+    previous = now;
+    calm_checks = change < options_.ic_threshold ? calm_checks + 1 : 0;
+    if (calm_checks >= 2) {
+      sum.converged = true;
+      break;
+    }
+  }
+  sum.message =
+      sum.converged
+          ? fmt::format("relaxed in {:.4g} s", sum.simulated_time)
+          : fmt::format("relaxation stopped at TmaxIC = {:.4g} s before settling to threshIC",
+                        options_.ic_max_time);
+  // Start the simulation at rest at t = 0.
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    s.x.segment(d.offset + 3 * (d.segments - 1), 3 * (d.segments - 1)).setZero();
+  }
+  for (const Eigen::Index off : free_offset_) {
+    if (off >= 0) s.x.segment<3>(off + 3).setZero();
+  }
+  s.time = 0.0;
+  evaluate(s);
+  return sum;
+}
+
+double DynamicModel::stable_step_estimate(std::string* limiting_term) const {
+  const Environment& env = system_.environment;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
+    const double l0 = d.segment_length;
+    // Axial: the highest mode of a chain of springs EA/l0 and dampers b/l0 between nodes: m x'' +
+    // 4c x' + 4k x = 0.
+    const double m_axial =
+        d.mass_per_length * l0 + env.water_density * area * l0 * d.added_mass_axial;
+    double ea = d.ea;
+    if (!d.tension_curve.empty()) {
+      for (std::size_t k = 1; k < d.tension_curve.size(); ++k) {
+        const auto& a = d.tension_curve[k - 1];
+        const auto& b = d.tension_curve[k];
+        ea = std::max(ea, (b.tension - a.tension) / (b.strain - a.strain));
+      }
+    }
+    const double h_axial =
+        stable_step(m_axial, 4.0 * d.damping / l0, 4.0 * ea / l0, options_.scheme);
+    // Seabed: the contact spring and damper on one node, transverse mass with added mass.
+    const double m_normal =
+        d.mass_per_length * l0 + env.water_density * area * l0 * d.added_mass_normal;
+    const double h_seabed = stable_step(m_normal, env.seabed_damping * d.diameter * l0,
+                                        env.seabed_stiffness * d.diameter * l0, options_.scheme);
+    const int id = system_.lines[l].id;
+    if (h_axial < best) {
+      best = h_axial;
+      if (limiting_term)
+        *limiting_term = fmt::format("the axial stiffness and damping of line {}", id);
+    }
+    if (h_seabed < best) {
+      best = h_seabed;
+      if (limiting_term)
+        *limiting_term = fmt::format("the seabed stiffness and damping under line {}", id);
+    }
+  }
+  return best;
+}
+
+double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c) const {
+  const auto component = [&](const Vec3& v, ChannelQuantity base, ChannelQuantity q) {
+    return v[static_cast<int>(q) - static_cast<int>(base)];
+  };
+  const auto pick = [&](const Vec3& r, const Vec3& v, const Vec3& a, const Vec3& f,
+                        double tension) {
+    switch (c.quantity) {
+      case ChannelQuantity::PositionX:
+      case ChannelQuantity::PositionY:
+      case ChannelQuantity::PositionZ:
+        return component(r, ChannelQuantity::PositionX, c.quantity);
+      case ChannelQuantity::VelocityX:
+      case ChannelQuantity::VelocityY:
+      case ChannelQuantity::VelocityZ:
+        return component(v, ChannelQuantity::VelocityX, c.quantity);
+      case ChannelQuantity::AccelerationX:
+      case ChannelQuantity::AccelerationY:
+      case ChannelQuantity::AccelerationZ:
+        return component(a, ChannelQuantity::AccelerationX, c.quantity);
+      case ChannelQuantity::ForceX:
+      case ChannelQuantity::ForceY:
+      case ChannelQuantity::ForceZ:
+        return component(f, ChannelQuantity::ForceX, c.quantity);
+      case ChannelQuantity::Tension:
+        return tension;
+    }
+    return 0.0;
+  };
+  if (c.object == ChannelObject::Point) {
+    const int i = system_.point_index(c.id);
+    if (i < 0) throw InputError(c.source, fmt::format("channel {}: no point {}", c.name, c.id));
+    const auto k = static_cast<std::size_t>(i);
+    return pick(s.point_positions[k], s.point_velocities[k], s.point_accelerations[k],
+                s.point_forces[k], s.point_forces[k].norm());
+  }
+  std::size_t l = 0;
+  while (l < system_.lines.size() && system_.lines[l].id != c.id)
+    ++l;
+  if (l == system_.lines.size())
+    throw InputError(c.source, fmt::format("channel {}: no line {}", c.name, c.id));
+  const int n = lines_[l].segments;
+  const int node = c.node < 0 ? n : c.node;
+  if (node > n) {
+    throw InputError(c.source,
+                     fmt::format("channel {}: line {} has nodes 0 to {}", c.name, c.id, n));
+  }
+  const auto k = static_cast<std::size_t>(node);
+  const auto& r = s.node_positions[l];
+  double tension;
+  if (node == 0 || node == n) {
+    tension = s.node_forces[l][k].norm();  // net force on the end node
+  } else {
+    // Average of the (tension + damping) vectors of the two segments meeting at the node.
+    const Vec3 qa = (r[k] - r[k - 1]).normalized(), qb = (r[k + 1] - r[k]).normalized();
+    tension = (0.5 * (s.segment_tensions[l][k - 1] * qa + s.segment_tensions[l][k] * qb)).norm();
+  }
+  return pick(r[k], s.node_velocities[l][k], s.node_accelerations[l][k], s.node_forces[l][k],
+              tension);
+}
+
+}  // namespace moorsim

@@ -1,0 +1,219 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "moorsim/dynamics.hpp"
+#include "support/systems.hpp"
+
+namespace moorsim {
+namespace {
+
+// OC3 with the hydrodynamic coefficients of ../shared/validation/oc3-hywind/lines.txt.
+System oc3_dynamic(int segments = 20) {
+  System s = testing::oc3();
+  LineType& t = s.line_types[0];
+  t.internal_damping = -0.8;
+  t.drag_normal = 1.6;
+  t.added_mass_normal = 1.0;
+  t.drag_axial = 0.1;
+  t.added_mass_axial = 0.0;
+  t.seabed_friction = 0.0;
+  for (Line& l : s.lines)
+    l.segments = segments;
+  return s;
+}
+
+DynamicsOptions options(double dt, TimeScheme scheme = TimeScheme::RK2) {
+  DynamicsOptions o;
+  o.time_step = dt;
+  o.scheme = scheme;
+  return o;
+}
+
+// Eq. 11-12: the rotation of element k, whose local z axis points from node k+1 to node k. The
+// angles are taken so that eq. 12 holds, R e_z = (r_k - r_{k+1}) / |r_k - r_{k+1}|: theta =
+// atan2(dx, dz) and phi = atan2(-dy, hypot(dx, dz)), the full-quadrant forms of eq. 13-15 (eq. 14
+// as printed carries the opposite sign of phi to eq. 11). They are undefined where the element is
+// horizontal along y (dx = dz = 0).
+Eigen::Matrix3d euler_rotation(const Eigen::Vector3d& rk, const Eigen::Vector3d& rk1) {
+  const Eigen::Vector3d d = rk - rk1;
+  const double theta = std::atan2(d.x(), d.z());
+  const double phi = std::atan2(-d.y(), std::hypot(d.x(), d.z()));
+  // eq. 11 = Ry(theta) Rx(phi); its (3,1) entry is printed as sin(theta), which would not be a
+  // rotation: -sin(theta).
+  Eigen::Matrix3d r;
+  r << std::cos(theta), std::sin(theta) * std::sin(phi), std::sin(theta) * std::cos(phi),  //
+      0.0, std::cos(phi), -std::sin(phi),                                                  //
+      -std::sin(theta), std::cos(theta) * std::sin(phi), std::cos(theta) * std::cos(phi);
+  return r;
+}
+
+TEST(LumpedMass, TangentVectorsAgreeWithEulerAngles) {
+  // A line of three nodes in a general orientation: the model's force on the middle node from each
+  // segment equals the paper's Euler-angle form.
+  System s = oc3_dynamic(2);
+  s.environment.water_density = 0.0;
+  s.lines.resize(1);
+  s.line_types[0].internal_damping = 0.0;
+  s.line_types[0].mass_per_length = 1e-9;  // weightless: only the tension acts
+  const DynamicModel model(s, options(1e-3));
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  const Eigen::Vector3d mid(430.0, 300.0, -195.0);  // both segments taut, in a general direction
+  st.x.segment<3>(0) = mid;
+  model.evaluate(st);
+  const auto& r = st.node_positions[0];
+  const double l0 = model.lines()[0].segment_length, ea = model.lines()[0].ea;
+  // eq. 17-18 on node 1: +T_0 R_0 e_z from element 0 (nodes 0-1) and -T_1 R_1 e_z from element 1
+  // (nodes 1-2).
+  const auto tension = [&](int k) {
+    return std::max(ea / l0 * ((r[k] - r[k + 1]).norm() - l0), 0.0);
+  };
+  const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d expected = tension(0) * (euler_rotation(r[0], r[1]) * ez) -
+                                   tension(1) * (euler_rotation(r[1], r[2]) * ez);
+  EXPECT_LE((st.node_forces[0][1] - expected).norm(), 1e-9 * expected.norm());
+}
+
+// Largest acceleration of a suspended interior node (more than 1 m above the seabed) in the
+// catenary start.
+double worst_suspended_acceleration(int segments) {
+  const System s = oc3_dynamic(segments);
+  const DynamicModel model(s, options(2e-3));
+  const DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  double worst = 0.0;
+  for (std::size_t l = 0; l < st.node_accelerations.size(); ++l) {
+    for (std::size_t k = 1; k + 1 < st.node_accelerations[l].size(); ++k) {
+      if (st.node_positions[l][k].z() > -s.environment.depth + 1.0) {
+        worst = std::max(worst, st.node_accelerations[l][k].norm());
+      }
+    }
+  }
+  return worst;
+}
+
+TEST(LumpedMass, CatenaryStartIsInEquilibriumUpToTheDiscretisation) {
+  // The lumped chain placed on the exact catenary is out of balance by its discretisation error,
+  // O(1/N^2).
+  const double a20 = worst_suspended_acceleration(20), a40 = worst_suspended_acceleration(40),
+               a80 = worst_suspended_acceleration(80);
+  EXPECT_LT(a40, 0.15);
+  EXPECT_GT(a20 / a40, 3.0);
+  EXPECT_GT(a40 / a80, 3.0);
+}
+
+TEST(LumpedMass, FreePointHangsUnderItsLine) {
+  // A 1000 kg point on a 50 m vertical line from a fixed point: after relaxation the line carries
+  // the point's wet weight plus its own.
+  System s;
+  s.environment.depth = 200.0;
+  LineType t;
+  t.name = "rope";
+  t.diameter = 0.05;
+  t.mass_per_length = 5.0;
+  t.axial_stiffness = 1e7;
+  t.internal_damping = -1.0;
+  t.drag_normal = 1.2;
+  t.drag_axial = 0.2;
+  t.added_mass_normal = 1.0;
+  s.line_types.push_back(t);
+  Point top;
+  top.id = 1;
+  top.kind = PointKind::Fixed;
+  top.position = {0, 0, -10};
+  Point weight;
+  weight.id = 2;
+  weight.kind = PointKind::Free;
+  weight.position = {0, 0, -60};
+  weight.mass = 1000.0;
+  weight.volume = 0.1;
+  weight.drag_area = 1.0;
+  weight.added_mass = 1.0;
+  s.points = {top, weight};
+  Line l;
+  l.id = 1;
+  l.anchor = 1;
+  l.fairlead = 0;
+  l.unstretched_length = 50.0;
+  l.segments = 10;
+  s.lines.push_back(l);
+  DynamicsOptions o = options(2e-4, TimeScheme::RK4);
+  o.ic_max_time = 60.0;
+  o.ic_threshold = 1e-5;
+  const DynamicModel model(s, o);
+  DynamicState st = model.make_state({});
+  const InitialConditionSummary ic = model.relax(st);
+  EXPECT_TRUE(ic.converged) << ic.message;
+  const double g = s.environment.gravity, rho = s.environment.water_density;
+  const double area = std::numbers::pi * 0.05 * 0.05 / 4;
+  const double point_weight = (1000.0 - rho * 0.1) * g;
+  const double line_weight = (5.0 - rho * area) * g * 50.0;
+  // The top node's net force (its own half segment's weight included, as MoorDyn's FAIRTEN): the
+  // whole line and the point.
+  const double top_force = st.node_forces[0].back().norm();
+  EXPECT_NEAR(top_force, point_weight + line_weight, 1e-4 * top_force);
+  EXPECT_NEAR(st.point_forces[1].z(), 0.0, 1e-3 * point_weight);
+}
+
+TEST(LumpedMass, Rk2AndRk4Agree) {
+  const System s = oc3_dynamic(20);
+  const DynamicModel rk2(s, options(1e-3, TimeScheme::RK2)), rk4(s, options(1e-3, TimeScheme::RK4));
+  DynamicState a = rk2.make_state(rk2.vessel_kinematics(Pose{})),
+               b = rk4.make_state(rk4.vessel_kinematics(Pose{}));
+  Pose p;
+  for (int k = 1; k <= 200; ++k) {
+    p.translation.x() = 2.0 * std::sin(2 * std::numbers::pi * k * 0.01 / 10.0);
+    const CoupledKinematics next = rk2.vessel_kinematics(p);
+    rk2.step(a, next, 0.01);
+    rk4.step(b, next, 0.01);
+  }
+  const double ta = a.node_forces[0].back().norm(), tb = b.node_forces[0].back().norm();
+  EXPECT_NEAR(ta, tb, 1e-3 * tb);
+}
+
+TEST(LumpedMass, DivergenceNamesLineNodeTimeAndStableStep) {
+  const System s = oc3_dynamic(20);
+  const DynamicModel model(s, options(0.05));
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  std::string message;
+  try {
+    for (int k = 0; k < 100; ++k)
+      model.step(st, model.vessel_kinematics(Pose{}), 0.05);
+  } catch (const SolverError& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "a 50 ms step on 45 m chain segments must diverge";
+  EXPECT_NE(message.find("line "), std::string::npos) << message;
+  EXPECT_NE(message.find(" node "), std::string::npos) << message;
+  EXPECT_NE(message.find("t = "), std::string::npos) << message;
+  EXPECT_NE(message.find("largest stable step"), std::string::npos) << message;
+  std::string term;
+  const double h = model.stable_step_estimate(&term);
+  EXPECT_GT(h, 1e-4);
+  EXPECT_LT(h, 0.05);
+}
+
+TEST(LumpedMass, StableStepEstimateSeesTheSeabedTerms) {
+  // A stiff seabed limits the step below the axial limit.
+  System s = oc3_dynamic(20);
+  s.environment.seabed_stiffness = 3e9;
+  const DynamicModel model(s, options(1e-3));
+  std::string term;
+  model.stable_step_estimate(&term);
+  EXPECT_NE(term.find("seabed"), std::string::npos) << term;
+}
+
+TEST(LumpedMass, RejectsNonFiniteInputs) {
+  const DynamicModel model(oc3_dynamic(10), options(1e-3));
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  CoupledKinematics bad = model.vessel_kinematics(Pose{});
+  bad.positions[1].x() = std::nan("");
+  EXPECT_THROW(model.step(st, bad, 0.01), InputError);
+  EXPECT_THROW(model.substep(-1.0), InputError);
+  DynamicsOptions o;
+  o.time_step = 0.0;
+  EXPECT_THROW(DynamicModel(oc3_dynamic(10), o), InputError);
+}
+
+}  // namespace
+}  // namespace moorsim
