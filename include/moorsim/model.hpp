@@ -29,9 +29,18 @@ struct Environment {
   double seabed_stiffness =
       3.0e6;                      ///< seabed contact stiffness per unit area, Pa/m (dynamic model)
   double seabed_damping = 3.0e5;  ///< seabed contact damping per unit area, Pa s/m (dynamic model)
+  /// Current: (height z in m, velocity in m/s, world frame) samples with ascending z, interpolated
+  /// linearly and held constant beyond the ends. Empty: still water; one sample: a uniform current.
+  std::vector<std::pair<double, Eigen::Vector3d>> current;
 
   /// Throws InputError naming the bad value.
   void validate() const;
+};
+
+/// One point of a nonlinear axial tension-strain curve (MoorDyn's EA given as a file name).
+struct TensionStrainPoint {
+  double strain = 0.0;   ///< axial strain, -
+  double tension = 0.0;  ///< axial tension at that strain, N
 };
 
 /// Properties of a line material (MAP's LINE DICTIONARY, MoorDyn's LINE TYPES).
@@ -48,7 +57,10 @@ struct LineType {
   double drag_normal = 0.0;        ///< transverse drag coefficient Cd, -
   double drag_axial = 0.0;         ///< tangential drag coefficient CdAx, -
   double bending_stiffness = 0.0;  ///< EI, N m^2 (lumped-mass model only)
-  SourceLocation source;           ///< where it was defined, for messages
+  /// Nonlinear axial behaviour, strain strictly increasing (empty: linear with `axial_stiffness`).
+  /// When given, `axial_stiffness` is the slope of its first segment.
+  std::vector<TensionStrainPoint> tension_curve;
+  SourceLocation source;  ///< where it was defined, for messages
 
   /// Weight in water per unit length, N/m: (mass_per_length - rho * pi d^2 / 4) * g. Negative when
   /// buoyant.
@@ -97,6 +109,9 @@ struct Line {
       false;  ///< model as a weightless, tension-only linear spring (MAP's LINEAR_SPRING)
   std::vector<std::string>
       output_flags;  ///< MAP output flags as given (lower case), e.g. "tension_fair"
+  /// MoorDyn's LineOutputs: one letter per quantity written for every node, e.g. "pt" ("" for
+  /// none).
+  std::string node_outputs;
   SourceLocation source;
 
   void validate() const;
