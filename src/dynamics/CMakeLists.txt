@@ -2,3 +2,6 @@ moorsim_add_library(moorsim_dynamics SOURCES options.cpp lumped_mass.cpp DEPS mo
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(lumped_mass_test SOURCES lumped_mass_test.cpp DEPS moorsim_dynamics LABELS unit)
 endif()
+if(MOORSIM_BUILD_TESTS)
+  moorsim_add_test(no_allocation_test SOURCES no_allocation_test.cpp DEPS moorsim_dynamics LABELS unit)
+endif()

@@ -315,44 +315,50 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     // Nodes: weight and buoyancy (eq. 26), drag on the relative velocity (eq. 25), seabed contact,
     // and the acceleration M^-1 F with the 3x3 nodal mass (structural + added mass, normal and
     // tangential).
-    for (int i = 0; i <= n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const double share = (i == 0 || i == n) ? 0.5 * l0 : l0;
-      Vec3 q;
-      if (i == 0) {
-        q = r[1] - r[0];
-      } else if (i == n) {
-        q = r[k] - r[k - 1];
-      } else {
-        q = r[k + 1] - r[k - 1];
-      }
-      const double qn = q.norm();
-      q = qn > 0.0 ? Vec3(q / qn) : Vec3::UnitZ();
-      Vec3& fi = f[k];
-      fi.z() -= wet_weight * share;
+    // Per node of full share l0 (interior) - the ends carry half of each.
+    const double weight_full = wet_weight * l0;
+    const double drag_n_full = drag_n * l0, drag_t_full = drag_t * l0;
+    const double contact_k_full = contact_k * l0, contact_c_full = contact_c * l0;
+    // Nodal mass: m I + rho V (Ca (I - q q^T) + CaAx q q^T) = alpha I + beta q q^T, inverted in
+    // closed form as (I - beta / (alpha + beta) q q^T) / alpha.
+    const double volume_full = area * l0;
+    const double alpha_full = d.mass_per_length * l0 + rho * volume_full * d.added_mass_normal;
+    const double beta_full = rho * volume_full * (d.added_mass_axial - d.added_mass_normal);
+    const double inv_alpha = 1.0 / alpha_full, shrink = beta_full / (alpha_full + beta_full);
+    // Loads shared by every node: weight, drag on the relative velocity, seabed contact.
+    const auto node_loads = [&](std::size_t k, const Vec3& q, double scale, Vec3& fi) {
+      fi.z() -= weight_full * scale;
       Vec3 u = -v[k];
       if (has_current) u += current_at(env, r[k].z());
       const double uq = u.dot(q);
       const Vec3 ut = uq * q;
       const Vec3 un = u - ut;
-      fi += (drag_n * share * un.norm()) * un + (drag_t * share * std::abs(uq)) * ut;
+      fi += (drag_n_full * scale * un.norm()) * un + (drag_t_full * scale * std::abs(uq)) * ut;
       const double pen = seabed_z - r[k].z();
-      if (pen > 0.0) fi.z() += (contact_k * pen - contact_c * v[k].z()) * share;
-      // Nodal mass: m I + rho V (Ca (I - q q^T) + CaAx q q^T) = alpha I + beta q q^T.
-      const double volume = area * share;
-      const double alpha = d.mass_per_length * share + rho * volume * d.added_mass_normal;
-      const double beta = rho * volume * (d.added_mass_axial - d.added_mass_normal);
-      if (i > 0 && i < n) {
-        // (alpha I + beta q q^T)^-1 = (I - beta / (alpha + beta) q q^T) / alpha
-        const Vec3 acc = (fi - (beta / (alpha + beta) * q.dot(fi)) * q) / alpha;
-        a[k] = acc;
-        dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
-        dxdt.segment<3>(vel_base + 3 * (i - 1)) = acc;
-      } else {
-        const std::size_t pi = i == 0 ? ia : ib;
-        out.point_forces[pi] += fi;
-        point_mass[pi] += alpha * Mat3::Identity() + beta * q * q.transpose();
-      }
+      if (pen > 0.0) fi.z() += (contact_k_full * pen - contact_c_full * v[k].z()) * scale;
+    };
+    for (int i = 1; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      Vec3 q = r[k + 1] - r[k - 1];
+      const double qn = q.norm();
+      q = qn > 0.0 ? Vec3(q * (1.0 / qn)) : Vec3::UnitZ();
+      Vec3& fi = f[k];
+      node_loads(k, q, 1.0, fi);
+      const Vec3 acc = (fi - (shrink * q.dot(fi)) * q) * inv_alpha;
+      a[k] = acc;
+      dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
+      dxdt.segment<3>(vel_base + 3 * (i - 1)) = acc;
+    }
+    // End nodes: their force and mass go to the point they sit on.
+    for (const int i : {0, n}) {
+      const auto k = static_cast<std::size_t>(i);
+      Vec3 q = i == 0 ? Vec3(r[1] - r[0]) : Vec3(r[k] - r[k - 1]);
+      const double qn = q.norm();
+      q = qn > 0.0 ? Vec3(q / qn) : Vec3::UnitZ();
+      node_loads(k, q, 0.5, f[k]);
+      const std::size_t pi = i == 0 ? ia : ib;
+      out.point_forces[pi] += f[k];
+      point_mass[pi] += 0.5 * (alpha_full * Mat3::Identity() + beta_full * q * q.transpose());
     }
   }
   // Free points: integrate with their own and the attached end nodes' masses.
