@@ -43,7 +43,8 @@ struct Pose {
 /// Settings of the network solve.
 struct StaticsOptions {
   double force_tolerance =
-      1e-6;  ///< convergence: max |net force| on any free point, N (scaled, see docs)
+      1e-6;  ///< convergence: max |net force| on any free point, N (absolute; the line search also
+             ///< accepts the round-off floor of the forces, 1e-11 of the largest fairlead tension)
   int max_iterations = 200;  ///< Newton iterations at most
   CatenaryOptions line;      ///< settings of each line solve
   void validate() const;
@@ -83,8 +84,8 @@ struct StaticsState {
   Vector6d vessel_load = Vector6d::Zero();  ///< see the header comment
   StaticsSummary summary;
 
-  /// Per free point (in point order): true when it rests on the seabed (z held at -depth, sliding
-  /// freely).
+  /// Per point (only free points can be true): true when it rests on the seabed (z held at -depth,
+  /// sliding freely).
   std::vector<bool> point_grounded;
 
   // Work storage of the solver (kept here so a warm re-solve allocates nothing).
@@ -108,6 +109,7 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
 
 /// The 6x6 stiffness of the mooring about the vessel reference point at the solved `state` (see
 /// header comment).
-Matrix6d vessel_stiffness(const System& system, const StaticsState& state);
+Matrix6d vessel_stiffness(const System& system, const StaticsState& state,
+                          const CatenaryOptions& line = {});
 
 }  // namespace moorsim

@@ -200,6 +200,7 @@ void newton_hv(const Oriented& p, const CatenaryOptions& opt, Evaluate&& evaluat
       break;
     }
   }
+  if (s.status == SolverStatus::MaxIterations && rnorm <= tol) s.status = SolverStatus::Converged;
   s.iterations += it;
   s.residual = rnorm;
 }
@@ -436,53 +437,62 @@ double lowest_point_height(const Oriented& p, double h, double v) {
 }
 
 // Vertical line: XF = 0. One unknown, V; H = 0.
+// Vertical line: XF = 0, H = 0. In each form the span is linear in V, so the solution is
+// closed-form:
+// - taut (V and Va = V - w L of one sign): z = L + (V L - w L^2 / 2) / EA;
+// - folded (V and Va of opposite signs, the line hangs down from both ends to a vertex, or floats
+// up to one when
+//   buoyant): z = L (V + Va) / (|V| + |Va|) + (V L - w L^2 / 2) / EA = L - 2 V / |w| ... linear
+//   with slope 2 / |w| + L / EA;
+// - resting on the seabed below B (A on the seabed) or folded onto it (both ends above it): the
+// slack forms.
 void solve_vertical(const Oriented& p, const CatenaryOptions& opt, CatenarySolution& s) {
-  const double stretched_taut =
-      p.length + p.w * p.length * p.length / (2.0 * p.ea);  // length hanging from B
-  if (p.contact_possible() && p.clearance <= 0.0 && p.zf < stretched_taut) {
-    // The part that does not hang lies on the seabed below B.
+  const double wl = p.w * p.length, stretch = p.length / p.ea;
+  const double z_at_unfold =
+      p.length + 0.5 * wl * stretch;  // V = w L (w > 0) or V = 0 (w < 0): Va or V is zero
+  const bool on_seabed = p.contact_possible() && p.clearance <= 1e-9 * span_scale(p);
+  double v, dz;
+  bool folded;
+  if (p.w > 0.0 ? p.zf >= z_at_unfold : p.zf >= p.length + 0.5 * wl * stretch) {
+    v = (p.zf - p.length) / stretch + 0.5 * wl;  // taut
+    dz = stretch;
+    folded = false;
+  } else if (on_seabed) {
     finish_slack_on_seabed(p, vertical_hanging_length(p.zf, p.w, p.ea), s);
     return;
+  } else if (p.w > 0.0) {
+    // z = 2 V / w - L + (V L - w L^2 / 2) / EA
+    dz = 2.0 / p.w + stretch;
+    v = (p.zf + p.length + 0.5 * wl * stretch) / dz;
+    folded = true;
+  } else {
+    // Buoyant: V < 0 < Va, z = L - 2 V / w + (V L - w L^2 / 2) / EA
+    dz = -2.0 / p.w + stretch;
+    v = (p.zf - p.length + 0.5 * wl * stretch) / dz;
+    folded = true;
   }
-  // Suspended vertical line: z(V) = L (V + Va)/(|V| + |Va|) + (V L - w L^2 / 2)/EA.
-  double v = p.w * p.length + p.ea * std::max(p.zf - p.length, 0.0) / p.length;
-  const double tol = opt.tolerance * span_scale(p);
-  s.status = SolverStatus::MaxIterations;
-  double r = 0.0;
-  int it = 0;
-  double dz = 1.0;
-  for (; it < opt.max_iterations; ++it) {
-    const double va = v - p.w * p.length;
-    const double den = std::abs(v) + std::abs(va);
-    const double z = (den > 0.0 ? p.length * (v + va) / den : 0.0) +
-                     (v * p.length - 0.5 * p.w * p.length * p.length) / p.ea;
-    r = z - p.zf;
-    // dz/dV: from the folded part (both signs) plus elasticity.
-    dz = p.length / p.ea + ((v > 0.0 && va < 0.0 && p.w != 0.0) ? 2.0 / p.w : 0.0);
-    if (std::abs(r) <= tol) {
-      s.status = SolverStatus::Converged;
-      break;
+  const double va = v - wl;
+  if (folded && p.contact_possible()) {
+    // The vertex hangs La = -Va / w below A: when that reaches the seabed the fold lies on it (a
+    // slack U).
+    const double la = -va / p.w;
+    if (la + p.w * la * la / (2.0 * p.ea) >= p.clearance) {
+      solve_u(p, opt, 0.0, v, -va, s);
+      return;
     }
-    v -= r / dz;
   }
-  s.iterations += it;
-  s.residual = std::abs(r);
+  s.status = SolverStatus::Converged;
+  s.iterations = 0;
+  s.residual = 0.0;
   s.kind = CatenaryProfileKind::Suspended;
   s.horizontal_tension = 0.0;
   s.vertical_tension = v;
   s.force_on_b = {0.0, -v};
-  s.force_on_a = {0.0, v - p.w * p.length};
-  // Horizontal stiffness of a vertical line: H/XF in the limit, the pendulum stiffness T /
-  // length-ish; use the limit of the suspended formula, dH/dXF = 1 / (dx/dH) at H -> 0 (zero when
-  // the line folds).
+  s.force_on_a = {0.0, va};
+  // Horizontal stiffness: the limit of dH/dXF = 1 / (dx/dH) as H -> 0 for a taut line (log(V / Va)
+  // / w + L / EA), zero for a folded one (its two legs swing freely to first order).
   Eigen::Matrix2d dhv = Eigen::Matrix2d::Zero();
-  const double va = v - p.w * p.length;
-  if (v > 0.0 && va > 0.0 && p.w != 0.0) {
-    const double dxdh = std::log(v / va) / p.w + p.length / p.ea;
-    dhv(0, 0) = 1.0 / dxdh;
-  } else if (p.w == 0.0 && v > 0.0) {
-    dhv(0, 0) = v / p.zf;
-  }
+  if (!folded && v > 0.0 && va > 0.0) dhv(0, 0) = 1.0 / (std::log(v / va) / p.w + stretch);
   dhv(1, 1) = 1.0 / dz;
   s.stiffness_b = from_span_derivative(-dhv);
   s.stiffness_a = from_span_derivative(dhv);

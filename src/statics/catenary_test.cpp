@@ -116,11 +116,26 @@ TEST(Catenary, JacobiansMatchFiniteDifferences) {
   u.seabed_clearance = 20;
   expect_stiffness_matches_fd(u, 1e-5, 1e-5);
 
-  CatenaryProblem u_asym = chain(100, 15, 140);
+  CatenaryProblem u_asym = chain(100, 15, 125);  // a U with H > 0, ends at different heights
   u_asym.weight_per_length = 100;
   u_asym.axial_stiffness = 1e9;
   u_asym.seabed_clearance = 10;
+  const CatenarySolution su = solve_catenary(u_asym);
+  ASSERT_EQ(su.kind, CatenaryProfileKind::UShape);
+  ASSERT_GT(su.horizontal_tension, 0.0);
   expect_stiffness_matches_fd(u_asym, 1e-5, 1e-5);
+
+  expect_stiffness_matches_fd(chain(100, 50, 2000), 1e-4, 1e-5);  // slack on the seabed (H = 0)
+  CatenaryProblem vertical = chain(0.0, 100, 99);  // taut vertical: vertical stiffness only
+  vertical.seabed_clearance = kInf;
+  const CatenarySolution sv = solve_catenary(vertical);
+  ASSERT_TRUE(sv.converged());
+  CatenaryProblem vp = vertical, vm = vertical;
+  vp.vertical_span += 1e-4;
+  vm.vertical_span -= 1e-4;
+  EXPECT_NEAR(sv.stiffness_b(1, 2),
+              (solve_catenary(vp).force_on_b.y() - solve_catenary(vm).force_on_b.y()) / 2e-4,
+              1e-5 * std::abs(sv.stiffness_b(1, 2)));
 
   CatenaryProblem taut = chain(300, 300, 420);
   taut.seabed_clearance = kInf;
@@ -181,6 +196,30 @@ TEST(Catenary, VerticalLines) {
   const double v = t.vertical_tension, w = 800.0, ea = 7.5e8;
   EXPECT_NEAR(v / w + v * v / (2 * ea * w), 100.0, 1e-9);
   EXPECT_NEAR(t.seabed_length, 300 - v / w, 1e-9);
+
+  // A folded vertical line hanging from both ends (no seabed), and a buoyant one floating up to a
+  // vertex.
+  CatenaryProblem fold = chain(0.0, 100, 300);
+  fold.seabed_clearance = kInf;
+  const CatenarySolution f = solve_catenary(fold);
+  ASSERT_TRUE(f.converged()) << f.message;
+  // Legs of (L + ZF)/2 = 200 m and 100 m (less their stretch): V ~ 200 w, Va ~ -100 w.
+  EXPECT_NEAR(f.vertical_tension, 800.0 * 200, 800.0 * 0.1);
+  EXPECT_NEAR(f.force_on_a.y(), -800.0 * 100, 800.0 * 0.1);
+  EXPECT_NEAR(f.force_on_a.y() + f.force_on_b.y(), -800.0 * 300, 1e-6);
+  CatenaryProblem floating = fold;
+  floating.weight_per_length = -800.0;
+  const CatenarySolution fl = solve_catenary(floating);
+  ASSERT_TRUE(fl.converged());
+  EXPECT_NEAR(fl.force_on_a.y() + fl.force_on_b.y(), 800.0 * 300, 1e-6);
+  // The fold reaching the seabed lies on it (a slack U).
+  CatenaryProblem grounded_fold = fold;
+  grounded_fold.seabed_clearance = 50;
+  const CatenarySolution gf = solve_catenary(grounded_fold);
+  ASSERT_TRUE(gf.converged());
+  EXPECT_EQ(gf.kind, CatenaryProfileKind::UShape);
+  const auto hanging = [](double z) { return 2 * z / (1 + std::sqrt(1 + 2 * 800.0 * z / 7.5e8)); };
+  EXPECT_NEAR(gf.seabed_length, 300 - hanging(50) - hanging(150), 1e-9);
 
   // Near-vertical converges and approaches the vertical answer.
   CatenaryProblem near = chain(1e-3, 100, 300);

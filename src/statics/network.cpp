@@ -289,8 +289,13 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
           released = true;
         }
       }
+      if (released &&
+          !detail::evaluate_network(system, options, state, state.lines, true, &message)) {
+        sum.status = SolverStatus::NoDescent;
+        sum.message = message;
+        break;
+      }
       if (released) {
-        detail::evaluate_network(system, options, state, state.lines, true, &message);
         rnorm = detail::max_abs(state.residual_);
         merit = state.residual_.norm();
       }
@@ -307,7 +312,7 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
       sum.message = "singular network Jacobian (a free point without stiffness in some direction?)";
       break;
     }
-    // Limit the move of any point, then backtrack on the max-norm of the residual.
+    // Limit the move of any point, then backtrack on the 2-norm of the residual.
     double alpha = 1.0;
     for (std::size_t i = 0; i < system.points.size(); ++i) {
       const int k = state.free_index_[i];

@@ -18,7 +18,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-Matrix6d vessel_stiffness(const System& system, const StaticsState& state) {
+Matrix6d vessel_stiffness(const System& system, const StaticsState& state,
+                          const CatenaryOptions& options) {
   const std::size_t np = system.points.size();
   if (state.point_positions.size() != np || state.lines.size() != system.lines.size()) {
     throw InputError("statics state was made for another system (use make_statics_state)");
@@ -34,7 +35,7 @@ Matrix6d vessel_stiffness(const System& system, const StaticsState& state) {
     Eigen::Matrix3d blocks[4];
     detail::evaluate_line(
         system, static_cast<int>(l), state.point_positions[static_cast<std::size_t>(a)],
-        state.point_positions[static_cast<std::size_t>(b)], CatenaryOptions{}, line, blocks);
+        state.point_positions[static_cast<std::size_t>(b)], options, line, blocks);
     jac.block<3, 3>(3 * a, 3 * a) += blocks[0];
     jac.block<3, 3>(3 * a, 3 * b) += blocks[1];
     jac.block<3, 3>(3 * b, 3 * a) += blocks[2];
