@@ -5,10 +5,13 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <string>
 
 #include "exit_status.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/version.hpp"
+#include "run_command.hpp"
+#include "simulate_command.hpp"
 #include "statics_command.hpp"
 
 namespace {
@@ -22,12 +25,18 @@ void print_error(const char* what) {
 int main(int argc, char** argv) {
   using namespace moorsim::cli;
 
-  CLI::App app{"moorsim: mooring-line analysis (quasi-static catenary solver)", "moorsim"};
+  CLI::App app{
+      "moorsim: mooring-line analysis (quasi-static catenary solver, lumped-mass dynamics)",
+      "moorsim"};
   app.set_version_flag("--version", fmt::format("moorsim {}", moorsim::kVersion));
   app.require_subcommand(1);
 
   StaticsArguments statics_args;
   CLI::App* statics = add_statics_command(app, statics_args);
+  RunArguments run_args;
+  CLI::App* run = add_run_command(app, run_args);
+  SimulateArguments simulate_args;
+  CLI::App* simulate = add_simulate_command(app, simulate_args);
 
   try {
     app.parse(argc, argv);
@@ -35,12 +44,19 @@ int main(int argc, char** argv) {
     // --help and --version are "errors" with exit code 0: print them as CLI11 does.
     if (error.get_exit_code() == 0) return app.exit(error);
     print_error(error.what());
-    fmt::print(stderr, "Run 'moorsim --help' or 'moorsim statics --help' for usage.\n");
+    // Point at the help of the subcommand being parsed, if any.
+    std::string help = "Run 'moorsim --help'";
+    for (const CLI::App* sub : {statics, run, simulate}) {
+      if (sub->parsed()) help += fmt::format(" or 'moorsim {} --help'", sub->get_name());
+    }
+    fmt::print(stderr, "{} for usage.\n", help);
     return kExitBadInput;
   }
 
   try {
     if (statics->parsed()) return run_statics_command(statics_args);
+    if (run->parsed()) return run_run_command(run_args);
+    if (simulate->parsed()) return run_simulate_command(simulate_args);
     print_error("no subcommand given");
     return kExitBadInput;
   } catch (const moorsim::SolverError& error) {

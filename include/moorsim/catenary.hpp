@@ -37,8 +37,8 @@ struct CatenaryProblem {
 enum class CatenaryProfileKind {
   Suspended,      ///< no seabed contact
   SeabedContact,  ///< the lower end rests on the seabed with a length of line on it
-  UShape,  ///< both ends above the seabed, the middle resting on it (frictionless: the grounded
-           ///< part carries the same horizontal tension H as both hanging parts)
+  UShape,    ///< both ends above the seabed, the middle resting on it (frictionless: the grounded
+             ///< part carries the same horizontal tension H as both hanging parts)
   Straight,  ///< linear spring (or weightless line), taut
   Slack,     ///< linear spring whose unstretched length exceeds the span: no tension
 };

@@ -35,6 +35,12 @@ struct DynamicsOptions {
   double ic_threshold =
       0.01;  ///< [threshIC] relative change of the end tensions that ends the relaxation
   double output_interval = 0.0;  ///< [dtOut] s between output rows (0: every coupling step)
+  /// Start a line straight between its ends, as MoorDyn's catenary start does, when its unstretched
+  /// length reaches MoorDyn's limit L_max = XF - EA/w + sqrt((EA/w)^2 + 2 ZF EA/w) (the line would
+  /// lie slack on the seabed, a case moorsim's catenary solves but MoorDyn's rejects). Off by
+  /// default; `moorsim run` turns it on so that a MoorDyn driver file reproduces the reference
+  /// driver's transient.
+  bool moordyn_straight_start = false;
 
   /// Throws InputError naming the violated constraint.
   void validate() const;

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "moorsim/dynamics_options.hpp"
 #include "moorsim/model.hpp"
@@ -23,7 +25,7 @@ struct ReadOptions {
 struct Deck {
   System system;
   StaticsOptions statics;
-  std::string format;  ///< "map", ...
+  std::string format;  ///< "map" or "moordyn"
   /// MAP's REF_POSITION: the world point MAP takes vessel moments about, m (zero unless the deck
   /// sets it). moorsim takes them about the vessel reference point (the vessel-frame origin, at the
   /// pose translation t); MAP's moment is moorsim's plus (t - reference_position) x (total force).
@@ -32,6 +34,10 @@ struct Deck {
   /// MoorDyn decks: the dynamic settings of the OPTIONS section and the requested output channels.
   DynamicsOptions dynamics;
   std::vector<OutputChannel> outputs;
+  /// MoorDyn options moorsim reads but does not apply yet, as (MoorDyn's name, value) in deck
+  /// order: the seabed friction settings FrictionCoefficient, FricDamp, StatDynFricScale and
+  /// MoorDyn-F's MU_KT, MU_KA, MC, CV.
+  std::vector<std::pair<std::string, double>> extra_options;
 };
 
 /// Reads a MAP (MAP++) input deck: LINE DICTIONARY, NODE PROPERTIES, LINE PROPERTIES, SOLVER
@@ -41,9 +47,18 @@ Deck read_map_deck(const std::string& path, const ReadOptions& options = {});
 Deck parse_map_deck(std::string_view text, const std::string& name,
                     const ReadOptions& options = {});
 
-/// Reads a MoorDyn deck of any layout (current v2, the older OpenFAST style, the first generation).
+/// Reads a MoorDyn deck of any layout: the current (v2) one, the older OpenFAST MoorDyn-F one (LINE
+/// DICTIONARY / NODE PROPERTIES / LINE PROPERTIES, coefficients Can Cat Cdn Cdt) and the first
+/// generation's; each table's column order is taken from its column-name row. Fills the system,
+/// `dynamics` (OPTIONS), `outputs` (OUTPUTS) and `extra_options`; options moorsim does not apply
+/// become warnings. The water depth is ReadOptions::depth, else the deck's WtrDpth, else an error;
+/// ReadOptions::gravity and water_density override the deck's g and rho too. An EA given as a file
+/// name is read (relative to the deck's folder) into LineType::tension_curve. Throws InputError
+/// "file:line: message" for a malformed row, and for rods, bodies and the other MoorDyn features
+/// moorsim does not support yet.
 Deck read_moordyn_deck(const std::string& path, const ReadOptions& options = {});
-/// Parses MoorDyn deck text; `name` stands for the file in messages.
+/// Parses MoorDyn deck text; `name` stands for the file in messages, and its folder is where
+/// tension-strain files are looked for.
 Deck parse_moordyn_deck(std::string_view text, const std::string& name,
                         const ReadOptions& options = {});
 

@@ -185,7 +185,13 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
     p.seabed_clearance = std::max(ra.z() + env.depth, 0.0);
     const CatenarySolution c = solve_catenary(p);
     std::vector<CatenaryProfileSample> prof;
-    if (c.converged()) prof = catenary_profile(p, c, d.segments + 1);
+    bool moordyn_rejects = false;
+    if (options_.moordyn_straight_start && p.weight_per_length > 0.0) {
+      const double ea_w = p.axial_stiffness / p.weight_per_length;
+      const double l_max = xf - ea_w + std::sqrt(ea_w * ea_w + 2.0 * span.z() * ea_w);
+      moordyn_rejects = p.unstretched_length >= l_max;
+    }
+    if (c.converged() && !moordyn_rejects) prof = catenary_profile(p, c, d.segments + 1);
     const Vec3 eh = xf > 0.0 ? Vec3(span.x() / xf, span.y() / xf, 0.0) : Vec3::UnitX();
     const bool ok = !prof.empty() && xf > 0.0;
     if (!ok) ++straight;

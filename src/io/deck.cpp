@@ -23,7 +23,7 @@ struct DeckReader {
 
 constexpr DeckReader kReaders[] = {
     {"map", "MAP (MAP++) deck", &parse_map_deck},
-    {"moordyn", "MoorDyn deck", nullptr},
+    {"moordyn", "MoorDyn deck", &parse_moordyn_deck},
 };
 
 }  // namespace
@@ -50,7 +50,8 @@ Deck read_deck(const std::string& path, const ReadOptions& options) {
   throw InputError(
       SourceLocation{path, 0},
       "unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE PROPERTIES, "
-      "LINE PROPERTIES, SOLVER OPTIONS)");
+      "LINE PROPERTIES, SOLVER OPTIONS) or a MoorDyn deck (sections LINE TYPES, POINTS, LINES, "
+      "OPTIONS)");
 }
 
 }  // namespace moorsim

@@ -312,8 +312,9 @@ TEST(MapDeck, ReadDeckRefusesUnknownAndMissingFiles) {
   const std::string moordyn = (dir / "lines.txt").string();
   std::ofstream(moordyn) << "--------------------- MoorDyn Input File ---------\n"
                             "---------------------- LINE TYPES ----------------\n";
-  EXPECT_EQ(error_of([&] { read_deck(moordyn); }),
-            moordyn + ": this looks like a MoorDyn deck, which moorsim cannot read yet");
+  // Recognised as MoorDyn and handed to its reader, which names what the truncated deck lacks.
+  EXPECT_NE(error_of([&] { read_deck(moordyn); }).find(moordyn + ":2: missing section POINTS"),
+            std::string::npos);
   const std::string prose = (dir / "prose.txt").string();
   std::ofstream(prose) << "just some text\n";
   EXPECT_NE(error_of([&] { read_deck(prose); }).find(prose + ": unrecognised deck format"),

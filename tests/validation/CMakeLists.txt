@@ -4,3 +4,4 @@ moorsim_add_test(catenary_validation_test SOURCES catenary_validation_test.cpp D
 moorsim_add_test(map_validation_test SOURCES map_validation_test.cpp DEPS moorsim_io LABELS validation)
 moorsim_add_test(lumped_mass_validation_test SOURCES lumped_mass_validation_test.cpp DEPS moorsim_dynamics
                  LABELS validation)
+moorsim_add_test(moordyn_validation_test SOURCES moordyn_validation_test.cpp DEPS moorsim_io LABELS validation)

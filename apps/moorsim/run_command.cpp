@@ -1,0 +1,218 @@
+#include "run_command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "exit_status.hpp"
+#include "moorsim/driver.hpp"
+
+namespace moorsim::cli {
+namespace {
+
+constexpr auto kRedrawInterval = std::chrono::milliseconds(100);  // at most ~10 redraws per second
+constexpr int kBarWidth = 30;                                     // characters between the brackets
+constexpr std::size_t kChannelsListed = 8;  // channel names printed in the summary, at most
+
+std::string plural(std::size_t n, const char* singular, const char* plural_form) {
+  return fmt::format("{} {}", n, n == 1 ? singular : plural_form);
+}
+
+std::string channel_list(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size() && k < kChannelsListed; ++k) {
+    text += (k == 0 ? "" : " ") + names[k];
+  }
+  if (names.size() > kChannelsListed) text += " ...";
+  return text;
+}
+
+std::string initial_condition_text(const InitialConditionSummary& ic) {
+  std::string text;
+  if (!ic.relaxed) {
+    text = "catenary start, no dynamic relaxation";
+  } else if (ic.converged) {
+    text = fmt::format("dynamic relaxation converged after {:g} s", ic.simulated_time);
+  } else {
+    text = fmt::format("dynamic relaxation did not converge in {:g} s (TmaxIC)", ic.simulated_time);
+  }
+  return text + fmt::format("; lines started straight: {}", ic.lines_straight);
+}
+
+}  // namespace
+
+// --- shared by `run` and `simulate`
+// ----------------------------------------------------------------
+
+OutputFormat output_format_from_option(const std::string& name) {
+  if (name == "out") return OutputFormat::MoorDynOut;
+  if (name == "csv") return OutputFormat::Csv;
+  throw InputError(fmt::format("--format: expected 'out' or 'csv', got '{}'", name));
+}
+
+CLI::Validator finite_number_check(std::string constraint, std::function<bool(double)> ok) {
+  return CLI::Validator(
+      [constraint = std::move(constraint), ok = std::move(ok)](std::string& input) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(input, value) || !std::isfinite(value) || !ok(value)) {
+          return fmt::format("must be {}, got '{}'", constraint, input);
+        }
+        return {};
+      },
+      "", "");
+}
+
+ProgressBar::ProgressBar(bool enabled, std::string label)
+    : enabled_(enabled), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+
+ProgressBar::~ProgressBar() {
+  finish();
+}
+
+void ProgressBar::update(double fraction) {
+  if (!enabled_ || finished_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (drawn_ && fraction < 1.0 && now - last_draw_ < kRedrawInterval) return;
+  last_draw_ = now;
+  draw(fraction);
+}
+
+void ProgressBar::draw(double fraction) {
+  fraction = std::clamp(fraction, 0.0, 1.0);
+  const int filled = static_cast<int>(std::floor(fraction * kBarWidth));
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  fmt::print(stderr, "\r{} [{}{}] {:3.0f}%  {:.1f} s", label_, std::string(filled, '#'),
+             std::string(kBarWidth - filled, '-'), 100.0 * fraction, elapsed);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void ProgressBar::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (drawn_) {
+    std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+}
+
+bool progress_wanted(bool quiet) {
+  return !quiet && isatty(STDERR_FILENO) == 1;
+}
+
+void print_warnings(const SimulationResult& result) {
+  for (const std::string& warning : result.warnings)
+    fmt::print(stderr, "warning: {}\n", warning);
+  if (result.initial.relaxed && !result.initial.converged) {
+    fmt::print(stderr,
+               "warning: the dynamic relaxation did not settle to threshIC within TmaxIC = {:g} s; "
+               "the run started from its last state\n",
+               result.initial.simulated_time);
+  }
+}
+
+std::string run_summary(const std::string& command, const std::string& input,
+                        const SimulationResult& result, std::optional<double> dt_coupling,
+                        const std::string& vtk_directory) {
+  const std::size_t rows = result.time.size();
+  std::string text = fmt::format("moorsim {}: {}\n", command, input);
+  if (!result.output_path.empty()) {
+    text +=
+        fmt::format("output: {} ({}, {}: {})\n", result.output_path, plural(rows, "row", "rows"),
+                    plural(result.names.size(), "channel", "channels"), channel_list(result.names));
+  }
+  if (rows > 0) {
+    text += fmt::format("output times: {:g} to {:g} s\n", result.time.front(), result.time.back());
+  }
+  text += fmt::format("coupling steps: {}", result.coupling_steps);
+  if (dt_coupling) text += fmt::format(" of {:g} s", *dt_coupling);
+  text += fmt::format("; mooring step dtM: {:g} s\n", result.mooring_step);
+  text += fmt::format("initial condition: {}\n", initial_condition_text(result.initial));
+  if (!vtk_directory.empty()) {
+    text += fmt::format("vtk: {} (.vtp) and a .pvd index in {}\n",
+                        plural(rows, "snapshot", "snapshots"), vtk_directory);
+  }
+  return text;
+}
+
+SolverError diverged_error(const SolverError& error, const std::string& output_path,
+                           bool rows_may_exist) {
+  std::string note = "no output rows were written";
+  if (rows_may_exist && !output_path.empty()) {
+    try {
+      const OutTable table = read_out_table(output_path);
+      note = fmt::format("outputs up to t = {:g} s are in {}", table.time[table.time.size() - 1],
+                         output_path);
+    } catch (const Error&) {
+      // No data row yet (the reader refuses a file of headers), or the file is gone: nothing to
+      // point at.
+    }
+  }
+  return SolverError(fmt::format("{}; {}", error.what(), note));
+}
+
+void write_stdout(const std::string& text) {
+  if (std::fputs(text.c_str(), stdout) < 0 || std::fflush(stdout) != 0) {
+    throw std::runtime_error("cannot write to standard output");
+  }
+}
+
+// --- moorsim run --------------------------------------------------------------------------------
+
+CLI::App* add_run_command(CLI::App& app, RunArguments& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run an OpenFAST MoorDyn driver file (md_driver.inp) and write <OutRootName>.MD.out");
+  cmd->footer(
+      "The output is written beside the driver file, as OpenFAST's MoorDyn driver writes it. "
+      "Exit status: 0 done, 2 bad input, 3 the simulation diverged (rows written so far are "
+      "kept), 1 internal error.");
+  cmd->add_option("DRIVER", args.driver, "MoorDyn driver file (md_driver.inp)")
+      ->required()
+      ->type_name("PATH");
+  cmd->add_option("--format", args.format,
+                  "Time-series layout: out (MoorDyn .MD.out, default) or csv")
+      ->type_name("FORMAT")
+      ->check(CLI::IsMember({"out", "csv"}));
+  cmd->add_option(
+         "--vtk", args.vtk_directory,
+         "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into DIR")
+      ->type_name("DIR");
+  cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");
+  return cmd;
+}
+
+int run_run_command(const RunArguments& args) {
+  RunSettings settings;
+  settings.format = output_format_from_option(args.format);
+  settings.vtk_directory = args.vtk_directory;
+  ProgressBar bar(progress_wanted(args.quiet), "moorsim run");
+  bool stepped = false;  // a coupling step completed, so the output file is this run's
+  settings.progress = [&bar, &stepped](double fraction) {
+    stepped = true;
+    bar.update(fraction);
+  };
+
+  SimulationResult result;
+  try {
+    result = run_driver(args.driver, settings);
+  } catch (const SolverError& error) {
+    bar.finish();
+    // The driver was read once already, so reading it again for the output path succeeds.
+    throw diverged_error(error, read_md_driver(args.driver).output_path(), stepped);
+  }
+  bar.finish();
+
+  print_warnings(result);
+  if (!args.quiet) {
+    write_stdout(run_summary("run", args.driver, result, std::nullopt, args.vtk_directory));
+  }
+  return kExitSuccess;
+}
+
+}  // namespace moorsim::cli

@@ -1,0 +1,97 @@
+// moorsim CLI: the `moorsim run` subcommand (an OpenFAST MoorDyn driver file), and what it shares
+// with `moorsim simulate` (simulate_command.hpp): the progress bar, the run summary and the report
+// of a diverging simulation.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "moorsim/error.hpp"
+#include "moorsim/output.hpp"
+#include "moorsim/simulation.hpp"
+
+namespace moorsim::cli {
+
+/// The command line of `moorsim run`, as parsed.
+struct RunArguments {
+  std::string driver;          ///< path of the driver file (md_driver.inp)
+  std::string format = "out";  ///< --format: "out" (MoorDyn .MD.out) or "csv"
+  std::string vtk_directory;   ///< --vtk DIR: VTK snapshots into DIR ("" : none)
+  bool quiet = false;          ///< --quiet: no progress bar, no summary on stdout
+};
+
+/// Adds the `run` subcommand to `app`; parsing fills `args`. Returns the subcommand.
+CLI::App* add_run_command(CLI::App& app, RunArguments& args);
+
+/// Runs `moorsim run`: runs the driver file (moorsim::run_driver), prints its warnings on stderr
+/// and a summary on stdout, and returns kExitSuccess. Throws moorsim::InputError for a bad driver,
+/// deck or motion file, moorsim::SolverError (naming the output written so far) when the simulation
+/// diverges, moorsim::Error or std::exception otherwise.
+int run_run_command(const RunArguments& args);
+
+// --- shared by `run` and `simulate`
+// ----------------------------------------------------------------
+
+/// The time-series layout named by --format ("out" or "csv"; the option's check admits nothing
+/// else).
+OutputFormat output_format_from_option(const std::string& name);
+
+/// A CLI11 check that the value is a finite number satisfying `ok`; the message names the
+/// constraint.
+CLI::Validator finite_number_check(std::string constraint, std::function<bool(double)> ok);
+
+/// A progress bar on stderr for RunSettings::progress: drawn only when `enabled` (stderr is a
+/// terminal and --quiet was not given), redrawn with '\r' at most every 0.1 s, ended with a newline
+/// by finish() or the destructor (so that an error message starts on a line of its own).
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, std::string label);
+  ~ProgressBar();
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  /// Draws `fraction` (0..1) of the run done, unless the last drawing is less than 0.1 s old (the
+  /// end, fraction 1, is always drawn).
+  void update(double fraction);
+  /// Ends the bar's line (once; nothing when nothing was drawn).
+  void finish();
+
+ private:
+  void draw(double fraction);
+
+  bool enabled_;
+  std::string label_;
+  bool drawn_ = false;
+  bool finished_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
+};
+
+/// True when the progress bar should be drawn: stderr is a terminal and not `quiet`.
+bool progress_wanted(bool quiet);
+
+/// Prints the deck and driver warnings on stderr, one "warning: ..." line each, and one when the
+/// dynamic relaxation did not converge.
+void print_warnings(const SimulationResult& result);
+
+/// The summary of a finished run, several "key: value" lines ending in '\n': the output file and
+/// its rows, the time span, the coupling steps (of `dt_coupling`, when known) and the mooring step
+/// used, the initial condition, the VTK snapshots (when `vtk_directory` is not empty).
+std::string run_summary(const std::string& command, const std::string& input,
+                        const SimulationResult& result, std::optional<double> dt_coupling,
+                        const std::string& vtk_directory);
+
+/// The SolverError to report when a run diverged: `error`'s message followed by what the output
+/// file `output_path` holds ("outputs up to t = ... s are in PATH" or "no output rows were
+/// written"). `rows_may_exist` is false when the run failed before its first coupling step (the
+/// file then holds nothing of this run, even if an older one is there).
+SolverError diverged_error(const SolverError& error, const std::string& output_path,
+                           bool rows_may_exist);
+
+/// Writes `text` on stdout and flushes; throws std::runtime_error when that fails.
+void write_stdout(const std::string& text);
+
+}  // namespace moorsim::cli

@@ -1,0 +1,35 @@
+// moorsim CLI: the `moorsim simulate` subcommand (a deck with a prescribed vessel motion).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+namespace moorsim::cli {
+
+/// The command line of `moorsim simulate`, as parsed.
+struct SimulateArguments {
+  std::string deck;                     ///< path of the input deck (MoorDyn layout)
+  double tmax = 0.0;                    ///< --tmax T: simulated time, s
+  double dt_coupling = 0.0;             ///< --dt-coupling DT: coupling (output) step, s
+  std::string motion;                   ///< --motion FILE: prescribed motion ("" : points held)
+  std::string out_directory;            ///< --out DIR: where the outputs go ("" : the current one)
+  std::string format = "out";           ///< --format: "out" (MoorDyn .MD.out) or "csv"
+  bool vtk = false;                     ///< --vtk: VTK snapshots into <DIR>/vtk
+  std::optional<double> depth;          ///< --depth M: water depth, m
+  std::optional<double> gravity;        ///< --gravity G: m/s^2
+  std::optional<double> water_density;  ///< --density R: kg/m^3
+  bool quiet = false;                   ///< --quiet: no progress bar, no summary on stdout
+};
+
+/// Adds the `simulate` subcommand to `app`; parsing fills `args`. Returns the subcommand.
+CLI::App* add_simulate_command(CLI::App& app, SimulateArguments& args);
+
+/// Runs `moorsim simulate`: simulates the deck for --tmax seconds (moorsim::simulate_deck), writes
+/// `<DIR>/<deck stem>.MD.out` (`.MD.csv` with --format csv), prints the warnings on stderr and a
+/// summary on stdout, and returns kExitSuccess. Throws moorsim::InputError for a bad deck, motion
+/// file or option value, moorsim::SolverError (naming the output written so far) when the
+/// simulation diverges, moorsim::Error or std::exception otherwise.
+int run_simulate_command(const SimulateArguments& args);
+
+}  // namespace moorsim::cli

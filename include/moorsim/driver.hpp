@@ -1,0 +1,116 @@
+// moorsim: readers of the OpenFAST MoorDyn driver file (md_driver.inp) and of prescribed-motion
+// time series (the driver's InputsFile, OrcaFlex-style motion tables).
+//
+// Every error is an InputError whose what() is "file:line: message".
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "moorsim/statics.hpp"
+
+namespace moorsim {
+
+/// How the driver moves the coupled objects (the driver's InputsMode).
+enum class InputsMode {
+  Fixed = 0,       ///< held at the initial position for the whole run
+  TimeSeries = 1,  ///< moved by the time series of InputsFile
+};
+
+/// One turbine's entry of the driver's Initial Positions table.
+struct InitialPlacement {
+  /// (ref_X, ref_Y): the turbine's reference point in the farm, m (zero outside FAST.Farm).
+  Eigen::Vector2d reference = Eigen::Vector2d::Zero();
+  /// (surge, sway, heave) in m and (roll, pitch, yaw) in rad, whatever unit the file used.
+  Pose pose;
+};
+
+/// An OpenFAST MoorDyn driver file (md_driver.inp), read by read_md_driver().
+///
+/// Layout: free header lines up to the first `---` line; the ENVIRONMENTAL CONDITIONS rows
+/// (Gravity, rhoW, WtrDpth); `---`; the MOORDYN rows (MDInputFile, OutRootName, TMax, dtC,
+/// InputsMode, InputsFile, NumTurbines, optionally SeaStateFile); `---` Initial Positions, two
+/// header rows (names, units) and MAX(1, NumTurbines) rows `refX refY surge sway heave roll pitch
+/// yaw`; a line starting with `END`. A value row is "value name - description": values are found by
+/// their name (case-insensitive, in any order and section; rows with other names are ignored with a
+/// warning). String values may be quoted ("a b.dat") or bare (test.dat).
+///
+/// Angles: the unit row of the Initial Positions table says "(deg)" (newer files) or "(rad)" (older
+/// ones) for each of roll, pitch and yaw, and the value is converted to rad accordingly. A unit
+/// that is neither (md_Node_Check_N20 writes "(m)") is read as degrees, the rule of the current
+/// reference driver, which multiplies the three angles by pi/180 whatever the unit row says; a
+/// warning records it.
+///
+/// Timing rule of the reference driver (OpenFAST modules/moordyn/src/MoorDyn_Driver.f90), for the
+/// engine that runs a driver file; nothing of it is stored here:
+/// - With InputsMode 1, TMax is first cut to the last time of the InputsFile if that is earlier.
+/// - It runs nt = int(TMax/dtC - 1) coupling steps (truncated toward zero): step i = 1..nt advances
+///   the mooring from t = (i-1) dtC to t = i dtC, so the last state is at nt dtC, one coupling step
+///   short of TMax (TMax 60, dtC 0.0125 -> 4799 steps, last time 59.9875 s).
+/// - MoorDyn reduces its own step dtM so that dtC holds a whole number of steps, and writes an
+///   output row only when t is a multiple of dtOut (every coupling step when dtOut is 0). In the
+///   reference outputs, md_5MW_OC4Semi (v2.0.0, no dtOut) has a t = 0 row and 4800 rows to
+///   59.9875 s; the cases with dtOut > 0 start at t = dtOut.
+/// - With InputsMode 1 the motion is interpolated linearly at t = (i-1) dtC, then smoothed by a
+///   forward-backward first-order filter (0.1 new + 0.9 previous); velocities and accelerations are
+///   central differences of the smoothed series, smoothed again (0.1/0.9, then 0.2/0.8). Columns
+///   are the coupled objects' DOFs in deck order: 6 per coupled body or rod, 3 per coupled point,
+///   in world coordinates (absolute positions, not offsets).
+struct DriverFile {
+  std::string path;             ///< the driver file as given to read_md_driver()
+  double gravity = 9.80665;     ///< [Gravity] m/s^2
+  double water_density = 1025;  ///< [rhoW] kg/m^3
+  double depth = 0.0;           ///< [WtrDpth] m
+  std::string deck_path;        ///< [MDInputFile] resolved against the driver's folder
+  std::string out_root;         ///< [OutRootName] as written (see output_path())
+  double tmax = 0.0;            ///< [TMax] s
+  double dt_coupling = 0.0;     ///< [dtC] s
+  InputsMode inputs_mode = InputsMode::Fixed;  ///< [InputsMode]
+  std::string inputs_path;    ///< [InputsFile] resolved against the driver's folder; "" when none
+  int turbines = 0;           ///< [NumTurbines] (0: OpenFAST mode, one platform)
+  std::string seastate_path;  ///< [SeaStateFile] resolved; "" when the file has none
+  /// The Initial Positions table: MAX(1, turbines) entries.
+  std::vector<InitialPlacement> initial;
+  /// Notes on things read leniently ("file:line: message"), e.g. an unrecognised angle unit.
+  std::vector<std::string> warnings;
+
+  /// Where the reference driver writes its output: `<folder of the driver>/<OutRootName>.MD.out`
+  /// (OutRootName taken as is when it is an absolute path).
+  std::string output_path() const;
+};
+
+/// Reads an OpenFAST MoorDyn driver file. Throws InputError at "file:line" for a malformed or
+/// out-of-range value (Gravity, rhoW, WtrDpth and dtC must be > 0, TMax >= dtC, InputsMode 0 or 1,
+/// InputsFile given when InputsMode is 1, NumTurbines >= 0), a missing value (named, at the line
+/// where the value rows end), a short Initial Positions table or a missing END line.
+DriverFile read_md_driver(const std::string& path);
+/// Parses driver file text; `path` stands for the file in messages and anchors relative paths.
+DriverFile parse_md_driver(std::string_view text, const std::string& path);
+
+/// A table of prescribed motion: time and one or more channels, e.g. the fairlead coordinates.
+struct MotionSeries {
+  std::string time_name;           ///< name of the first column ("Time"); "" when unnamed
+  std::vector<std::string> names;  ///< names of the value columns (values.cols() of them) or empty
+  Eigen::VectorXd time;            ///< s, strictly increasing, at least one sample
+  Eigen::MatrixXd values;          ///< rows = samples, cols = channels (columns after time)
+
+  /// The channels at time t, interpolated linearly between samples and held at the first or last
+  /// sample outside the range. Throws Error when t is not finite.
+  Eigen::VectorXd sample(double t) const;
+  /// The same into `out` (resized when needed, no allocation otherwise).
+  void sample(double t, Eigen::VectorXd& out) const;
+};
+
+/// Reads a whitespace-separated numeric table (tabs, spaces; LF or CRLF). Lines starting with '#'
+/// are comments, except that a '#' line before the data whose names match the column count gives
+/// the column names ("# Time CON4PX CON4PY ..."); a non-comment row before the data whose first
+/// field is not a number is a row of names too (the first such row counts, later ones such as
+/// units are skipped). Data rows must all have the same number of columns (at least 2) and
+/// strictly increasing times in the first column. Throws InputError at "file:line" otherwise.
+MotionSeries read_motion_file(const std::string& path);
+/// Parses motion table text; `name` stands for the file in messages.
+MotionSeries parse_motion_table(std::string_view text, const std::string& name);
+
+}  // namespace moorsim

@@ -1,0 +1,67 @@
+// moorsim: running a dynamic simulation from files - an OpenFAST MoorDyn driver file, or a deck
+// with a prescribed motion - and writing its time series. The engine is moorsim/dynamics.hpp; this
+// layer reads and writes files.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "moorsim/dynamics.hpp"
+#include "moorsim/io.hpp"
+#include "moorsim/output.hpp"
+
+namespace moorsim {
+
+/// How a run reports and what it writes besides the time series.
+struct RunSettings {
+  OutputFormat format = OutputFormat::MoorDynOut;
+  /// Directory for VTK snapshots (.vtp per output row and a .pvd index); empty: none.
+  std::string vtk_directory;
+  /// Called after every coupling step with the fraction of the run done (0..1); may be empty.
+  std::function<void(double)> progress;
+  /// Node files: one time series per line whose deck asks for node outputs (LineOutputs), beside
+  /// the main output as `<root>.Line<id>.out`.
+  bool node_files = true;
+};
+
+/// What a run produced.
+struct SimulationResult {
+  std::vector<std::string> names;  ///< channel names (without Time)
+  std::vector<std::string> units;
+  std::vector<double> time;  ///< output times, s
+  Eigen::MatrixXd values;    ///< rows = output times, cols = channels
+  InitialConditionSummary initial;
+  double mooring_step = 0.0;  ///< dtM actually used, s
+  int coupling_steps = 0;
+  std::string output_path;  ///< the time-series file written ("" if none)
+  std::vector<std::string> warnings;
+};
+
+/// Runs an OpenFAST MoorDyn driver file (md_driver.inp): reads its deck, relaxes the initial state
+/// if the deck asks for it, runs int(TMax/dtC - 1) coupling steps with the coupled points fixed
+/// (InputsMode 0) or following the InputsFile (InputsMode 1), and writes `<OutRootName>.MD.out`
+/// beside the driver with a row every dtOut.
+SimulationResult run_driver(const std::string& driver_path, const RunSettings& settings = {});
+
+/// Settings of `moorsim simulate`.
+struct SimulateSettings {
+  double tmax = 0.0;         ///< s
+  double dt_coupling = 0.0;  ///< s
+  /// Motion file (moorsim/driver.hpp's read_motion_file): either 3 columns per coupled point
+  /// (absolute world positions, MoorDyn's InputsFile convention) or 6 columns of vessel motion
+  /// (surge, sway, heave in m; roll, pitch, yaw in degrees) about the deck positions. Empty:
+  /// coupled points held. Rows before t = 0 are a lead-in: the run starts at the first time of the
+  /// file.
+  std::string motion_path;
+  std::string output_path;  ///< the time-series file to write (required)
+  ReadOptions read;         ///< environment overrides for the deck
+};
+
+/// Runs a deck (MoorDyn layout) for `tmax` seconds.
+SimulationResult simulate_deck(const std::string& deck_path, const SimulateSettings& settings,
+                               const RunSettings& run = {});
+
+}  // namespace moorsim

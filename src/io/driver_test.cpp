@@ -1,0 +1,375 @@
+// Tests of the MoorDyn driver-file reader and the motion time-series reader (moorsim/driver.hpp).
+#include "moorsim/driver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace moorsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Values read from a file are compared exactly up to decimal round-off; degrees turned into
+// radians to a few ulps.
+constexpr double kReadTol = 1e-12;
+
+const std::string kRtest = std::string(MOORSIM_SHARED_DIR) + "/validation/rtest-moordyn";
+const std::string kZzp1 =
+    std::string(MOORSIM_SHARED_DIR) + "/validation/orcaflex-chain/QuasiStatic/ZZP1_A1.txt";
+const std::string kData = std::string(MOORSIM_SOURCE_DIR) + "/tests/data/driver";
+
+double deg(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
+
+// --- the r-test driver files
+// ---------------------------------------------------------------------
+
+struct RealDriver {
+  const char* file;  // under rtest-moordyn/
+  double depth;
+  const char* deck;  // file name of MDInputFile
+  const char* out_root;
+  double tmax;
+  double dtc;
+  InputsMode mode;
+  const char* inputs;  // file name of InputsFile, "" for none
+  double surge;
+  double pitch;        // rad
+  bool angle_warning;  // the unit row gives neither (deg) nor (rad)
+};
+
+const RealDriver kRealDrivers[] = {
+    {"md_5MW_OC4Semi/md_driver.inp", 200.0, "moordyn.dat", "driver", 60.0, 0.0125,
+     InputsMode::TimeSeries, "ptfm_motion.dat", 5.0, deg(1.9), false},
+    {"md_5MW_OC4Semi/md_driver_first20s.inp", 200.0, "moordyn.dat", "driver", 20.0, 0.0125,
+     InputsMode::TimeSeries, "ptfm_motion_first20s.dat", 5.0, deg(1.9), false},
+    {"md_Node_Check_N20/md_driver.inp", 600.0, "test.dat", "driver1", 60.0225, 0.0125,
+     InputsMode::Fixed, "", 0.0, 0.0, true},
+    {"md_cable/md_driver.inp", 600.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
+     0.0, 0.0, false},
+    {"md_case2/md_driver.inp", 200.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
+     0.0, 0.0, false},
+    {"md_case5/md_driver.inp", 200.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
+     0.0, 0.0, false},
+};
+
+TEST(MdDriver, ReadsEveryRtestDriverFile) {
+  std::set<std::string> covered;
+  for (const RealDriver& r : kRealDrivers) {
+    SCOPED_TRACE(r.file);
+    const std::string path = kRtest + "/" + r.file;
+    const fs::path folder = fs::path(path).parent_path();
+    covered.insert(fs::path(path).lexically_normal().string());
+    const DriverFile d = read_md_driver(path);
+    EXPECT_EQ(d.path, path);
+    EXPECT_NEAR(d.gravity, 9.80665, kReadTol);
+    EXPECT_NEAR(d.water_density, 1025.0, kReadTol);
+    EXPECT_NEAR(d.depth, r.depth, kReadTol);
+    EXPECT_EQ(d.deck_path, (folder / r.deck).string());
+    EXPECT_TRUE(fs::exists(d.deck_path)) << d.deck_path;
+    EXPECT_EQ(d.out_root, r.out_root);
+    EXPECT_EQ(d.output_path(), (folder / (std::string(r.out_root) + ".MD.out")).string());
+    EXPECT_NEAR(d.tmax, r.tmax, kReadTol);
+    EXPECT_NEAR(d.dt_coupling, r.dtc, kReadTol);
+    EXPECT_EQ(d.inputs_mode, r.mode);
+    if (std::string(r.inputs).empty()) {
+      EXPECT_EQ(d.inputs_path, "");
+    } else {
+      EXPECT_EQ(d.inputs_path, (folder / r.inputs).string());
+    }
+    EXPECT_EQ(d.turbines, 0);
+    EXPECT_EQ(d.seastate_path, "");
+    ASSERT_EQ(d.initial.size(), 1u);
+    const InitialPlacement& p = d.initial[0];
+    EXPECT_EQ(p.reference, Eigen::Vector2d::Zero());
+    EXPECT_NEAR(p.pose.translation.x(), r.surge, kReadTol);
+    EXPECT_NEAR(p.pose.translation.y(), 0.0, kReadTol);
+    EXPECT_NEAR(p.pose.translation.z(), 0.0, kReadTol);
+    EXPECT_NEAR(p.pose.rotation.x(), 0.0, kReadTol);
+    EXPECT_NEAR(p.pose.rotation.y(), r.pitch, kReadTol);
+    EXPECT_NEAR(p.pose.rotation.z(), 0.0, kReadTol);
+    if (r.angle_warning) {
+      ASSERT_EQ(d.warnings.size(), 1u);
+      EXPECT_TRUE(std::regex_search(
+          d.warnings[0], std::regex(R"(md_driver\.inp:18: angle unit neither \(deg\) nor \(rad\) )"
+                                    R"(for roll_init '\(m\)', pitch_init '\(m\)', yaw_init)")))
+          << d.warnings[0];
+    } else {
+      EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+    }
+  }
+  // The table covers every driver file of the r-test folder.
+  for (const auto& entry : fs::recursive_directory_iterator(kRtest)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("md_driver", 0) == 0 && entry.path().extension() == ".inp") {
+      EXPECT_TRUE(covered.count(entry.path().lexically_normal().string())) << entry.path();
+    }
+  }
+}
+
+TEST(MdDriver, PitchInDegreesBecomesRadians) {
+  const DriverFile d = read_md_driver(kRtest + "/md_5MW_OC4Semi/md_driver.inp");
+  EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.y(), 1.9 * std::numbers::pi / 180.0);
+  EXPECT_NEAR(d.initial[0].pose.rotation.y(), 0.0331612557878923, 1e-15);
+}
+
+TEST(MdDriver, ReadsReorderedValuesExtraRowsAndSeveralTurbines) {
+  const std::string path = kData + "/farm_reordered.inp";
+  const fs::path folder = fs::path(path).parent_path();
+  const DriverFile d = read_md_driver(path);
+  EXPECT_NEAR(d.gravity, 9.81, kReadTol);
+  EXPECT_NEAR(d.water_density, 1025.0, kReadTol);
+  EXPECT_NEAR(d.depth, 1000.0, kReadTol);
+  EXPECT_EQ(d.deck_path, (folder / "../decks/farm deck.dat").string());
+  EXPECT_EQ(d.out_root, "driver farm");
+  EXPECT_EQ(d.output_path(), (folder / "driver farm.MD.out").string());
+  EXPECT_NEAR(d.tmax, 100.0, kReadTol);
+  EXPECT_NEAR(d.dt_coupling, 0.05, kReadTol);
+  EXPECT_EQ(d.inputs_mode, InputsMode::TimeSeries);
+  EXPECT_EQ(d.inputs_path, (folder / "motions/ptfm motion.dat").string());
+  EXPECT_EQ(d.seastate_path, (folder / "seastate.dat").string());
+  EXPECT_EQ(d.turbines, 2);
+  ASSERT_EQ(d.initial.size(), 2u);
+  EXPECT_EQ(d.initial[0].reference, Eigen::Vector2d(0.0, 0.0));
+  EXPECT_EQ(d.initial[0].pose.translation, Eigen::Vector3d(1.5, -2.0, 0.25));
+  // Units per column: roll and yaw in rad, pitch in deg.
+  EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.x(), 0.01);
+  EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.y(), deg(2.0));
+  EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.z(), 0.5);
+  EXPECT_EQ(d.initial[1].reference, Eigen::Vector2d(1000.0, -500.0));
+  EXPECT_EQ(d.initial[1].pose.translation, Eigen::Vector3d::Zero());
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0], path + ":13: unknown value 'ExtraValue' ignored");
+}
+
+const char* const kMinimal = R"(title
+---
+9.80665 Gravity
+1025 rhoW
+200 WtrDpth
+---
+"/abs/decks/deck.dat" MDInputFile
+"/abs/out/run" OutRootName
+10 TMax
+0.5 dtC
+1 InputsMode
+/abs/motion.dat InputsFile
+0 NumTurbines
+--- Initial Positions ---
+names
+units
+0 0 0 0 0 0.1 0.2 0.3
+END
+)";
+
+TEST(MdDriver, KeepsAbsolutePathsAndReadsUnknownAngleUnitsAsDegrees) {
+  const DriverFile d = parse_md_driver(kMinimal, "/somewhere/else/drv.inp");
+  EXPECT_EQ(d.deck_path, "/abs/decks/deck.dat");
+  EXPECT_EQ(d.inputs_path, "/abs/motion.dat");
+  EXPECT_EQ(d.output_path(), "/abs/out/run.MD.out");
+  // The unit row "units" has no angle units: degrees, with a warning.
+  EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.x(), deg(0.1));
+  EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.z(), deg(0.3));
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0].rfind("/somewhere/else/drv.inp:16: angle unit", 0), 0u) << d.warnings[0];
+}
+
+TEST(MdDriver, PathsOfADriverInTheWorkingFolderStayRelative) {
+  std::string text = kMinimal;
+  text.replace(text.find("\"/abs/decks/deck.dat\""), 21, "deck.dat");
+  text.replace(text.find("\"/abs/out/run\""), 14, "run");
+  const DriverFile d = parse_md_driver(text, "drv.inp");
+  EXPECT_EQ(d.deck_path, "deck.dat");
+  EXPECT_EQ(d.output_path(), "run.MD.out");
+}
+
+TEST(MdDriver, MissingFileIsAnInputError) {
+  const std::string path = kData + "/no_such_driver.inp";
+  try {
+    read_md_driver(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot open file", 0), 0u) << e.what();
+  }
+}
+
+// --- the motion files
+// ----------------------------------------------------------------------------
+
+TEST(MotionFile, ReadsTheOc4PlatformMotion) {
+  const MotionSeries m = read_motion_file(kRtest + "/md_5MW_OC4Semi/ptfm_motion_first20s.dat");
+  EXPECT_EQ(m.time_name, "Time");
+  const std::vector<std::string> names = {"CON4PX", "CON4PY", "CON4PZ", "CON5PX", "CON5PY",
+                                          "CON5PZ", "CON6PX", "CON6PY", "CON6PZ"};
+  EXPECT_EQ(m.names, names);
+  // t = 0 to 20.925 s every 0.0125 s.
+  ASSERT_EQ(m.time.size(), 1675);
+  ASSERT_EQ(m.values.cols(), 9);
+  EXPECT_EQ(m.time[0], 0.0);
+  EXPECT_NEAR(m.time[1674], 20.925, kReadTol);
+  EXPECT_EQ(m.values(0, 0), 24.9587714143010);
+  EXPECT_EQ(m.values(0, 2), -14.6695534912171);
+  EXPECT_EQ(m.values(1, 4), -0.0000000135406);
+  EXPECT_EQ(m.values(1674, 0), 27.6064433653263);
+
+  // Halfway between the first two samples; held outside the range.
+  const Eigen::VectorXd mid = m.sample(0.00625);
+  EXPECT_NEAR(mid[0], 0.5 * (24.9587714143010 + 24.9587770741640), kReadTol);
+  EXPECT_EQ(m.sample(0.0), m.values.row(0).transpose());
+  EXPECT_EQ(m.sample(-5.0), m.values.row(0).transpose());
+  EXPECT_EQ(m.sample(1e6), m.values.row(1674).transpose());
+  EXPECT_EQ(m.sample(20.925), m.values.row(1674).transpose());
+  Eigen::VectorXd out;
+  m.sample(0.0125, out);
+  EXPECT_EQ(out, m.values.row(1).transpose());
+  EXPECT_THROW(m.sample(std::nan("")), Error);
+}
+
+TEST(MotionFile, ReadsTheOrcaflexHeaveMotionWithItsLeadIn) {
+  // Tab-separated, CRLF, no header, starting at t = -10 s.
+  const MotionSeries m = read_motion_file(kZzp1);
+  EXPECT_EQ(m.time_name, "");
+  EXPECT_TRUE(m.names.empty());
+  ASSERT_EQ(m.time.size(), 301);
+  ASSERT_EQ(m.values.cols(), 6);
+  EXPECT_EQ(m.time[0], -10.0);
+  EXPECT_NEAR(m.time[300], 20.0, kReadTol);
+  EXPECT_EQ(m.values(1, 2), 0.126);  // z at t = -9.9
+  EXPECT_NEAR(m.sample(-9.95)[2], 0.063, kReadTol);
+  EXPECT_EQ(m.sample(-20.0)[2], 0.0);
+  EXPECT_EQ(m.sample(19.9)[2], -0.126);
+}
+
+TEST(MotionFile, NamesFromAHeaderRowAndUnitsRowSkipped) {
+  const MotionSeries m = read_motion_file(kData + "/motion_named_header.dat");
+  // The first '#' line does not match the column count: the name row gives the names.
+  EXPECT_EQ(m.time_name, "Time");
+  EXPECT_EQ(m.names, (std::vector<std::string>{"surge", "heave"}));
+  ASSERT_EQ(m.time.size(), 3);
+  EXPECT_EQ(m.sample(1.5), Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(m.sample(0.25), Eigen::Vector2d(0.5, -0.25));
+}
+
+TEST(MotionFile, SingleSampleHoldsEverywhere) {
+  const MotionSeries m = parse_motion_table("5.0 1 2 3\n", "one.dat");
+  EXPECT_EQ(m.sample(-1.0), Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(m.sample(9.0), Eigen::Vector3d(1, 2, 3));
+}
+
+// --- malformed files
+// -----------------------------------------------------------------------------
+
+enum class Reader { Driver, Motion };
+
+struct Malformed {
+  const char* file;
+  Reader reader;
+  int line;
+  const char* pattern;  // ECMAScript regex searched in the message after "file:line: "
+};
+
+// Keep in step with tests/data/driver/README.md.
+const Malformed kMalformed[] = {
+    {"missing_value.inp", Reader::Driver, 14,
+     R"(^missing value TMax \(expected a row '<value> TMax - <description>' before the Initial )"
+     R"(Positions section\)$)"},
+    {"bad_number.inp", Reader::Driver, 11, R"(^dtC: expected a number, got '0\.0O1'$)"},
+    {"missing_end.inp", Reader::Driver, 18,
+     R"(^missing END line after the Initial Positions table$)"},
+    {"binary_garbage.inp", Reader::Driver, 1,
+     R"(^binary data \(byte 0x1F at column 1\): not a text deck$)"},
+    {"empty.inp", Reader::Driver, 1, R"(^the driver file is empty$)"},
+    {"inputs_mode_7.inp", Reader::Driver, 12,
+     R"(^InputsMode must be 0 \(fixed at the initial position\) or 1 \(time series\), got 7$)"},
+    {"negative_dtc.inp", Reader::Driver, 11, R"(^dtC must be > 0 s, got -0\.001$)"},
+    {"tmax_below_dtc.inp", Reader::Driver, 10,
+     R"(^TMax \(0\.0005 s\) must be at least dtC \(0\.001 s\)$)"},
+    {"nan.inp", Reader::Driver, 4, R"(^Gravity: expected a finite number, got 'NaN'$)"},
+    {"duplicate_value.inp", Reader::Driver, 12,
+     R"(^TMax given twice \(first at .*duplicate_value\.inp:10\)$)"},
+    {"short_positions.inp", Reader::Driver, 19,
+     R"(^the Initial Positions table ends after 1 row\(s\); MAX\(1, NumTurbines = 2\) = 2 are )"
+     R"(needed$)"},
+    {"position_columns.inp", Reader::Driver, 18,
+     R"(^expected 8 numbers \(ref_X ref_Y surge_init .* yaw_init\), found 7$)"},
+    {"position_bad_number.inp", Reader::Driver, 18,
+     R"(^column pitch_init: expected a number, got '1\.9deg'$)"},
+    {"inputs_file_empty.inp", Reader::Driver, 13,
+     R"(^InputsMode is 1 \(time series\) but InputsFile is empty$)"},
+    {"no_positions_section.inp", Reader::Driver, 14, R"(^missing the Initial Positions section)"},
+    {"missing_header_rows.inp", Reader::Driver, 16,
+     R"(^expected the column-name row of the Initial Positions table, found data$)"},
+    {"unterminated_quote.inp", Reader::Driver, 8, R"(^unterminated quoted string '"moordyn\.dat)"},
+    {"bad_integer.inp", Reader::Driver, 14, R"(^NumTurbines: expected an integer, got '1\.5'$)"},
+    {"extra_position_row.inp", Reader::Driver, 19,
+     R"(^expected END after the 1 row\(s\) of the Initial Positions table \(NumTurbines = 0\), )"
+     R"(found '0 )"},
+    {"early_end.inp", Reader::Driver, 15, R"(^END before the Initial Positions section)"},
+    {"no_section.inp", Reader::Driver, 5,
+     R"(^no section line \('---'\) found: not a MoorDyn driver file$)"},
+    {"missing_name.inp", Reader::Driver, 10,
+     R"(^expected 'value name - description', found only '60'$)"},
+    {"motion_column_count.dat", Reader::Motion, 4,
+     R"(^expected 4 columns like the first data row \(line 2\), found 3$)"},
+    {"motion_time_not_increasing.dat", Reader::Motion, 4,
+     R"(^time 0\.0125 s does not follow the previous row's 0\.0125 s \(line 3\): times must )"
+     R"(increase strictly$)"},
+    {"motion_time_decreasing.dat", Reader::Motion, 4,
+     R"(^time 0\.0125 s does not follow the previous row's 0\.025 s \(line 3\))"},
+    {"motion_bad_number.dat", Reader::Motion, 3,
+     R"(^column CON4PY: expected a number, got '35\.3B'$)"},
+    {"motion_nan.dat", Reader::Motion, 4,
+     R"(^column CON4PY: expected a finite number, got 'nan'$)"},
+    {"motion_empty.dat", Reader::Motion, 1, R"(^the motion file is empty$)"},
+    {"motion_no_data.dat", Reader::Motion, 2, R"(^the motion file has no data rows$)"},
+    {"motion_names_count.dat", Reader::Motion, 1,
+     R"(^the name row has 3 names but the data rows have 4 columns \(first data row at line 2\)$)"},
+    {"motion_one_column.dat", Reader::Motion, 1,
+     R"(^expected at least 2 columns \(time and a channel\), found 1$)"},
+    {"motion_binary.dat", Reader::Motion, 2, R"(^binary data \(byte 0x00 at column 5\))"},
+};
+
+TEST(MalformedInputs, FailAtTheRightLineWithTheRightMessage) {
+  std::set<std::string> listed;
+  for (const Malformed& m : kMalformed) {
+    SCOPED_TRACE(m.file);
+    listed.insert(m.file);
+    const std::string path = kData + "/malformed/" + m.file;
+    ASSERT_TRUE(fs::exists(path));
+    try {
+      if (m.reader == Reader::Driver) {
+        read_md_driver(path);
+      } else {
+        read_motion_file(path);
+      }
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      const std::string prefix = path + ":" + std::to_string(m.line) + ": ";
+      ASSERT_EQ(what.substr(0, prefix.size()), prefix) << what;
+      EXPECT_TRUE(std::regex_search(what.substr(prefix.size()), std::regex(m.pattern))) << what;
+      EXPECT_EQ(e.where().file, path);
+      EXPECT_EQ(e.where().line, m.line);
+      EXPECT_EQ(e.message(), what.substr(prefix.size()));
+    }
+  }
+  EXPECT_GE(listed.size(), 11u);
+  // Every file of the folder is listed above.
+  for (const auto& entry : fs::directory_iterator(kData + "/malformed")) {
+    const std::string name = entry.path().filename().string();
+    if (name != "README.md") {
+      EXPECT_TRUE(listed.count(name)) << name << " is not in kMalformed";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace moorsim

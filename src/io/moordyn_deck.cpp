@@ -1,0 +1,1273 @@
+// The MoorDyn input-deck reader.
+//
+// A MoorDyn deck is a free-form preamble followed by sections, each introduced by a rule line such
+// as "------- LINE TYPES -------". Table sections start with a column-name row and a unit row
+// (OpenFAST's MoorDyn-F v1 adds a count row, "3 NLines - number of lines", before them); OPTIONS
+// rows are "value name [comment]"; OUTPUTS lists channel names up to END, a rule line or the end of
+// the file. Three layouts are read, told apart by their column-name rows (MoorDyn itself reads
+// columns by position, so the header is what says which order the author meant):
+//   current (v2)       LINE TYPES  TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx [Cl dF cF]
+//                      POINTS      ID Attachment X Y Z Mass Volume CdA Ca
+//                      LINES       ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
+//   older (MoorDyn-F,  LINE TYPES / LINE DICTIONARY  Name Diam MassDen EA BA/-zeta Can Cat Cdn Cdt
+//   first generation)  CONNECTION / NODE PROPERTIES  Node Type X Y Z M V FX FY FZ CdA CA
+//                      LINE PROPERTIES / LINES       Line LineType UnstrLen NumSegs NodeAnch
+//                      NodeFair
+//                                                    Flags/Outputs
+// Each table may use either layout (md_cable-style decks mix a LINE DICTIONARY section name with
+// current columns). `!`, `#` and `%` start a comment in data, option and output rows (MoorDyn v2).
+// Where this reader is stricter than MoorDyn (whole-token numbers, exact column counts, unknown
+// attachments, line types, channels and output letters refused) the message says what it expected.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "io/text.hpp"
+#include "moorsim/io.hpp"
+
+namespace moorsim {
+namespace {
+
+using detail::iequals;
+using detail::located;
+using detail::require_integer;
+using detail::require_number;
+using detail::split_fields;
+using detail::to_lower;
+using detail::trim;
+
+// --- sections
+// -------------------------------------------------------------------------------------------------
+
+enum class Kind { LineTypes, Points, Lines, Options, Outputs, Unsupported, Other };
+
+struct SectionName {
+  std::string_view name;
+  Kind kind;
+};
+
+// Section names as MoorDyn's readers (v2 C and F, v1 C and F) recognise them.
+constexpr SectionName kSectionNames[] = {
+    {"LINE TYPES", Kind::LineTypes},
+    {"LINE DICTIONARY", Kind::LineTypes},
+    {"POINTS", Kind::Points},
+    {"POINT PROPERTIES", Kind::Points},
+    {"CONNECTION PROPERTIES", Kind::Points},
+    {"NODE PROPERTIES", Kind::Points},
+    {"CONNECTIONS", Kind::Points},
+    {"LINES", Kind::Lines},
+    {"LINE PROPERTIES", Kind::Lines},
+    {"OPTIONS", Kind::Options},
+    {"SOLVER OPTIONS", Kind::Options},
+    {"OUTPUTS", Kind::Outputs},
+    // MoorDyn v2 sections moorsim does not model yet: refused when they hold data.
+    {"ROD TYPES", Kind::Unsupported},
+    {"RODS", Kind::Unsupported},
+    {"ROD PROPERTIES", Kind::Unsupported},
+    {"ROD LIST", Kind::Unsupported},
+    {"BODIES", Kind::Unsupported},
+    {"BODY PROPERTIES", Kind::Unsupported},
+    {"BODY LIST", Kind::Unsupported},
+    {"EXTERNAL LOADS", Kind::Unsupported},
+    {"FAILURE", Kind::Unsupported},
+    {"CONTROL", Kind::Unsupported},
+    {"SYROPE IC", Kind::Unsupported},
+};
+
+constexpr std::string_view kSectionList =
+    "LINE TYPES, POINTS, LINES, OPTIONS, OUTPUTS (and ROD TYPES, RODS, BODIES, EXTERNAL LOADS, "
+    "FAILURE, CONTROL, which moorsim does not support yet)";
+
+// One non-blank row of the deck, trimmed, as written (comments not yet removed).
+struct Row {
+  SourceLocation where;
+  std::string_view text;
+};
+
+struct Section {
+  Kind kind = Kind::Other;
+  std::string title;  // the matched name ("LINE DICTIONARY") or, for Other, the deck's words
+  SourceLocation where;
+  SourceLocation end;  // the rule line that ends it, or the last line of the file
+  bool ends_at_eof = true;
+  std::vector<Row> rows;
+};
+
+struct SplitDeck {
+  std::vector<Row> preamble;  // rows before the first section
+  std::vector<Section> sections;
+  SourceLocation last_line;
+};
+
+bool has_letter(std::string_view s) {
+  return std::any_of(s.begin(), s.end(),
+                     [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); });
+}
+
+// The words of a rule line without its dashes: "---- LINE  TYPES ---" -> "LINE TYPES".
+std::string rule_title(std::string_view line) {
+  while (!line.empty() && (line.front() == '-' || line.front() == '=' || line.front() == ' ' ||
+                           line.front() == '\t')) {
+    line.remove_prefix(1);
+  }
+  while (!line.empty() && (line.back() == '-' || line.back() == '=' || line.back() == ' ' ||
+                           line.back() == '\t' || line.back() == '\r')) {
+    line.remove_suffix(1);
+  }
+  std::string out;
+  for (const auto f : split_fields(line)) {
+    if (!out.empty()) out += ' ';
+    out += f;
+  }
+  return out;
+}
+
+// The section a title names: an exact match first, else the longest known name it contains.
+const SectionName* classify(std::string_view title) {
+  for (const SectionName& s : kSectionNames) {
+    if (iequals(title, s.name)) return &s;
+  }
+  const SectionName* best = nullptr;
+  for (const SectionName& s : kSectionNames) {
+    if (detail::icontains(title, s.name) && (best == nullptr || s.name.size() > best->name.size()))
+      best = &s;
+  }
+  return best;
+}
+
+bool is_rule(std::string_view t) {
+  return t.size() >= 2 && t[0] == '-' && t[1] == '-';
+}
+
+SplitDeck split_sections(std::string_view text, const std::string& name) {
+  const std::vector<detail::TextLine> lines = detail::split_lines(text, name);
+  const bool empty = std::all_of(lines.begin(), lines.end(),
+                                 [](const detail::TextLine& l) { return trim(l.text).empty(); });
+  if (empty) throw InputError(SourceLocation{name, 1}, "the deck is empty");
+
+  SplitDeck deck;
+  deck.last_line = SourceLocation{name, lines.back().number};
+  int current = -1;  // index into deck.sections, -1: none open
+  // The letterless rule line that closed the last section, if one did.
+  std::optional<SourceLocation> closing_rule;
+  for (const auto& line : lines) {
+    const std::string_view t = trim(line.text);
+    if (t.empty()) continue;
+    const SourceLocation where{name, line.number};
+    if (is_rule(t)) {
+      const std::string title = rule_title(t);
+      if (current >= 0) {
+        deck.sections[current].end = where;
+        deck.sections[current].ends_at_eof = false;
+      }
+      if (!has_letter(title)) {
+        // A separator: it ends the open section (MoorDyn stops reading a table at a rule line).
+        if (current >= 0) closing_rule = where;
+        current = -1;
+        continue;
+      }
+      const SectionName* known = classify(title);
+      if (known == nullptr && deck.sections.empty()) {
+        continue;  // a title rule in the preamble ("--- MoorDyn Input File ---")
+      }
+      Section s;
+      s.kind = known != nullptr ? known->kind : Kind::Other;
+      s.title = known != nullptr ? std::string(known->name) : title;
+      s.where = where;
+      s.end = deck.last_line;
+      if (s.kind != Kind::Other) {
+        for (const Section& other : deck.sections) {
+          if (other.kind == s.kind && other.kind != Kind::Unsupported) {
+            throw InputError(where, fmt::format("section {} given twice (first at {}, as {})",
+                                                s.title, other.where.str(), other.title));
+          }
+        }
+      }
+      deck.sections.push_back(std::move(s));
+      current = static_cast<int>(deck.sections.size()) - 1;
+      closing_rule.reset();
+      continue;
+    }
+    if (current >= 0) {
+      deck.sections[current].rows.push_back(Row{where, t});
+    } else if (deck.sections.empty()) {
+      deck.preamble.push_back(Row{where, t});
+    } else {
+      throw InputError(
+          where, fmt::format("text outside any section (the rule line at {} ended the section "
+                             "above; a section starts with a line such as '--- LINES ---')",
+                             closing_rule ? closing_rule->str() : std::string("?")));
+    }
+  }
+  return deck;
+}
+
+const Section* find_section(const SplitDeck& deck, Kind kind) {
+  for (const Section& s : deck.sections) {
+    if (s.kind == kind) return &s;
+  }
+  return nullptr;
+}
+
+// `text` up to its first comment character (MoorDyn v2: '!', '#', '%').
+std::string_view strip_comment(std::string_view text) {
+  const auto at = text.find_first_of("!#%");
+  return trim(at == std::string_view::npos ? text : text.substr(0, at));
+}
+
+// --- tables
+// ---------------------------------------------------------------------------------------------------
+
+struct DataRow {
+  SourceLocation where;
+  std::vector<std::string_view> fields;
+};
+
+struct Table {
+  std::vector<std::string_view> columns;  // the column-name row's words
+  std::vector<DataRow> rows;
+};
+
+// MoorDyn-F v1's count rows ("2  NTypes - number of LineTypes").
+bool is_count_row(const std::vector<std::string_view>& f) {
+  static constexpr std::string_view names[] = {"NTypes", "NConnects", "NLines", "NPoints",
+                                               "NNodes", "NRodTypes", "NRods",  "NBodies"};
+  if (f.size() < 2 || !detail::to_integer(f[0])) return false;
+  return std::any_of(std::begin(names), std::end(names),
+                     [&](std::string_view n) { return iequals(f[1], n); });
+}
+
+bool has_number(const std::vector<std::string_view>& fields) {
+  return std::any_of(fields.begin(), fields.end(),
+                     [](std::string_view f) { return detail::to_number(f).has_value(); });
+}
+
+Table read_table(const Section& s) {
+  Table table;
+  std::size_t i = 0;
+  std::optional<std::pair<int, SourceLocation>> count;
+  if (!s.rows.empty()) {
+    const auto f = split_fields(strip_comment(s.rows[0].text));
+    if (is_count_row(f)) {
+      count = std::make_pair(*detail::to_integer(f[0]), s.rows[0].where);
+      i = 1;
+    }
+  }
+  for (int header = 0; header < 2; ++header, ++i) {
+    const char* what = header == 0 ? "column-name" : "unit";
+    if (i >= s.rows.size()) {
+      throw InputError(
+          s.end, s.ends_at_eof ? fmt::format("the file ends inside the header of section {} "
+                                             "(expected its {} row)",
+                                             s.title, what)
+                               : fmt::format("section {} ends before its {} row", s.title, what));
+    }
+    const auto fields = split_fields(s.rows[i].text);
+    // Header rows hold names and units, never numbers: a number means the header rows are missing.
+    if (has_number(fields)) {
+      throw InputError(s.rows[i].where,
+                       fmt::format("expected the {} row of section {}, found data (each table "
+                                   "starts with a column-name row and a unit row)",
+                                   what, s.title));
+    }
+    if (header == 0) table.columns = fields;
+  }
+  for (; i < s.rows.size(); ++i) {
+    auto fields = split_fields(strip_comment(s.rows[i].text));
+    if (!fields.empty()) table.rows.push_back(DataRow{s.rows[i].where, std::move(fields)});
+  }
+  if (count && count->first != static_cast<int>(table.rows.size())) {
+    throw InputError(count->second, fmt::format("the count row says {} rows, section {} has {}",
+                                                count->first, s.title, table.rows.size()));
+  }
+  return table;
+}
+
+// Index of the first column named any of `names` (case-insensitive), or -1.
+int column_index(const std::vector<std::string_view>& columns,
+                 std::initializer_list<std::string_view> names) {
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    for (const auto n : names) {
+      if (iequals(columns[k], n)) return static_cast<int>(k);
+    }
+  }
+  return -1;
+}
+
+std::string join(const std::string_view* begin, const std::string_view* end) {
+  std::string out;
+  for (const auto* p = begin; p != end; ++p) {
+    if (!out.empty()) out += ' ';
+    out += *p;
+  }
+  return out;
+}
+
+enum class Layout { Current, Older };
+
+// --- LINE TYPES
+// -----------------------------------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 13> kTypeColumnsCurrent = {
+    "TypeName", "Diam", "Mass/m", "EA", "BA/-zeta", "EI", "Cd",
+    "Ca",       "CdAx", "CaAx",   "Cl", "dF",       "cF"};
+constexpr std::array<std::string_view, 9> kTypeColumnsOlder = {
+    "Name", "Diam", "MassDen", "EA", "BA/-zeta", "Can", "Cat", "Cdn", "Cdt"};
+
+Layout line_type_layout(const std::vector<std::string_view>& columns) {
+  // The older layout names its coefficients Can Cat Cdn Cdt; the current one has EI, CdAx, CaAx.
+  if (column_index(columns, {"Can", "Cat", "Cdn", "Cdt"}) >= 0) return Layout::Older;
+  if (column_index(columns, {"EI", "CdAx", "CaAx"}) >= 0) return Layout::Current;
+  return columns.size() == kTypeColumnsOlder.size() ? Layout::Older : Layout::Current;
+}
+
+// A token that was meant as a number (so an error, not a file name, when it does not parse).
+bool looks_numeric(std::string_view token) {
+  const auto digit = [&](std::size_t k) {
+    return k < token.size() && token[k] >= '0' && token[k] <= '9';
+  };
+  if (digit(0)) return true;
+  std::size_t k = 0;
+  if (k < token.size() && (token[k] == '+' || token[k] == '-')) ++k;
+  if (k < token.size() && token[k] == '.') ++k;
+  if (k > 0 && digit(k)) return true;  // "-1", ".5", "-.5" but not "./curve.txt"
+  double v = 0.0;
+  return detail::parse_number(token, v) == detail::NumberStatus::NotFinite;  // nan, inf
+}
+
+// A tension-strain table: three header lines, then rows "strain tension".
+std::vector<TensionStrainPoint> read_tension_curve(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  const auto lines = detail::split_lines(text, path);
+  std::vector<TensionStrainPoint> curve;
+  int headers = 0;
+  SourceLocation last{path, 0};
+  for (const auto& line : lines) {
+    const std::string_view t = strip_comment(line.text);
+    const SourceLocation where{path, line.number};
+    if (t.empty()) continue;
+    last = where;
+    const auto f = split_fields(t);
+    if (headers < 3) {
+      if (has_number(f)) {
+        throw InputError(where, fmt::format("expected header line {} of 3 of a tension-strain "
+                                            "file (title, column names, units), found data",
+                                            headers + 1));
+      }
+      ++headers;
+      continue;
+    }
+    if (f.size() != 2) {
+      throw InputError(where,
+                       fmt::format("expected 2 columns (Strain Tension), found {}", f.size()));
+    }
+    const TensionStrainPoint p{require_number(f[0], where, "Strain"),
+                               require_number(f[1], where, "Tension")};
+    if (!curve.empty() && !(p.strain > curve.back().strain)) {
+      throw InputError(where, fmt::format("strain must increase from row to row, got {} after {}",
+                                          p.strain, curve.back().strain));
+    }
+    curve.push_back(p);
+  }
+  if (curve.size() < 2) {
+    throw InputError(
+        last, fmt::format("a tension-strain file needs at least 2 rows, found {}", curve.size()));
+  }
+  return curve;
+}
+
+// EA: a number, or the name of a tension-strain file relative to the deck's folder.
+void read_axial_stiffness(std::string_view token, LineType& t, const SourceLocation& where,
+                          const std::string& deck_name) {
+  if (token.find('|') != std::string_view::npos) {
+    throw InputError(where, fmt::format("line type '{}': column EA: {} is a viscoelastic "
+                                        "(static|dynamic) stiffness, which is not supported yet",
+                                        t.name, detail::quoted(token)));
+  }
+  namespace fs = std::filesystem;
+  fs::path path(std::string{token});
+  if (path.is_relative()) path = fs::path(deck_name).parent_path() / path;
+  // A number, else a file name; a token meant as a number ("1.0D8", "nan") that names no file is
+  // reported as a bad number.
+  std::error_code ec;
+  if (detail::to_number(token) || (looks_numeric(token) && !fs::is_regular_file(path, ec))) {
+    t.axial_stiffness = require_number(token, where, "EA");
+    return;
+  }
+  try {
+    t.tension_curve = read_tension_curve(path.string());
+  } catch (const InputError& e) {
+    if (e.where().line > 0) throw;  // an error inside the curve file, at its own line
+    throw InputError(where, fmt::format("line type '{}': column EA: {} is not a number, and "
+                                        "reading it as a tension-strain file failed: {}",
+                                        t.name, detail::quoted(token), e.what()));
+  }
+  const auto& c = t.tension_curve;
+  t.axial_stiffness = (c[1].tension - c[0].tension) / (c[1].strain - c[0].strain);
+}
+
+std::vector<LineType> read_line_types(const Section& section, const std::string& deck_name,
+                                      std::vector<std::string>& warnings) {
+  const Table table = read_table(section);
+  if (table.rows.empty()) {
+    throw InputError(section.where, fmt::format("section {} has no data rows", section.title));
+  }
+  const Layout layout = line_type_layout(table.columns);
+  std::vector<LineType> types;
+  for (const DataRow& row : table.rows) {
+    const auto& f = row.fields;
+    if (layout == Layout::Current && (f.size() < 10 || f.size() > 13)) {
+      throw InputError(
+          row.where,
+          fmt::format("expected 10 columns ({}; optionally Cl dF cF), "
+                      "found {}",
+                      join(&kTypeColumnsCurrent[0], &kTypeColumnsCurrent[0] + 10), f.size()));
+    }
+    if (layout == Layout::Older && f.size() != kTypeColumnsOlder.size()) {
+      throw InputError(row.where,
+                       fmt::format("expected 9 columns ({}), found {}",
+                                   join(kTypeColumnsOlder.data(),
+                                        kTypeColumnsOlder.data() + kTypeColumnsOlder.size()),
+                                   f.size()));
+    }
+    LineType t;
+    t.name = std::string(f[0]);
+    t.source = row.where;
+    for (const LineType& other : types) {
+      if (other.name == t.name) {
+        throw InputError(row.where, fmt::format("line type '{}' defined twice (first at {})",
+                                                t.name, other.source.str()));
+      }
+    }
+    const auto number = [&](std::size_t k) {
+      return require_number(
+          f[k], row.where,
+          layout == Layout::Current ? kTypeColumnsCurrent[k] : kTypeColumnsOlder[k]);
+    };
+    t.diameter = number(1);
+    t.mass_per_length = number(2);
+    read_axial_stiffness(f[3], t, row.where, deck_name);
+    if (f[4].find('|') != std::string_view::npos) {
+      throw InputError(row.where, fmt::format("line type '{}': column BA/-zeta: {} is a static|"
+                                              "dynamic damping pair, which is not supported yet",
+                                              t.name, detail::quoted(f[4])));
+    }
+    t.internal_damping = number(4);  // negative: a damping ratio, kept as MoorDyn writes it
+    if (layout == Layout::Current) {
+      t.bending_stiffness = number(5);
+      t.drag_normal = number(6);
+      t.added_mass_normal = number(7);
+      t.drag_axial = number(8);
+      t.added_mass_axial = number(9);
+      for (std::size_t k = 10; k < f.size(); ++k)
+        number(k);
+      if (f.size() > 10) {
+        warnings.push_back(located(
+            row.where,
+            fmt::format(
+                "line type '{}': the VIV columns (Cl dF cF) have no effect in moorsim (yet)",
+                t.name)));
+      }
+    } else {
+      // The older order: Can (Ca), Cat (CaAx), Cdn (Cd), Cdt (CdAx).
+      t.added_mass_normal = number(5);
+      t.added_mass_axial = number(6);
+      t.drag_normal = number(7);
+      t.drag_axial = number(8);
+    }
+    if (!(t.diameter > 0.0)) {
+      throw InputError(row.where, fmt::format("line type '{}': Diam must be positive, got {}",
+                                              t.name, t.diameter));
+    }
+    t.validate();
+    types.push_back(std::move(t));
+  }
+  return types;
+}
+
+// --- POINTS
+// ---------------------------------------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 9> kPointColumnsCurrent = {
+    "ID", "Attachment", "X", "Y", "Z", "Mass", "Volume", "CdA", "Ca"};
+constexpr std::array<std::string_view, 12> kPointColumnsOlder = {
+    "Node", "Type", "X", "Y", "Z", "M", "V", "FX", "FY", "FZ", "CdA", "CA"};
+
+Layout point_layout(const std::vector<std::string_view>& columns) {
+  if (column_index(columns, {"FX", "FY", "FZ"}) >= 0) return Layout::Older;
+  return columns.size() == kPointColumnsOlder.size() ? Layout::Older : Layout::Current;
+}
+
+// The point kind an attachment word names (MoorDyn's words and their aliases).
+PointKind attachment_kind(std::string_view word, int id, const SourceLocation& where) {
+  for (const auto w : {"Fixed", "Fix", "Anchor"}) {
+    if (iequals(word, w)) return PointKind::Fixed;
+  }
+  for (const auto w : {"Vessel", "Coupled", "Couple", "Cpld", "Fairlead", "Ves"}) {
+    if (iequals(word, w)) return PointKind::Vessel;
+  }
+  for (const auto w : {"Free", "Connect", "Con"}) {
+    if (iequals(word, w)) return PointKind::Free;
+  }
+  if (detail::istarts_with(word, "Body") || detail::istarts_with(word, "Turbine")) {
+    throw InputError(where, fmt::format("point {}: attachment {}: bodies are not supported yet "
+                                        "(attach the point as Fixed, Vessel or Free)",
+                                        id, detail::quoted(word)));
+  }
+  throw InputError(
+      where, fmt::format("point {}: unknown attachment {} (expected Fixed, Vessel, Coupled or "
+                         "Free; MoorDyn's older words Anchor, Fairlead and Connect are "
+                         "accepted too)",
+                         id, detail::quoted(word)));
+}
+
+std::vector<Point> read_points(const Section& section) {
+  const Table table = read_table(section);
+  if (table.rows.empty()) {
+    throw InputError(section.where, fmt::format("section {} has no data rows", section.title));
+  }
+  const Layout layout = point_layout(table.columns);
+  std::vector<Point> points;
+  for (const DataRow& row : table.rows) {
+    const auto& f = row.fields;
+    const std::string_view* names =
+        layout == Layout::Current ? kPointColumnsCurrent.data() : kPointColumnsOlder.data();
+    const std::size_t expected =
+        layout == Layout::Current ? kPointColumnsCurrent.size() : kPointColumnsOlder.size();
+    if (f.size() != expected) {
+      throw InputError(row.where, fmt::format("expected {} columns ({}), found {}", expected,
+                                              join(names, names + expected), f.size()));
+    }
+    Point p;
+    p.source = row.where;
+    p.id = require_integer(f[0], row.where, names[0]);
+    if (p.id <= 0) {
+      throw InputError(
+          row.where, fmt::format("column {}: point IDs must be positive, got {}", names[0], p.id));
+    }
+    for (const Point& other : points) {
+      if (other.id == p.id) {
+        throw InputError(row.where, fmt::format("point {} defined twice (first at {})", p.id,
+                                                other.source.str()));
+      }
+    }
+    p.kind = attachment_kind(f[1], p.id, row.where);
+    for (int k = 0; k < 3; ++k)
+      p.position[k] = require_number(f[2 + k], row.where, names[2 + k]);
+    p.mass = require_number(f[5], row.where, names[5]);
+    p.volume = require_number(f[6], row.where, names[6]);
+    std::size_t next = 7;
+    if (layout == Layout::Older) {
+      for (int k = 0; k < 3; ++k)
+        p.external_force[k] = require_number(f[7 + k], row.where, names[7 + k]);
+      next = 10;
+    }
+    p.drag_area = require_number(f[next], row.where, names[next]);
+    p.added_mass = require_number(f[next + 1], row.where, names[next + 1]);
+    p.validate();
+    if (!(p.drag_area >= 0.0) || !(p.added_mass >= 0.0)) {
+      throw InputError(row.where,
+                       fmt::format("point {}: {} and {} must be non-negative, got {} and {}", p.id,
+                                   names[next], names[next + 1], p.drag_area, p.added_mass));
+    }
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+// --- LINES
+// ----------------------------------------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 7> kLineColumnsCurrent = {
+    "ID", "LineType", "AttachA", "AttachB", "UnstrLen", "NumSegs", "LineOutputs"};
+constexpr std::array<std::string_view, 7> kLineColumnsOlder = {
+    "Line", "LineType", "UnstrLen", "NumSegs", "NodeAnch", "NodeFair", "Flags/Outputs"};
+
+// MoorDyn's LineOutputs letters (v2: positions, velocities, accelerations, water velocities, drag,
+// tensions, damping, VIV force, curvature, strains, strain rates).
+constexpr std::string_view kNodeOutputLetters = "pvaUDtcVKsd";
+
+Layout line_layout(const Section& section, const std::vector<std::string_view>& columns) {
+  // The current layout puts the two attachments before UnstrLen, the older one after NumSegs.
+  const int length = column_index(columns, {"UnstrLen", "Length"});
+  if (length == 2) return Layout::Older;
+  if (length == 4) return Layout::Current;
+  const int attach = column_index(columns, {"AttachA", "AttachAnch", "NodeAnch", "EndA"});
+  if (attach == 2) return Layout::Current;
+  if (attach == 4) return Layout::Older;
+  // A header naming neither: the section name decides (LINE PROPERTIES is the older name).
+  return iequals(section.title, "LINE PROPERTIES") ? Layout::Older : Layout::Current;
+}
+
+int attached_point(std::string_view token, const std::vector<Point>& points, int line_id,
+                   const SourceLocation& where, std::string_view column) {
+  if (token.size() >= 3 && (token[0] == 'R' || token[0] == 'r') && token[1] >= '0' &&
+      token[1] <= '9') {
+    throw InputError(where, fmt::format("line {}: column {}: {} is a rod end; rods are not "
+                                        "supported yet",
+                                        line_id, column, detail::quoted(token)));
+  }
+  const auto id = detail::to_integer(token);
+  if (!id) {
+    throw InputError(where, fmt::format("line {}: column {}: expected a point ID, got {}", line_id,
+                                        column, detail::quoted(token)));
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].id == *id) return static_cast<int>(i);
+  }
+  throw InputError(where, fmt::format("line {}: column {}: unknown point {} (the points section "
+                                      "does not define it)",
+                                      line_id, column, *id));
+}
+
+std::string type_names(const std::vector<LineType>& types) {
+  std::string out;
+  for (const LineType& t : types)
+    out += (out.empty() ? "'" : ", '") + t.name + "'";
+  return out;
+}
+
+std::vector<Line> read_lines(const Section& section, const std::vector<LineType>& types,
+                             const std::vector<Point>& points) {
+  const Table table = read_table(section);
+  if (table.rows.empty()) {
+    throw InputError(section.where, fmt::format("section {} has no data rows", section.title));
+  }
+  const Layout layout = line_layout(section, table.columns);
+  const auto& names = layout == Layout::Current ? kLineColumnsCurrent : kLineColumnsOlder;
+  // Positions of the columns in this layout.
+  const std::size_t c_anchor = layout == Layout::Current ? 2 : 4;
+  const std::size_t c_fairlead = c_anchor + 1;
+  const std::size_t c_length = layout == Layout::Current ? 4 : 2;
+  const std::size_t c_segments = c_length + 1;
+  std::vector<Line> lines;
+  for (const DataRow& row : table.rows) {
+    const auto& f = row.fields;
+    if (f.size() != names.size()) {
+      throw InputError(row.where,
+                       fmt::format("expected 7 columns ({}), found {}",
+                                   join(names.data(), names.data() + names.size()), f.size()));
+    }
+    Line l;
+    l.source = row.where;
+    l.id = require_integer(f[0], row.where, names[0]);
+    if (l.id <= 0) {
+      throw InputError(row.where,
+                       fmt::format("column {}: line IDs must be positive, got {}", names[0], l.id));
+    }
+    for (const Line& other : lines) {
+      if (other.id == l.id) {
+        throw InputError(row.where, fmt::format("line {} defined twice (first at {})", l.id,
+                                                other.source.str()));
+      }
+    }
+    const auto type =
+        std::find_if(types.begin(), types.end(), [&](const LineType& t) { return t.name == f[1]; });
+    if (type == types.end()) {
+      throw InputError(row.where, fmt::format("line {}: unknown line type {} (the line types "
+                                              "section defines {})",
+                                              l.id, detail::quoted(f[1]), type_names(types)));
+    }
+    l.type = static_cast<int>(type - types.begin());
+    l.anchor = attached_point(f[c_anchor], points, l.id, row.where, names[c_anchor]);
+    l.fairlead = attached_point(f[c_fairlead], points, l.id, row.where, names[c_fairlead]);
+    l.unstretched_length = require_number(f[c_length], row.where, names[c_length]);
+    // An integer parse first, then Line::validate()'s bounds: a huge count is refused here, before
+    // anything is sized by it.
+    l.segments = require_integer(f[c_segments], row.where, names[c_segments]);
+    const std::string_view outputs = f[6];
+    if (outputs != "-") {
+      for (const char c : outputs) {
+        if (kNodeOutputLetters.find(c) == std::string_view::npos) {
+          throw InputError(row.where,
+                           fmt::format("line {}: column {}: unknown output letter {} in {} "
+                                       "(MoorDyn's are p v a U D t c V K s d, or - for none)",
+                                       l.id, names[6], detail::quoted(std::string_view(&c, 1)),
+                                       detail::quoted(outputs)));
+        }
+      }
+      l.node_outputs = std::string(outputs);
+    }
+    l.validate();
+    lines.push_back(std::move(l));
+  }
+  return lines;
+}
+
+// --- OPTIONS
+// --------------------------------------------------------------------------------------------------
+
+enum class Target {
+  TimeStep,
+  SeabedStiffness,
+  SeabedDamping,
+  Depth,
+  WaterDensity,
+  Gravity,
+  IcCheckInterval,
+  IcMaxTime,
+  IcDragScale,
+  IcThreshold,
+  OutputInterval,
+  Scheme,
+  Friction,  // kept in Deck::extra_options
+  NoEffect,
+};
+
+struct OptionSpec {
+  std::string_view name;  // MoorDyn's spelling (matched case-insensitively)
+  Target target;
+};
+
+constexpr OptionSpec kOptions[] = {
+    {"dtM", Target::TimeStep},
+    {"kBot", Target::SeabedStiffness},
+    {"kb", Target::SeabedStiffness},
+    {"cBot", Target::SeabedDamping},
+    {"cb", Target::SeabedDamping},
+    {"WtrDpth", Target::Depth},
+    {"depth", Target::Depth},
+    {"WaterDepth", Target::Depth},
+    {"WtrDnsty", Target::WaterDensity},
+    {"rho", Target::WaterDensity},
+    {"rhoW", Target::WaterDensity},
+    {"g", Target::Gravity},
+    {"gravity", Target::Gravity},
+    {"dtIC", Target::IcCheckInterval},
+    {"TmaxIC", Target::IcMaxTime},
+    {"ICTmax", Target::IcMaxTime},  // MoorDyn v1
+    {"CdScaleIC", Target::IcDragScale},
+    {"ICDfac", Target::IcDragScale},  // MoorDyn v1
+    {"threshIC", Target::IcThreshold},
+    {"ICthresh", Target::IcThreshold},  // MoorDyn v1
+    {"dtOut", Target::OutputInterval},
+    {"tScheme", Target::Scheme},
+    {"FrictionCoefficient", Target::Friction},
+    {"FricDamp", Target::Friction},
+    {"StatDynFricScale", Target::Friction},
+    {"MU_KT", Target::Friction},  // MoorDyn-F
+    {"MU_KA", Target::Friction},
+    {"MC", Target::Friction},
+    {"CV", Target::Friction},
+    {"writeLog", Target::NoEffect},
+    {"disableOutTime", Target::NoEffect},
+    {"disableOutput", Target::NoEffect},
+    {"CFL", Target::NoEffect},
+    {"Echo", Target::NoEffect},
+    {"WaterKin", Target::NoEffect},
+    {"WaveKin", Target::NoEffect},
+    {"dtWave", Target::NoEffect},
+    {"waveKin_rampT", Target::NoEffect},
+    {"Currents", Target::NoEffect},
+    {"UnifyCurrentGrid", Target::NoEffect},
+    {"WriteUnits", Target::NoEffect},
+    {"inertialF", Target::NoEffect},
+    {"inertialF_rampT", Target::NoEffect},
+    {"SeafloorFile", Target::NoEffect},
+    {"dtM0", Target::NoEffect},
+    {"ICgenDynamic", Target::NoEffect},
+    {"OutSwitch", Target::NoEffect},
+};
+
+const OptionSpec* find_option(std::string_view name) {
+  for (const OptionSpec& o : kOptions) {
+    if (iequals(o.name, name)) return &o;
+  }
+  return nullptr;
+}
+
+// MoorDyn's time schemes moorsim does not have (MoorDyn v2's list); GenAlpha is handled apart.
+bool is_moordyn_scheme(std::string_view word) {
+  for (const auto s : {"Euler", "LEuler", "Heun", "AB2", "AB3", "AB4", "LAB2", "LAB3", "LAB4"}) {
+    if (iequals(word, s)) return true;
+  }
+  for (const auto s : {"BEuler", "Midpoint", "ACA", "Wilson"}) {
+    const std::string_view prefix(s);
+    if (!detail::istarts_with(word, prefix)) continue;
+    const std::string_view rest = word.substr(prefix.size());
+    if (std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return true;
+  }
+  return false;
+}
+
+struct EnvironmentSettings {
+  std::optional<double> depth;
+  std::optional<double> water_density;
+  std::optional<double> gravity;
+};
+
+void apply_option(const Row& row, std::string_view value, std::string_view name,
+                  const OptionSpec& spec, Deck& deck, EnvironmentSettings& env) {
+  const SourceLocation& where = row.where;
+  std::vector<std::string>& warnings = deck.system.warnings;
+  if (spec.target == Target::NoEffect) {
+    warnings.push_back(
+        located(where, fmt::format("option '{}' has no effect in moorsim (yet)", name)));
+    return;
+  }
+  if (spec.target == Target::Scheme) {
+    if (iequals(value, "RK2")) {
+      deck.dynamics.scheme = TimeScheme::RK2;
+    } else if (iequals(value, "RK4")) {
+      deck.dynamics.scheme = TimeScheme::RK4;
+    } else if (detail::istarts_with(value, "GenAlpha")) {
+      throw InputError(where, fmt::format("option '{}': time scheme {} is not supported yet "
+                                          "(moorsim supports RK2 and RK4)",
+                                          name, detail::quoted(value)));
+    } else if (is_moordyn_scheme(value)) {
+      // A scheme MoorDyn has and moorsim has not: run with MoorDyn's default and say so.
+      deck.dynamics.scheme = TimeScheme::RK2;
+      warnings.push_back(located(
+          where, fmt::format("option '{}': MoorDyn's time scheme {} is not available in moorsim "
+                             "(it supports RK2 and RK4); using RK2",
+                             name, detail::quoted(value))));
+    } else {
+      throw InputError(where, fmt::format("option '{}': unknown time scheme {} (moorsim supports "
+                                          "RK2 and RK4)",
+                                          name, detail::quoted(value)));
+    }
+    return;
+  }
+  double v = 0.0;
+  const auto status = detail::parse_number(value, v);
+  if (status != detail::NumberStatus::Ok) {
+    throw InputError(where, fmt::format("option '{}': expected a {}number, got {}", name,
+                                        status == detail::NumberStatus::NotFinite ? "finite " : "",
+                                        detail::quoted(value)));
+  }
+  const auto require = [&](bool ok, const char* constraint) {
+    if (!ok) {
+      throw InputError(where, fmt::format("option '{}' must be {}, got {}", name, constraint, v));
+    }
+  };
+  DynamicsOptions& d = deck.dynamics;
+  switch (spec.target) {
+    case Target::TimeStep:
+      d.time_step = v;
+      break;
+    case Target::SeabedStiffness:
+      require(v >= 0.0, "non-negative");
+      deck.system.environment.seabed_stiffness = v;
+      break;
+    case Target::SeabedDamping:
+      require(v >= 0.0, "non-negative");
+      deck.system.environment.seabed_damping = v;
+      break;
+    case Target::Depth:
+      require(v > 0.0, "positive");
+      env.depth = v;
+      break;
+    case Target::WaterDensity:
+      require(v >= 0.0, "non-negative");
+      env.water_density = v;
+      break;
+    case Target::Gravity:
+      require(v > 0.0, "positive");
+      env.gravity = v;
+      break;
+    case Target::IcCheckInterval:
+      d.ic_check_interval = v;
+      break;
+    case Target::IcMaxTime:
+      d.ic_max_time = v;
+      // MoorDyn: TmaxIC = 0 skips the relaxation and starts from the initial shapes.
+      d.initial_condition =
+          v == 0.0 ? InitialCondition::Catenary : InitialCondition::DynamicRelaxation;
+      break;
+    case Target::IcDragScale:
+      d.ic_drag_scale = v;
+      break;
+    case Target::IcThreshold:
+      d.ic_threshold = v;
+      break;
+    case Target::OutputInterval:
+      d.output_interval = v;
+      break;
+    case Target::Friction:
+      deck.extra_options.emplace_back(std::string(spec.name), v);
+      warnings.push_back(
+          located(where, fmt::format("option '{}' has no effect in moorsim (yet)", name)));
+      break;
+    case Target::Scheme:
+    case Target::NoEffect:
+      break;
+  }
+  try {
+    d.validate();
+  } catch (const InputError& e) {
+    throw InputError(where, fmt::format("option '{}': {}", name, e.message()));
+  }
+}
+
+// Reads "value name [comment]" rows. `strict`: a row that is not an option is an error (OPTIONS);
+// otherwise (the preamble) only rows naming a known option are read and the rest is free text.
+void read_options(const std::vector<Row>& rows, bool strict, Deck& deck, EnvironmentSettings& env) {
+  std::vector<std::pair<std::string_view, SourceLocation>> given;  // canonical name, first row
+  for (const Row& row : rows) {
+    const std::string_view text = strict ? strip_comment(row.text) : row.text;
+    const auto f = split_fields(text);
+    if (f.empty()) continue;
+    if (!strict && (f.size() < 2 || find_option(f[1]) == nullptr)) continue;
+    if (f.size() < 2) {
+      throw InputError(row.where,
+                       fmt::format("expected an option row 'value name [comment]', found only {}",
+                                   detail::quoted(f[0])));
+    }
+    const std::string_view value = f[0];
+    const std::string_view name = f[1];
+    const OptionSpec* spec = find_option(name);
+    if (spec == nullptr) {
+      // MoorDyn warns about an option it does not know and carries on; so does moorsim.
+      deck.system.warnings.push_back(
+          located(row.where, fmt::format("unknown option {} is ignored", detail::quoted(name))));
+      continue;
+    }
+    // Aliases share one setting: the first spelling in the table names it.
+    const OptionSpec* canonical = spec;
+    for (const OptionSpec& o : kOptions) {
+      if (o.target == spec->target && o.target != Target::Friction &&
+          o.target != Target::NoEffect) {
+        canonical = &o;
+        break;
+      }
+    }
+    const std::string_view key =
+        canonical->target == Target::Friction || canonical->target == Target::NoEffect
+            ? spec->name
+            : canonical->name;
+    for (const auto& g : given) {
+      if (g.first == key) {
+        deck.system.warnings.push_back(located(
+            row.where, fmt::format("option '{}' given again (first at {}); the last value is used",
+                                   name, g.second.str())));
+      }
+    }
+    given.emplace_back(key, row.where);
+    apply_option(row, value, name, *spec, deck, env);
+  }
+}
+
+// --- OUTPUTS
+// --------------------------------------------------------------------------------------------------
+
+struct ChannelName {
+  ChannelObject object = ChannelObject::Point;
+  int id = 0;
+  int node = 0;
+  ChannelQuantity quantity = ChannelQuantity::Tension;
+};
+
+bool take(std::string_view& s, std::string_view prefix) {
+  if (s.substr(0, prefix.size()) != prefix) return false;
+  s.remove_prefix(prefix.size());
+  return true;
+}
+
+bool starts_with_digit(std::string_view s) {
+  return !s.empty() && s.front() >= '0' && s.front() <= '9';
+}
+
+// The leading digits of `s` as an int (removed from `s`); nullopt when there are none or too many.
+std::optional<int> take_number(std::string_view& s) {
+  std::size_t n = 0;
+  while (n < s.size() && s[n] >= '0' && s[n] <= '9')
+    ++n;
+  const auto v = n > 0 ? detail::to_integer(s.substr(0, n)) : std::nullopt;
+  s.remove_prefix(n);
+  return v;
+}
+
+std::optional<ChannelQuantity> quantity_of(std::string_view q) {
+  using Q = ChannelQuantity;
+  static constexpr std::pair<std::string_view, Q> table[] = {
+      {"px", Q::PositionX},     {"py", Q::PositionY},     {"pz", Q::PositionZ},
+      {"vx", Q::VelocityX},     {"vy", Q::VelocityY},     {"vz", Q::VelocityZ},
+      {"ax", Q::AccelerationX}, {"ay", Q::AccelerationY}, {"az", Q::AccelerationZ},
+      {"fx", Q::ForceX},        {"fy", Q::ForceY},        {"fz", Q::ForceZ},
+      {"t", Q::Tension},        {"ten", Q::Tension},
+  };
+  for (const auto& [name, quantity] : table) {
+    if (q == name) return quantity;
+  }
+  return std::nullopt;
+}
+
+const char* unit_of(ChannelQuantity q) {
+  using Q = ChannelQuantity;
+  switch (q) {
+    case Q::PositionX:
+    case Q::PositionY:
+    case Q::PositionZ:
+      return "(m)";
+    case Q::VelocityX:
+    case Q::VelocityY:
+    case Q::VelocityZ:
+      return "(m/s)";
+    case Q::AccelerationX:
+    case Q::AccelerationY:
+    case Q::AccelerationZ:
+      return "(m/s^2)";
+    case Q::ForceX:
+    case Q::ForceY:
+    case Q::ForceZ:
+    case Q::Tension:
+      return "(N)";
+  }
+  return "";
+}
+
+constexpr std::string_view kChannelGrammar =
+    "expected FairTen<n>, AnchTen<n>, Line<n>TenA, Line<n>TenB, L<n>N<k><q> or Line<n>N<k><q> "
+    "(k a node number, A or B), or Con<n><q>, Connect<n><q>, Point<n><q> or P<n><q>, with q one of "
+    "PX PY PZ VX VY VZ AX AY AZ FX FY FZ T";
+
+// MoorDyn's channel grammar, case-insensitive. nullopt: not a channel name.
+std::optional<ChannelName> parse_channel(std::string_view written, const SourceLocation& where) {
+  const std::string lower = to_lower(written);
+  std::string_view s = lower;
+  ChannelName c;
+  for (const auto& [prefix, node] :
+       {std::pair<std::string_view, int>{"fairten", -1}, {"anchten", 0}}) {
+    std::string_view rest = s;
+    if (take(rest, prefix) && starts_with_digit(rest)) {
+      const auto id = take_number(rest);
+      if (!id || !rest.empty()) return std::nullopt;
+      return ChannelName{ChannelObject::LineNode, *id, node, ChannelQuantity::Tension};
+    }
+  }
+  for (const auto prefix : {"body", "rod"}) {
+    std::string_view rest = s;
+    if (take(rest, prefix) && starts_with_digit(rest)) {
+      throw InputError(
+          where, fmt::format("output channel {}: {} are not supported yet", detail::quoted(written),
+                             std::string_view(prefix) == "body" ? "bodies" : "rods"));
+    }
+  }
+  for (const auto prefix : {"line", "l"}) {
+    std::string_view rest = s;
+    if (!take(rest, prefix) || !starts_with_digit(rest)) continue;
+    const auto id = take_number(rest);
+    if (!id) return std::nullopt;
+    c.object = ChannelObject::LineNode;
+    c.id = *id;
+    if (rest == "tena" || rest == "tenb") {
+      c.node = rest == "tena" ? 0 : -1;
+      c.quantity = ChannelQuantity::Tension;
+      return c;
+    }
+    if (!take(rest, "n")) return std::nullopt;
+    if (take(rest, "a")) {
+      c.node = 0;
+    } else if (take(rest, "b")) {
+      c.node = -1;
+    } else {
+      const auto node = take_number(rest);
+      if (!node) return std::nullopt;
+      c.node = *node;
+    }
+    const auto q = quantity_of(rest);
+    if (!q) return std::nullopt;
+    c.quantity = *q;
+    return c;
+  }
+  for (const auto prefix : {"point", "connect", "con", "p"}) {
+    std::string_view rest = s;
+    if (!take(rest, prefix) || !starts_with_digit(rest)) continue;
+    const auto id = take_number(rest);
+    const auto q = quantity_of(rest);
+    if (!id || !q) return std::nullopt;
+    return ChannelName{ChannelObject::Point, *id, 0, *q};
+  }
+  return std::nullopt;
+}
+
+OutputChannel resolve_channel(std::string_view written, const SourceLocation& where,
+                              const System& system) {
+  const auto parsed = parse_channel(written, where);
+  if (!parsed) {
+    throw InputError(where, fmt::format("unknown output channel {} ({})", detail::quoted(written),
+                                        kChannelGrammar));
+  }
+  OutputChannel ch;
+  ch.name = std::string(written);
+  ch.unit = unit_of(parsed->quantity);
+  ch.object = parsed->object;
+  ch.id = parsed->id;
+  ch.node = parsed->node;
+  ch.quantity = parsed->quantity;
+  ch.source = where;
+  if (ch.object == ChannelObject::LineNode) {
+    const auto line = std::find_if(system.lines.begin(), system.lines.end(),
+                                   [&](const Line& l) { return l.id == ch.id; });
+    if (line == system.lines.end()) {
+      throw InputError(where, fmt::format("output channel {}: there is no line {}",
+                                          detail::quoted(written), ch.id));
+    }
+    if (ch.node > line->segments) {
+      throw InputError(where, fmt::format("output channel {}: line {} has nodes 0 to {}, not {}",
+                                          detail::quoted(written), ch.id, line->segments, ch.node));
+    }
+  } else if (system.point_index(ch.id) < 0) {
+    throw InputError(where, fmt::format("output channel {}: there is no point {}",
+                                        detail::quoted(written), ch.id));
+  }
+  return ch;
+}
+
+std::vector<OutputChannel> read_outputs(const Section& section, const System& system,
+                                        std::vector<std::string>& warnings) {
+  std::vector<OutputChannel> channels;
+  bool ended = false;
+  for (const Row& row : section.rows) {
+    if (ended) {
+      warnings.push_back(located(row.where, "text after END in the OUTPUTS section is ignored"));
+      break;
+    }
+    // Names are separated by spaces or commas and may be quoted; outside quotes a word starting
+    // with '-' begins a comment, so OpenFAST's OutList style '"FairTen1, FairTen2"  - comment'
+    // works.
+    const std::string_view row_text = strip_comment(row.text);
+    std::string text;
+    char open = 0;  // the open quote character, 0 outside quotes
+    for (std::size_t k = 0; k < row_text.size(); ++k) {
+      const char c = row_text[k];
+      const bool word_start = text.empty() || text.back() == ' ' || text.back() == ',';
+      if (open == 0 && c == '-' && word_start) break;
+      if (open == 0 && (c == '"' || c == '\'')) {
+        open = c;
+        text += ' ';
+      } else if (c == open) {
+        open = 0;
+        text += ' ';
+      } else {
+        text += (c == '\t' ? ' ' : c);
+      }
+    }
+    if (open != 0) {
+      throw InputError(row.where, fmt::format("unbalanced quote {} in the OUTPUTS row",
+                                              detail::quoted(std::string_view(&open, 1))));
+    }
+    std::replace(text.begin(), text.end(), ',', ' ');
+    for (const auto token : split_fields(text)) {
+      if (iequals(token, "END")) {
+        ended = true;
+        break;
+      }
+      channels.push_back(resolve_channel(token, row.where, system));
+    }
+  }
+  return channels;
+}
+
+// --- assembly
+// -------------------------------------------------------------------------------------------------
+
+void refuse_unsupported(const Section& s) {
+  // Such a table has a column-name row and a unit row; anything numeric or beyond them is data.
+  std::size_t first = 0;
+  if (!s.rows.empty() && is_count_row(split_fields(strip_comment(s.rows[0].text)))) first = 1;
+  for (std::size_t i = first; i < s.rows.size(); ++i) {
+    const auto fields = split_fields(strip_comment(s.rows[i].text));
+    if (fields.empty()) continue;
+    if (i >= first + 2 || has_number(fields)) {
+      throw InputError(s.where, fmt::format("section {} is not supported yet (its data starts at "
+                                            "line {})",
+                                            s.title, s.rows[i].where.line));
+    }
+  }
+}
+
+}  // namespace
+
+Deck parse_moordyn_deck(std::string_view text, const std::string& name,
+                        const ReadOptions& options) {
+  Deck deck;
+  deck.format = "moordyn";
+  std::vector<std::string>& warnings = deck.system.warnings;
+  const SplitDeck split = split_sections(text, name);
+
+  for (const Section& s : split.sections) {
+    if (s.kind == Kind::Unsupported) refuse_unsupported(s);
+    if (s.kind == Kind::Other && detail::icontains(s.title, "need this line")) {
+      // MoorDyn's end-of-file line: what follows it is not read.
+      if (!s.rows.empty()) {
+        warnings.push_back(
+            located(s.rows.front().where, "text after the 'need this line' line is ignored"));
+      }
+      continue;
+    }
+    if (s.kind == Kind::Other && !s.rows.empty()) {
+      throw InputError(s.where, fmt::format("unknown section {} (a MoorDyn deck has sections {})",
+                                            detail::quoted(s.title), kSectionList));
+    }
+  }
+  for (const auto& [kind, title] :
+       {std::pair{Kind::LineTypes, "LINE TYPES"}, std::pair{Kind::Points, "POINTS"},
+        std::pair{Kind::Lines, "LINES"}}) {
+    if (find_section(split, kind) == nullptr) {
+      throw InputError(split.last_line,
+                       fmt::format("missing section {} (a MoorDyn deck needs LINE TYPES, POINTS "
+                                   "and LINES)",
+                                   title));
+    }
+  }
+
+  System& system = deck.system;
+  system.line_types = read_line_types(*find_section(split, Kind::LineTypes), name, warnings);
+  system.points = read_points(*find_section(split, Kind::Points));
+  system.lines = read_lines(*find_section(split, Kind::Lines), system.line_types, system.points);
+
+  EnvironmentSettings env;
+  read_options(split.preamble, false, deck, env);
+  const Section* options_section = find_section(split, Kind::Options);
+  if (options_section != nullptr) read_options(options_section->rows, true, deck, env);
+  if (const Section* outputs = find_section(split, Kind::Outputs)) {
+    deck.outputs = read_outputs(*outputs, system, warnings);
+  }
+
+  // Environment: the caller's values win over the deck's.
+  Environment& e = system.environment;
+  if (options.depth) {
+    if (!std::isfinite(*options.depth) || !(*options.depth > 0.0)) {
+      throw InputError(
+          SourceLocation{name, 0},
+          fmt::format("the water depth must be positive and finite, got {}", *options.depth));
+    }
+    e.depth = *options.depth;
+  } else if (env.depth) {
+    e.depth = *env.depth;
+  } else {
+    throw InputError(options_section != nullptr ? options_section->where : SourceLocation{name, 0},
+                     "no water depth: give WtrDpth in OPTIONS or pass --depth");
+  }
+  e.gravity = options.gravity.value_or(env.gravity.value_or(e.gravity));
+  e.water_density = options.water_density.value_or(env.water_density.value_or(e.water_density));
+  if (!(e.gravity > 0.0) || !std::isfinite(e.gravity)) {
+    throw InputError(SourceLocation{name, 0},
+                     fmt::format("gravity must be positive and finite, got {}", e.gravity));
+  }
+  if (!(e.water_density >= 0.0) || !std::isfinite(e.water_density)) {
+    throw InputError(
+        SourceLocation{name, 0},
+        fmt::format("water density must be non-negative and finite, got {}", e.water_density));
+  }
+  deck.dynamics.validate();
+  system.validate();
+  return deck;
+}
+
+Deck read_moordyn_deck(const std::string& path, const ReadOptions& options) {
+  const std::string text = detail::read_text_file(path);
+  return parse_moordyn_deck(text, path, options);
+}
+
+}  // namespace moorsim

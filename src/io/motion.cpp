@@ -1,0 +1,159 @@
+// Reader of prescribed-motion time series; see moorsim/driver.hpp.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "io/text.hpp"
+#include "moorsim/driver.hpp"
+
+namespace moorsim {
+namespace {
+
+std::vector<std::string> to_strings(const std::vector<std::string_view>& fields) {
+  return {fields.begin(), fields.end()};
+}
+
+}  // namespace
+
+MotionSeries parse_motion_table(std::string_view text, const std::string& name) {
+  const auto lines = detail::split_lines(text, name);
+  const auto at = [&](int line) { return SourceLocation{name, line}; };
+
+  std::optional<std::vector<std::string>> comment_names;  // the first '#' line before the data
+  std::optional<std::vector<std::string>> row_names;      // the first non-numeric row
+  int row_names_line = 0;
+  std::vector<std::string> labels;  // column labels for messages
+  std::size_t columns = 0;
+  int first_data_line = 0;
+  int previous_line = 0;
+  std::vector<double> data;  // row-major
+  bool any_content = false;
+
+  for (const detail::TextLine& line : lines) {
+    const std::string_view t = detail::trim(line.text);
+    if (t.empty()) continue;
+    any_content = true;
+    if (t.front() == '#') {
+      if (columns == 0 && !comment_names) {
+        const std::size_t body = t.find_first_not_of('#');
+        comment_names = to_strings(detail::split_fields(
+            body == std::string_view::npos ? std::string_view() : t.substr(body)));
+      }
+      continue;
+    }
+    const auto fields = detail::split_fields(t);
+    double first = 0.0;
+    if (columns == 0 &&
+        detail::parse_number(fields.front(), first) == detail::NumberStatus::NotNumber) {
+      // A header row of names (or units) before the data: the first one names the columns.
+      if (!row_names) {
+        row_names = to_strings(fields);
+        row_names_line = line.number;
+      }
+      continue;
+    }
+
+    const SourceLocation where = at(line.number);
+    if (columns == 0) {
+      columns = fields.size();
+      first_data_line = line.number;
+      if (columns < 2) {
+        throw InputError(where, fmt::format("expected at least 2 columns (time and a channel), "
+                                            "found {}",
+                                            columns));
+      }
+      if (row_names && row_names->size() != columns) {
+        throw InputError(at(row_names_line),
+                         fmt::format("the name row has {} names but the data rows have {} columns "
+                                     "(first data row at line {})",
+                                     row_names->size(), columns, first_data_line));
+      }
+      if (row_names) {
+        labels = *row_names;
+      } else if (comment_names && comment_names->size() == columns) {
+        labels = *comment_names;
+      } else {
+        for (std::size_t k = 0; k < columns; ++k)
+          labels.push_back(std::to_string(k + 1));
+      }
+    } else if (fields.size() != columns) {
+      throw InputError(where, fmt::format("expected {} columns like the first data row (line {}), "
+                                          "found {}",
+                                          columns, first_data_line, fields.size()));
+    }
+
+    const std::size_t row_start = data.size();
+    for (std::size_t k = 0; k < columns; ++k)
+      data.push_back(detail::require_number(fields[k], where, labels[k]));
+    if (row_start > 0) {
+      const double previous = data[row_start - columns];
+      const double now = data[row_start];
+      if (!(now > previous)) {
+        throw InputError(where, fmt::format("time {} s does not follow the previous row's {} s "
+                                            "(line {}): times must increase strictly",
+                                            now, previous, previous_line));
+      }
+    }
+    previous_line = line.number;
+  }
+
+  if (!any_content) throw InputError(at(1), "the motion file is empty");
+  if (columns == 0) {
+    throw InputError(at(lines.back().number), "the motion file has no data rows");
+  }
+
+  MotionSeries m;
+  const std::size_t rows = data.size() / columns;
+  m.time.resize(static_cast<Eigen::Index>(rows));
+  m.values.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns - 1));
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto ri = static_cast<Eigen::Index>(r);
+    m.time[ri] = data[r * columns];
+    for (std::size_t c = 1; c < columns; ++c)
+      m.values(ri, static_cast<Eigen::Index>(c - 1)) = data[r * columns + c];
+  }
+  const std::vector<std::string>* names = nullptr;
+  if (row_names) {
+    names = &*row_names;
+  } else if (comment_names && comment_names->size() == columns) {
+    names = &*comment_names;
+  }
+  if (names) {
+    m.time_name = names->front();
+    m.names.assign(names->begin() + 1, names->end());
+  }
+  return m;
+}
+
+MotionSeries read_motion_file(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  return parse_motion_table(text, path);
+}
+
+void MotionSeries::sample(double t, Eigen::VectorXd& out) const {
+  if (!std::isfinite(t)) throw Error(fmt::format("MotionSeries::sample: time {} is not finite", t));
+  const Eigen::Index n = time.size();
+  if (n == 0) throw Error("MotionSeries::sample: the series is empty");
+  out.resize(values.cols());
+  // The first sample after t; before the first and after the last the end samples hold.
+  const double* begin = time.data();
+  const Eigen::Index next = std::upper_bound(begin, begin + n, t) - begin;
+  if (next == 0) {
+    out = values.row(0).transpose();
+  } else if (next == n) {
+    out = values.row(n - 1).transpose();
+  } else {
+    const double w = (t - time[next - 1]) / (time[next] - time[next - 1]);
+    out = (values.row(next - 1) + w * (values.row(next) - values.row(next - 1))).transpose();
+  }
+}
+
+Eigen::VectorXd MotionSeries::sample(double t) const {
+  Eigen::VectorXd out;
+  sample(t, out);
+  return out;
+}
+
+}  // namespace moorsim

@@ -1,0 +1,528 @@
+// Time-series writers (MoorDyn .MD.out, CSV), their reader, and the VTK snapshot writers; see
+// moorsim/output.hpp.
+#include "moorsim/output.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+#include "io/text.hpp"
+#include "moorsim/version.hpp"
+
+namespace moorsim {
+namespace {
+
+std::string system_reason() {
+  const int err = errno;
+  return err != 0 ? std::strerror(err) : "unknown error";
+}
+
+// "DD-Mon-YYYY at HH:MM:SS" in local time, as OpenFAST's CurDate() and CurTime() give it (English
+// month names whatever the locale).
+std::string now_stamp() {
+  static const char* const kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                          "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+#if defined(_WIN32)
+  localtime_s(&local, &now);
+#else
+  localtime_r(&now, &local);
+#endif
+  return fmt::format("{:02d}-{}-{:04d} at {:02d}:{:02d}:{:02d}", local.tm_mday,
+                     kMonths[local.tm_mon % 12], local.tm_year + 1900, local.tm_hour, local.tm_min,
+                     local.tm_sec);
+}
+
+// Fortran ESw.7 without the field width: d.ddddddd followed by E+xx, or by +xxx (no E) when the
+// exponent needs three digits; NaN and Infinity as gfortran spells them.
+void append_fortran_es7(fmt::memory_buffer& out, double v, int width) {
+  if (std::isnan(v)) {
+    fmt::format_to(std::back_inserter(out), "{:>{}}", "NaN", width);
+    return;
+  }
+  if (std::isinf(v)) {
+    fmt::format_to(std::back_inserter(out), "{:>{}}", v > 0 ? "Infinity" : "-Infinity", width);
+    return;
+  }
+  char text[32];
+  const auto end = fmt::format_to_n(text, sizeof(text) - 1, "{:.7E}", v).out;
+  std::string_view s(text, static_cast<std::size_t>(end - text));
+  const std::size_t e = s.find('E');
+  if (e != std::string_view::npos && s.size() - e - 2 > 2) {
+    // Three-digit exponent: Fortran drops the E ("1.0000000-100").
+    const std::string joined = std::string(s.substr(0, e)) + std::string(s.substr(e + 1));
+    fmt::format_to(std::back_inserter(out), "{:>{}}", joined, width);
+    return;
+  }
+  fmt::format_to(std::back_inserter(out), "{:>{}}", s, width);
+}
+
+// Fortran F10.4 (widened rather than starred when the number does not fit).
+void append_fortran_f10_4(fmt::memory_buffer& out, double t) {
+  if (std::isnan(t)) {
+    fmt::format_to(std::back_inserter(out), "{:>10}", "NaN");
+  } else if (std::isinf(t)) {
+    fmt::format_to(std::back_inserter(out), "{:>10}", t > 0 ? "Infinity" : "-Infinity");
+  } else {
+    fmt::format_to(std::back_inserter(out), "{:10.4f}", t);
+  }
+}
+
+void append_csv_number(fmt::memory_buffer& out, double v) {
+  if (std::isnan(v)) {
+    fmt::format_to(std::back_inserter(out), "NaN");
+  } else if (std::isinf(v)) {
+    fmt::format_to(std::back_inserter(out), "{}", v > 0 ? "Infinity" : "-Infinity");
+  } else {
+    fmt::format_to(std::back_inserter(out), "{:.17g}", v);
+  }
+}
+
+void append_moordyn_row(fmt::memory_buffer& out, double t, std::span<const double> values) {
+  append_fortran_f10_4(out, t);
+  for (const double v : values) {
+    out.push_back(' ');
+    append_fortran_es7(out, v, 15);
+  }
+}
+
+std::string xml_escape(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Writes `content` to `path` (truncating it). Throws Error naming the path.
+void write_whole_file(const std::string& path, std::string_view content) {
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error(fmt::format("{}: cannot open for writing: {}", path, system_reason()));
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();
+  if (!out) throw Error(fmt::format("{}: write failed: {}", path, system_reason()));
+}
+
+}  // namespace
+
+// --- TimeSeriesWriter ----------------------------------------------------------------------------
+
+struct TimeSeriesWriter::Impl {
+  std::string path;
+  OutputFormat format = OutputFormat::MoorDynOut;
+  std::size_t channels = 0;
+  std::size_t rows = 0;
+  std::ofstream out;
+  fmt::memory_buffer line;
+
+  void put(const fmt::memory_buffer& text) {
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    if (!out) throw Error(fmt::format("{}: write failed: {}", path, system_reason()));
+  }
+};
+
+TimeSeriesWriter::TimeSeriesWriter(const std::string& path, OutputFormat format,
+                                   std::vector<std::string> names, std::vector<std::string> units,
+                                   std::string generated_on)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.path = path;
+  w.format = format;
+  w.channels = names.size();
+  if (units.size() != names.size()) {
+    throw Error(fmt::format("{}: {} channel names but {} units", path, names.size(), units.size()));
+  }
+  if (format == OutputFormat::Csv) {
+    for (const auto* list : {&names, &units}) {
+      for (const std::string& s : *list) {
+        if (s.find_first_of(",\"\r\n") != std::string::npos) {
+          throw Error(fmt::format("{}: CSV header entry {} holds a comma, quote or line break",
+                                  path, detail::quoted(s)));
+        }
+      }
+    }
+  }
+  errno = 0;
+  w.out.open(path, std::ios::binary | std::ios::trunc);
+  if (!w.out) throw Error(fmt::format("{}: cannot open for writing: {}", path, system_reason()));
+
+  fmt::memory_buffer& h = w.line;
+  const auto to = std::back_inserter(h);
+  if (format == OutputFormat::MoorDynOut) {
+    fmt::format_to(to, "\nThese predictions were generated by moorsim {} on {}.\n\n \n \n \n",
+                   kVersion, generated_on.empty() ? now_stamp() : generated_on);
+    fmt::format_to(to, "{:>10}", "Time");
+    for (const std::string& n : names)
+      fmt::format_to(to, " {:>15}", n);
+    fmt::format_to(to, "\n{:>10}", "(s)");
+    for (const std::string& u : units)
+      fmt::format_to(to, " {:>15}", u);
+    h.push_back('\n');
+  } else {
+    fmt::format_to(to, "Time");
+    for (const std::string& n : names)
+      fmt::format_to(to, ",{}", n);
+    fmt::format_to(to, "\n(s)");
+    for (const std::string& u : units)
+      fmt::format_to(to, ",{}", u);
+    h.push_back('\n');
+  }
+  w.put(h);
+}
+
+TimeSeriesWriter::~TimeSeriesWriter() = default;
+TimeSeriesWriter::TimeSeriesWriter(TimeSeriesWriter&&) noexcept = default;
+TimeSeriesWriter& TimeSeriesWriter::operator=(TimeSeriesWriter&&) noexcept = default;
+
+void TimeSeriesWriter::write_row(double t, std::span<const double> values) {
+  if (!impl_ || !impl_->out.is_open()) throw Error("TimeSeriesWriter: write to a closed writer");
+  Impl& w = *impl_;
+  if (values.size() != w.channels) {
+    throw Error(fmt::format("{}: row at t = {} has {} values, the file has {} channels", w.path, t,
+                            values.size(), w.channels));
+  }
+  w.line.clear();
+  if (w.format == OutputFormat::MoorDynOut) {
+    append_moordyn_row(w.line, t, values);
+  } else {
+    append_csv_number(w.line, t);
+    for (const double v : values) {
+      w.line.push_back(',');
+      append_csv_number(w.line, v);
+    }
+  }
+  w.line.push_back('\n');
+  w.put(w.line);
+  ++w.rows;
+}
+
+void TimeSeriesWriter::flush() {
+  if (!impl_ || !impl_->out.is_open()) return;
+  impl_->out.flush();
+  if (!impl_->out) throw Error(fmt::format("{}: write failed: {}", impl_->path, system_reason()));
+}
+
+void TimeSeriesWriter::close() {
+  if (!impl_ || !impl_->out.is_open()) return;
+  impl_->out.close();
+  if (!impl_->out) throw Error(fmt::format("{}: close failed: {}", impl_->path, system_reason()));
+}
+
+const std::string& TimeSeriesWriter::path() const {
+  static const std::string empty;
+  return impl_ ? impl_->path : empty;
+}
+
+std::size_t TimeSeriesWriter::channel_count() const {
+  return impl_ ? impl_->channels : 0;
+}
+
+std::size_t TimeSeriesWriter::rows_written() const {
+  return impl_ ? impl_->rows : 0;
+}
+
+std::string format_moordyn_row(double t, std::span<const double> values) {
+  fmt::memory_buffer out;
+  append_moordyn_row(out, t, values);
+  return fmt::to_string(out);
+}
+
+// --- read_out_table ------------------------------------------------------------------------------
+
+namespace {
+
+// A number of an output file: a strict decimal, NaN / Infinity, or a Fortran three-digit exponent
+// without its E ("1.0000000-100").
+bool out_number(std::string_view token, double& value) {
+  const detail::NumberStatus status = detail::parse_number(token, value);
+  if (status == detail::NumberStatus::Ok) return true;
+  std::string_view body = token;
+  const bool negative = !body.empty() && body.front() == '-';
+  if (!body.empty() && (body.front() == '-' || body.front() == '+')) body.remove_prefix(1);
+  if (detail::iequals(body, "nan")) {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (detail::iequals(body, "inf") || detail::iequals(body, "infinity")) {
+    value = negative ? -std::numeric_limits<double>::infinity()
+                     : std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (status == detail::NumberStatus::NotNumber && token.find_first_of("eEdD") == token.npos) {
+    const std::size_t sign = token.find_last_of("+-");
+    if (sign != token.npos && sign > 0 && token[sign - 1] >= '0' && token[sign - 1] <= '9') {
+      const std::string joined =
+          std::string(token.substr(0, sign)) + "E" + std::string(token.substr(sign));
+      return detail::parse_number(joined, value) == detail::NumberStatus::Ok;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string_view> csv_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(
+        detail::trim(line.substr(start, comma == line.npos ? line.npos : comma - start)));
+    if (comma == line.npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+bool all_numbers(const std::vector<std::string_view>& fields) {
+  double v = 0.0;
+  for (const std::string_view f : fields) {
+    if (!out_number(f, v)) return false;
+  }
+  return !fields.empty();
+}
+
+}  // namespace
+
+OutTable parse_out_table(std::string_view text, const std::string& name) {
+  const auto lines = detail::split_lines(text, name);
+  const auto at = [&](int line) { return SourceLocation{name, line}; };
+
+  OutTable table;
+  bool csv = false;
+  bool have_names = false;
+  bool units_possible = false;  // right after the names row
+  int names_line = 0;
+  std::size_t columns = 0;
+  int first_data_line = 0;
+  std::vector<std::string> labels;
+  std::vector<double> data;
+
+  for (const detail::TextLine& line : lines) {
+    const std::string_view t = detail::trim(line.text);
+    if (t.empty() || t.front() == '#') continue;
+    const SourceLocation where = at(line.number);
+    if (columns == 0) {
+      // Still in the header: free text lines, the names row, the units row.
+      const bool comma = t.find(',') != t.npos;
+      const auto fields = comma ? csv_fields(t) : detail::split_fields(t);
+      if (!have_names && detail::iequals(fields.front(), "Time")) {
+        csv = comma;
+        have_names = true;
+        units_possible = true;
+        names_line = line.number;
+        table.names.assign(fields.begin() + 1, fields.end());
+        continue;
+      }
+      if (units_possible && !fields.front().empty() && fields.front().front() == '(') {
+        units_possible = false;
+        if (fields.size() != table.names.size() + 1) {
+          throw InputError(where, fmt::format("the units row has {} entries, the names row (line "
+                                              "{}) {}",
+                                              fields.size(), names_line, table.names.size() + 1));
+        }
+        table.units.assign(fields.begin() + 1, fields.end());
+        continue;
+      }
+      units_possible = false;
+      if (!all_numbers(fields)) {
+        if (!have_names) continue;  // free header text
+        // After the names row only data may follow: report the first bad token.
+      }
+      csv = csv || comma;
+      columns = have_names ? table.names.size() + 1 : fields.size();
+      first_data_line = line.number;
+      labels.push_back("Time");
+      for (std::size_t k = 1; k < columns; ++k)
+        labels.push_back(have_names ? table.names[k - 1] : std::to_string(k + 1));
+    }
+
+    const auto fields = csv ? csv_fields(t) : detail::split_fields(t);
+    if (fields.size() != columns) {
+      if (have_names) {
+        throw InputError(where, fmt::format("expected {} columns (Time and the {} channels of line "
+                                            "{}), found {}",
+                                            columns, columns - 1, names_line, fields.size()));
+      }
+      throw InputError(where, fmt::format("expected {} columns like the first data row (line {}), "
+                                          "found {}",
+                                          columns, first_data_line, fields.size()));
+    }
+    for (std::size_t k = 0; k < columns; ++k) {
+      double v = 0.0;
+      if (!out_number(fields[k], v)) {
+        throw InputError(where, fmt::format("column {}: expected a number, got {}", labels[k],
+                                            detail::quoted(fields[k])));
+      }
+      data.push_back(v);
+    }
+  }
+
+  if (columns == 0) {
+    throw InputError(at(lines.empty() ? 1 : lines.back().number), "no data rows");
+  }
+  const std::size_t rows = data.size() / columns;
+  table.time.resize(static_cast<Eigen::Index>(rows));
+  table.values.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns - 1));
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto ri = static_cast<Eigen::Index>(r);
+    table.time[ri] = data[r * columns];
+    for (std::size_t c = 1; c < columns; ++c)
+      table.values(ri, static_cast<Eigen::Index>(c - 1)) = data[r * columns + c];
+  }
+  return table;
+}
+
+OutTable read_out_table(const std::string& path) {
+  const std::string text = detail::read_text_file(path);
+  return parse_out_table(text, path);
+}
+
+int OutTable::column(std::string_view channel) const {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (detail::iequals(names[k], channel)) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// --- VTK -----------------------------------------------------------------------------------------
+
+void write_vtp(const std::string& path, const std::vector<std::vector<Eigen::Vector3d>>& line_nodes,
+               const std::vector<std::vector<double>>& node_tensions,
+               std::span<const int> line_ids) {
+  if (node_tensions.size() != line_nodes.size()) {
+    throw Error(fmt::format("{}: tensions given for {} lines, nodes for {}", path,
+                            node_tensions.size(), line_nodes.size()));
+  }
+  if (!line_ids.empty() && line_ids.size() != line_nodes.size()) {
+    throw Error(
+        fmt::format("{}: {} line ids for {} lines", path, line_ids.size(), line_nodes.size()));
+  }
+  std::size_t points = 0;
+  for (std::size_t l = 0; l < line_nodes.size(); ++l) {
+    if (line_nodes[l].size() < 2) {
+      throw Error(fmt::format("{}: line {} has {} nodes, a polyline needs at least 2", path, l + 1,
+                              line_nodes[l].size()));
+    }
+    if (node_tensions[l].size() != line_nodes[l].size()) {
+      throw Error(fmt::format("{}: line {} has {} nodes but {} tensions", path, l + 1,
+                              line_nodes[l].size(), node_tensions[l].size()));
+    }
+    points += line_nodes[l].size();
+  }
+
+  fmt::memory_buffer b;
+  const auto to = std::back_inserter(b);
+  fmt::format_to(to,
+                 "<?xml version=\"1.0\"?>\n"
+                 "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                 "  <PolyData>\n"
+                 "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" "
+                 "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+                 points, line_nodes.size());
+  fmt::format_to(to,
+                 "      <PointData Scalars=\"tension\">\n"
+                 "        <DataArray type=\"Float64\" Name=\"tension\" format=\"ascii\">\n");
+  for (const auto& tensions : node_tensions) {
+    b.append(std::string_view("         "));
+    for (const double v : tensions)
+      fmt::format_to(to, " {}", v);
+    b.push_back('\n');
+  }
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "        <DataArray type=\"Int32\" Name=\"line_id\" format=\"ascii\">\n");
+  for (std::size_t l = 0; l < line_nodes.size(); ++l) {
+    const int id = line_ids.empty() ? static_cast<int>(l + 1) : line_ids[l];
+    b.append(std::string_view("         "));
+    for (std::size_t n = 0; n < line_nodes[l].size(); ++n)
+      fmt::format_to(to, " {}", id);
+    b.push_back('\n');
+  }
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "      </PointData>\n"
+                 "      <Points>\n"
+                 "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                 "format=\"ascii\">\n");
+  for (const auto& nodes : line_nodes) {
+    for (const Eigen::Vector3d& p : nodes)
+      fmt::format_to(to, "          {} {} {}\n", p.x(), p.y(), p.z());
+  }
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "      </Points>\n"
+                 "      <Lines>\n"
+                 "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  std::size_t index = 0;
+  for (const auto& nodes : line_nodes) {
+    b.append(std::string_view("         "));
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      fmt::format_to(to, " {}", index++);
+    b.push_back('\n');
+  }
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n"
+                 "         ");
+  std::size_t offset = 0;
+  for (const auto& nodes : line_nodes) {
+    offset += nodes.size();
+    fmt::format_to(to, " {}", offset);
+  }
+  fmt::format_to(to,
+                 "\n        </DataArray>\n"
+                 "      </Lines>\n"
+                 "    </Piece>\n"
+                 "  </PolyData>\n"
+                 "</VTKFile>\n");
+  write_whole_file(path, std::string_view(b.data(), b.size()));
+}
+
+PvdWriter::PvdWriter(std::string path) : path_(std::move(path)) {}
+
+void PvdWriter::add(double time, const std::string& file) {
+  entries_.push_back(Entry{time, file});
+  write();
+}
+
+void PvdWriter::write() const {
+  fmt::memory_buffer b;
+  const auto to = std::back_inserter(b);
+  fmt::format_to(to,
+                 "<?xml version=\"1.0\"?>\n"
+                 "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                 "  <Collection>\n");
+  for (const Entry& e : entries_) {
+    fmt::format_to(to, "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time,
+                   xml_escape(e.file));
+  }
+  fmt::format_to(to,
+                 "  </Collection>\n"
+                 "</VTKFile>\n");
+  write_whole_file(path_, std::string_view(b.data(), b.size()));
+}
+
+}  // namespace moorsim

@@ -1,0 +1,404 @@
+// Running the lumped-mass model from files: a MoorDyn driver file or a deck with a motion file,
+// writing the requested channels in MoorDyn's .MD.out layout (or CSV), per-line node files and VTK
+// snapshots.
+#include "moorsim/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+
+#include "moorsim/driver.hpp"
+
+namespace moorsim {
+namespace {
+
+namespace fs = std::filesystem;
+using Vec3 = Eigen::Vector3d;
+
+// Coupled-point positions at time t (velocities are formed by central differences).
+using PositionsAt = std::function<void(double t, std::vector<Vec3>& positions)>;
+// Coupled-point positions and velocities at time t, when the source provides both.
+using KinematicsAt = std::function<CoupledKinematics(double t)>;
+
+CoupledKinematics kinematics_at(const PositionsAt& positions, double t, double dt, std::size_t n) {
+  CoupledKinematics k;
+  k.positions.resize(n);
+  k.velocities.resize(n);
+  positions(t, k.positions);
+  std::vector<Vec3> before(n), after(n);
+  positions(t - dt, before);
+  positions(t + dt, after);
+  for (std::size_t i = 0; i < n; ++i)
+    k.velocities[i] = (after[i] - before[i]) / (2.0 * dt);
+  return k;
+}
+
+// The channels a deck asks for, or the fairlead and anchor tensions of every line when it asks for
+// none.
+std::vector<OutputChannel> channels_of(const Deck& deck) {
+  if (!deck.outputs.empty()) return deck.outputs;
+  std::vector<OutputChannel> out;
+  for (const Line& l : deck.system.lines) {
+    OutputChannel c;
+    c.object = ChannelObject::LineNode;
+    c.id = l.id;
+    c.quantity = ChannelQuantity::Tension;
+    c.unit = "(N)";
+    c.node = -1;
+    c.name = fmt::format("FAIRTEN{}", l.id);
+    out.push_back(c);
+    c.node = 0;
+    c.name = fmt::format("ANCHTEN{}", l.id);
+    out.push_back(c);
+  }
+  return out;
+}
+
+// The header name MoorDyn writes for a channel: upper case, with the older point prefixes Con /
+// Connect / Point replaced by P (Con4Fx is written P4FX).
+std::string header_name(const std::string& name) {
+  std::string up;
+  for (const char c : name)
+    up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (const std::string prefix : {"CONNECT", "POINT", "CON"}) {
+    if (up.rfind(prefix, 0) == 0 && up.size() > prefix.size() &&
+        std::isdigit(static_cast<unsigned char>(up[prefix.size()]))) {
+      return std::string("P").append(up, prefix.size(), std::string::npos);
+    }
+  }
+  return up;
+}
+
+// Per-line node time series, for lines whose deck asks for node outputs ("p" positions, "v"
+// velocities, "t" segment tensions).
+struct NodeFile {
+  std::size_t line = 0;
+  std::string letters;
+  TimeSeriesWriter writer;
+};
+
+std::vector<NodeFile> open_node_files(const DynamicModel& model, const std::string& root,
+                                      OutputFormat format, std::vector<std::string>& warnings) {
+  std::vector<NodeFile> files;
+  const System& s = model.system();
+  for (std::size_t l = 0; l < s.lines.size(); ++l) {
+    const std::string& wanted = s.lines[l].node_outputs;
+    if (wanted.empty() || wanted == "-") continue;
+    std::vector<std::string> names, units;
+    std::string letters;
+    const int n = model.lines()[l].segments;
+    for (const char c : wanted) {
+      if (c == 'p' || c == 'v') {
+        letters += c;
+        for (int i = 0; i <= n; ++i) {
+          for (const char axis : {'x', 'y', 'z'}) {
+            names.push_back(fmt::format("Node{}{}{}", i, c, axis));
+            units.push_back(c == 'p' ? "(m)" : "(m/s)");
+          }
+        }
+      } else if (c == 't') {
+        letters += c;
+        for (int i = 1; i <= n; ++i) {
+          names.push_back(fmt::format("Seg{}Te", i));
+          units.push_back("(N)");
+        }
+      } else {
+        warnings.push_back(fmt::format("line {}: node output '{}' is not supported; it is left out",
+                                       s.lines[l].id, c));
+      }
+    }
+    if (names.empty()) continue;
+    const std::string path = fmt::format("{}.Line{}.{}", root, s.lines[l].id,
+                                         format == OutputFormat::Csv ? "csv" : "out");
+    files.push_back({l, letters, TimeSeriesWriter(path, format, names, units)});
+  }
+  return files;
+}
+
+void write_node_rows(const DynamicState& st, std::vector<NodeFile>& files,
+                     std::vector<double>& buffer) {
+  for (NodeFile& f : files) {
+    buffer.clear();
+    for (const char c : f.letters) {
+      if (c == 'p' || c == 'v') {
+        const auto& nodes = c == 'p' ? st.node_positions[f.line] : st.node_velocities[f.line];
+        for (const Vec3& r : nodes)
+          buffer.insert(buffer.end(), {r.x(), r.y(), r.z()});
+      } else {
+        const auto& seg = st.segment_tensions[f.line];
+        buffer.insert(buffer.end(), seg.begin(), seg.end());
+      }
+    }
+    f.writer.write_row(st.time, buffer);
+  }
+}
+
+void write_snapshot(const DynamicModel& model, const DynamicState& st, const fs::path& dir,
+                    const std::string& stem, int index, PvdWriter& pvd) {
+  std::vector<std::vector<double>> tensions;
+  std::vector<int> ids;
+  for (std::size_t l = 0; l < st.node_positions.size(); ++l) {
+    const auto& r = st.node_positions[l];
+    const auto& seg = st.segment_tensions[l];
+    std::vector<double> t(r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      if (k == 0 || k + 1 == r.size()) {
+        t[k] = st.node_forces[l][k].norm();
+      } else {
+        t[k] = 0.5 * (seg[k - 1] + seg[k]);
+      }
+    }
+    tensions.push_back(std::move(t));
+    ids.push_back(model.system().lines[l].id);
+  }
+  const std::string name = fmt::format("{}_{:06d}.vtp", stem, index);
+  write_vtp((dir / name).string(), st.node_positions, tensions, ids);
+  pvd.add(st.time, name);
+}
+
+// The common loop: relaxation at the first pose, then `steps` coupling steps from t0, writing a row
+// whenever the time is a multiple of dt_out (every step when dt_out is 0).
+SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, double t0, int steps,
+                          double dt_coupling, const std::string& output_path,
+                          const RunSettings& settings) {
+  SimulationResult result;
+  const DynamicModel model(deck.system, deck.dynamics);
+  const std::size_t nc = model.coupled_points().size();
+  (void)kinematics_at;
+  CoupledKinematics start = kinematics(t0);
+  if (start.positions.size() != nc)
+    throw InputError("coupled kinematics do not match the deck's coupled points");
+  for (auto& v : start.velocities)
+    v.setZero();
+  DynamicState st = model.make_state(start, &result.initial);
+  const int straight = result.initial.lines_straight;
+  if (deck.dynamics.initial_condition == InitialCondition::DynamicRelaxation &&
+      deck.dynamics.ic_max_time > 0.0) {
+    result.initial = model.relax(st);
+    result.initial.lines_straight = straight;
+  }
+  st.time = t0;
+  model.evaluate(st);
+  result.mooring_step = model.substep(dt_coupling);
+  result.coupling_steps = steps;
+
+  const std::vector<OutputChannel> channels = channels_of(deck);
+  for (const OutputChannel& c : channels) {
+    result.names.push_back(header_name(c.name));
+    result.units.push_back(c.unit.empty() ? "(-)" : c.unit);
+    model.channel_value(st, c);  // throws InputError for a channel naming something the deck lacks
+  }
+  std::optional<TimeSeriesWriter> writer;
+  if (!output_path.empty()) {
+    writer.emplace(output_path, settings.format, result.names, result.units);
+    result.output_path = output_path;
+  }
+  const fs::path out_dir =
+      output_path.empty() ? fs::current_path() : fs::path(output_path).parent_path();
+  const std::string stem = output_path.empty() ? "moorsim" : fs::path(output_path).stem().string();
+  std::vector<NodeFile> node_files;
+  if (settings.node_files && !output_path.empty()) {
+    node_files =
+        open_node_files(model, (out_dir / stem).string(), settings.format, result.warnings);
+  }
+  std::optional<PvdWriter> pvd;
+  if (!settings.vtk_directory.empty()) {
+    fs::create_directories(settings.vtk_directory);
+    pvd.emplace((fs::path(settings.vtk_directory) / (stem + ".pvd")).string());
+  }
+
+  const double dt_out = deck.dynamics.output_interval;
+  std::vector<double> row(channels.size()), node_buffer;
+  std::vector<std::vector<double>> rows;
+  int snapshot = 0;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = t0 + k * dt_coupling;
+    model.step(st, kinematics(t), dt_coupling);
+    st.time = t;  // exact multiples of dtC, free of accumulated round-off
+    bool due = true;
+    if (dt_out > 0.0) {
+      const double periods = t / dt_out;
+      due = std::abs(periods - std::round(periods)) < 1e-6 * std::max(1.0, std::abs(periods));
+    }
+    if (due) {
+      for (std::size_t c = 0; c < channels.size(); ++c)
+        row[c] = model.channel_value(st, channels[c]);
+      if (writer) writer->write_row(t, row);
+      write_node_rows(st, node_files, node_buffer);
+      if (pvd) write_snapshot(model, st, settings.vtk_directory, stem, snapshot++, *pvd);
+      result.time.push_back(t);
+      rows.push_back(row);
+    }
+    if (settings.progress) settings.progress(static_cast<double>(k) / steps);
+  }
+  result.values.resize(static_cast<Eigen::Index>(rows.size()),
+                       static_cast<Eigen::Index>(channels.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      result.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+SimulationResult run_driver(const std::string& driver_path, const RunSettings& settings) {
+  const DriverFile drv = read_md_driver(driver_path);
+  ReadOptions read;
+  read.depth = drv.depth;
+  read.gravity = drv.gravity;
+  read.water_density = drv.water_density;
+  Deck deck = read_deck(drv.deck_path, read);
+  deck.dynamics.moordyn_straight_start = true;  // reproduce the reference driver's initial shapes
+  std::vector<int> coupled;
+  for (std::size_t i = 0; i < deck.system.points.size(); ++i) {
+    if (deck.system.points[i].kind == PointKind::Vessel) coupled.push_back(static_cast<int>(i));
+  }
+  const InitialPlacement place = drv.initial.empty() ? InitialPlacement{} : drv.initial.front();
+  Pose pose = place.pose;
+  pose.translation.head<2>() += place.reference;
+  double tmax = drv.tmax;
+  PositionsAt positions;
+  if (drv.inputs_mode == InputsMode::Fixed) {
+    positions = [&deck, coupled, pose](double, std::vector<Vec3>& out) {
+      for (std::size_t k = 0; k < coupled.size(); ++k) {
+        out[k] = pose.to_world(deck.system.points[static_cast<std::size_t>(coupled[k])].position);
+      }
+    };
+  } else {
+    const MotionSeries motion = read_motion_file(drv.inputs_path);
+    if (motion.values.cols() != static_cast<Eigen::Index>(3 * coupled.size())) {
+      throw InputError(
+          SourceLocation{drv.inputs_path, 0},
+          fmt::format(
+              "expected 3 columns per coupled point after the time ({} points: {} columns), "
+              "found {}",
+              coupled.size(), 3 * coupled.size(), motion.values.cols()));
+    }
+    tmax = std::min(tmax, motion.time[motion.time.size() - 1]);
+    positions = [motion](double t, std::vector<Vec3>& out) {
+      const Eigen::VectorXd v = motion.sample(t);
+      for (std::size_t k = 0; k < out.size(); ++k)
+        out[k] = v.segment<3>(static_cast<Eigen::Index>(3 * k));
+    };
+  }
+  // The reference driver runs int(TMax/dtC - 1) coupling steps.
+  const int steps = static_cast<int>(tmax / drv.dt_coupling - 1.0 + 1e-9);
+  const double dtc = drv.dt_coupling;
+  KinematicsAt kinematics;
+  if (drv.inputs_mode == InputsMode::Fixed) {
+    kinematics = [positions, n = coupled.size()](double t) {
+      CoupledKinematics k;
+      k.positions.resize(n);
+      k.velocities.assign(n, Vec3::Zero());
+      positions(t, k.positions);
+      return k;
+    };
+  } else {
+    // The reference driver's input processing: the series sampled at the coupling steps, smoothed
+    // by a forward-backward first-order filter (0.1 new, 0.9 previous), velocities as central
+    // differences of the smoothed positions, smoothed the same way.
+    const std::size_t n = coupled.size();
+    const auto samples = static_cast<std::size_t>(steps) + 2;
+    std::vector<std::vector<Vec3>> pos(samples, std::vector<Vec3>(n)),
+        vel(samples, std::vector<Vec3>(n));
+    for (std::size_t i = 0; i < samples; ++i)
+      positions(static_cast<double>(i) * dtc, pos[i]);
+    const auto smooth = [&](std::vector<std::vector<Vec3>>& series) {
+      for (std::size_t i = 1; i < samples; ++i) {
+        for (std::size_t k = 0; k < n; ++k)
+          series[i][k] = 0.1 * series[i][k] + 0.9 * series[i - 1][k];
+      }
+      for (std::size_t i = samples - 1; i-- > 0;) {
+        for (std::size_t k = 0; k < n; ++k)
+          series[i][k] = 0.1 * series[i][k] + 0.9 * series[i + 1][k];
+      }
+    };
+    smooth(pos);
+    for (std::size_t i = 0; i < samples; ++i) {
+      const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == samples ? i : i + 1;
+      for (std::size_t k = 0; k < n; ++k)
+        vel[i][k] = (pos[b][k] - pos[a][k]) / (static_cast<double>(b - a) * dtc);
+    }
+    smooth(vel);
+    kinematics = [pos, vel, dtc, samples](double t) {
+      const auto i =
+          std::min(static_cast<std::size_t>(std::max(std::lround(t / dtc), 0L)), samples - 1);
+      CoupledKinematics k;
+      k.positions = pos[i];
+      k.velocities = vel[i];
+      return k;
+    };
+  }
+  SimulationResult r = run_core(deck, kinematics, 0.0, steps, dtc, drv.output_path(), settings);
+  r.warnings.insert(r.warnings.begin(), drv.warnings.begin(), drv.warnings.end());
+  r.warnings.insert(r.warnings.begin(), deck.system.warnings.begin(), deck.system.warnings.end());
+  return r;
+}
+
+SimulationResult simulate_deck(const std::string& deck_path, const SimulateSettings& s,
+                               const RunSettings& run) {
+  if (!(s.tmax > 0.0) || !std::isfinite(s.tmax))
+    throw InputError(fmt::format("--tmax must be positive, got {}", s.tmax));
+  if (!(s.dt_coupling > 0.0) || !std::isfinite(s.dt_coupling)) {
+    throw InputError(fmt::format("--dt-coupling must be positive, got {}", s.dt_coupling));
+  }
+  const Deck deck = read_deck(deck_path, s.read);
+  std::vector<int> coupled;
+  for (std::size_t i = 0; i < deck.system.points.size(); ++i) {
+    if (deck.system.points[i].kind == PointKind::Vessel) coupled.push_back(static_cast<int>(i));
+  }
+  double t0 = 0.0;
+  PositionsAt positions = [&deck, coupled](double, std::vector<Vec3>& out) {
+    for (std::size_t k = 0; k < coupled.size(); ++k) {
+      out[k] = deck.system.points[static_cast<std::size_t>(coupled[k])].position;
+    }
+  };
+  if (!s.motion_path.empty()) {
+    const MotionSeries motion = read_motion_file(s.motion_path);
+    t0 = std::min(0.0, motion.time[0]);
+    const auto cols = motion.values.cols();
+    if (cols == static_cast<Eigen::Index>(3 * coupled.size())) {
+      positions = [motion](double t, std::vector<Vec3>& out) {
+        const Eigen::VectorXd v = motion.sample(t);
+        for (std::size_t k = 0; k < out.size(); ++k)
+          out[k] = v.segment<3>(static_cast<Eigen::Index>(3 * k));
+      };
+    } else if (cols == 6) {
+      positions = [&deck, coupled, motion](double t, std::vector<Vec3>& out) {
+        const Eigen::VectorXd v = motion.sample(t);
+        Pose p;
+        p.translation = v.head<3>();
+        p.rotation = v.tail<3>() * (std::numbers::pi / 180.0);
+        for (std::size_t k = 0; k < coupled.size(); ++k) {
+          out[k] = p.to_world(deck.system.points[static_cast<std::size_t>(coupled[k])].position);
+        }
+      };
+    } else {
+      throw InputError(
+          SourceLocation{s.motion_path, 0},
+          fmt::format(
+              "a motion file needs 6 columns of vessel motion or 3 per coupled point ({}) after "
+              "the time, found {}",
+              3 * coupled.size(), cols));
+    }
+  }
+  const int steps = static_cast<int>((s.tmax - t0) / s.dt_coupling + 1e-9);
+  if (steps < 1)
+    throw InputError(fmt::format("--tmax {} s is shorter than one coupling step", s.tmax));
+  const double dtc = s.dt_coupling;
+  const std::size_t nc = coupled.size();
+  const KinematicsAt kinematics = [positions, dtc, nc](double t) {
+    return kinematics_at(positions, t, dtc, nc);
+  };
+  SimulationResult r = run_core(deck, kinematics, t0, steps, s.dt_coupling, s.output_path, run);
+  r.warnings.insert(r.warnings.begin(), deck.system.warnings.begin(), deck.system.warnings.end());
+  return r;
+}
+
+}  // namespace moorsim
