@@ -141,20 +141,22 @@ std::string run_summary(const std::string& command, const std::string& input,
   return text;
 }
 
-SolverError diverged_error(const SolverError& error, const std::string& output_path,
-                           bool rows_may_exist) {
-  std::string note = "no output rows were written";
-  if (rows_may_exist && !output_path.empty()) {
+SolverError diverged_error(const std::string& input, const SolverError& error,
+                           const std::string& output_path, bool rows_may_exist) {
+  std::string note =
+      "it failed before the first coupling step ended (in the initial relaxation, if the deck "
+      "asks for one); no output rows were written";
+  if (rows_may_exist) {
+    note = "no output rows were written";
     try {
       const OutTable table = read_out_table(output_path);
       note = fmt::format("outputs up to t = {:g} s are in {}", table.time[table.time.size() - 1],
                          output_path);
     } catch (const Error&) {
-      // No data row yet (the reader refuses a file of headers), or the file is gone: nothing to
-      // point at.
+      // No data row yet (the reader refuses a file of headers only), or the file is gone.
     }
   }
-  return SolverError(fmt::format("{}; {}", error.what(), note));
+  return SolverError(fmt::format("{}: the simulation diverged: {}; {}", input, error.what(), note));
 }
 
 void write_stdout(const std::string& text) {
@@ -198,13 +200,14 @@ int run_run_command(const RunArguments& args) {
     bar.update(fraction);
   };
 
+  bar.update(0.0);  // shown while the initial relaxation runs
   SimulationResult result;
   try {
     result = run_driver(args.driver, settings);
   } catch (const SolverError& error) {
     bar.finish();
     // The driver was read once already, so reading it again for the output path succeeds.
-    throw diverged_error(error, read_md_driver(args.driver).output_path(), stepped);
+    throw diverged_error(args.driver, error, read_md_driver(args.driver).output_path(), stepped);
   }
   bar.finish();
 

@@ -84,12 +84,13 @@ std::string run_summary(const std::string& command, const std::string& input,
                         const SimulationResult& result, std::optional<double> dt_coupling,
                         const std::string& vtk_directory);
 
-/// The SolverError to report when a run diverged: `error`'s message followed by what the output
-/// file `output_path` holds ("outputs up to t = ... s are in PATH" or "no output rows were
-/// written"). `rows_may_exist` is false when the run failed before its first coupling step (the
-/// file then holds nothing of this run, even if an older one is there).
-SolverError diverged_error(const SolverError& error, const std::string& output_path,
-                           bool rows_may_exist);
+/// The SolverError to report when the run of `input` (driver or deck path) diverged: "INPUT: the
+/// simulation diverged: " and `error`'s message, followed by what the output file `output_path`
+/// holds: "outputs up to t = ... s are in PATH", or that no output rows were written.
+/// `rows_may_exist` is false when the run failed before its first coupling step ended (the file
+/// then holds nothing of this run, even if an older one is there).
+SolverError diverged_error(const std::string& input, const SolverError& error,
+                           const std::string& output_path, bool rows_may_exist);
 
 /// Writes `text` on stdout and flushes; throws std::runtime_error when that fails.
 void write_stdout(const std::string& text);

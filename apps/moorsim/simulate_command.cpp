@@ -105,12 +105,13 @@ int run_simulate_command(const SimulateArguments& args) {
     bar.update(fraction);
   };
 
+  bar.update(0.0);  // shown while the initial relaxation runs
   SimulationResult result;
   try {
     result = simulate_deck(args.deck, settings, run);
   } catch (const SolverError& error) {
     bar.finish();
-    throw diverged_error(error, settings.output_path, stepped);
+    throw diverged_error(args.deck, error, settings.output_path, stepped);
   }
   bar.finish();
 

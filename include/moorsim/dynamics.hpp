@@ -71,6 +71,27 @@ struct InitialConditionSummary {
   std::string message;
 };
 
+/// Settings of the static solve of the lumped-mass model (paper Section 3.4).
+struct LumpedMassStaticsOptions {
+  double force_tolerance = 1e-6;  ///< convergence: max |net force| on any free node or point, N
+  int max_iterations = 200;       ///< Newton iterations in all, continuation steps included
+  bool continuation = true;       ///< fall back to the artificial-force continuation of eq. 27-28
+  /// Start from catenary shapes whose chords match the stretched segment lengths (see
+  /// docs/theory.md); off: start from the state's positions as they are.
+  bool taut_start = true;
+};
+
+/// Summary of a static solve of the lumped-mass model.
+struct LumpedMassStaticsSummary {
+  SolverStatus status = SolverStatus::InvalidInput;
+  int iterations = 0;  ///< Newton iterations
+  int continuation_steps =
+      0;                  ///< values of beta (eq. 27) solved for; 0 when plain Newton converged
+  double residual = 0.0;  ///< max |net force| on a free node or point, N
+  std::string message;
+  bool converged() const { return status == SolverStatus::Converged; }
+};
+
 /// The immutable lumped-mass model of a system. Thread-compatible: many states may be advanced
 /// concurrently.
 class DynamicModel {
@@ -102,6 +123,15 @@ class DynamicModel {
   /// Evaluates the state derivative at (state.time, state.x, state.coupled) and fills the state's
   /// output fields.
   void evaluate(DynamicState& state) const;
+
+  /// Static equilibrium of the lumped-mass model with the coupled points where `state` has them
+  /// (paper Section 3.4): Newton on the nodal force residual (tension, weight and buoyancy, seabed
+  /// contact; no velocity terms) with the analytic tangent stiffness (block tridiagonal per line,
+  /// coupled through free points), a line search, and, when plain Newton fails, the
+  /// artificial-force continuation of eq. 27-28 (beta from 1 to 0). Starts from the state's
+  /// positions (the catenary start of make_state); leaves the state at rest and re-evaluated.
+  LumpedMassStaticsSummary solve_static(DynamicState& state,
+                                        const LumpedMassStaticsOptions& options = {}) const;
 
   /// Advances by `dt_coupling` with the coupled points moving linearly from state.coupled to `next`
   /// (velocities of `next` taken as given). Sub-steps with the mooring step, reduced so that

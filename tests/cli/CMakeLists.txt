@@ -1,6 +1,13 @@
 # Tests of the moorsim command-line tool: pytest runs the built executable (label "cli").
+set(_moorsim_cli_env
+    "MOORSIM_EXE=$<TARGET_FILE:moorsim_cli>;MOORSIM_SHARED_DIR=${MOORSIM_SHARED_DIR};MOORSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+# `moorsim statics`.
 add_test(NAME cli_statics
-         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR} -p no:cacheprovider)
-set_tests_properties(cli_statics PROPERTIES
-  LABELS cli
-  ENVIRONMENT "MOORSIM_EXE=$<TARGET_FILE:moorsim_cli>;MOORSIM_SHARED_DIR=${MOORSIM_SHARED_DIR};MOORSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_statics.py -p no:cacheprovider)
+set_tests_properties(cli_statics PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
+
+# `moorsim run` and `moorsim simulate` (a few seconds).
+add_test(NAME cli_dynamics
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_dynamics.py -p no:cacheprovider)
+set_tests_properties(cli_dynamics PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")

@@ -7,6 +7,9 @@
 #include <numbers>
 #include <vector>
 
+#include <string>
+
+#include "moorsim/catenary.hpp"
 #include "moorsim/dynamics.hpp"
 
 namespace moorsim {
@@ -118,6 +121,129 @@ TEST(LumpedMassValidation, TautLineLongitudinalFrequency) {
               f, expected, 100.0 * (f / expected - 1.0));
   EXPECT_NEAR(f, expected, kFrequencyRtol * expected)
       << "longitudinal f1 " << f << " Hz, eq. 2 " << expected;
+}
+
+}  // namespace
+}  // namespace moorsim
+
+namespace moorsim {
+namespace {
+
+// A line hanging between two points 100 m apart at one height, in vacuum (no water), L = 120 m: the
+// lumped-mass static shape converges to the elastic catenary as N grows.
+struct SagCase {
+  double span = 100.0, length = 120.0, ea = 1e9, mass = 10.0;
+};
+
+std::string fmt_ratio(double r) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ", %.2fx smaller than at N/2", r);
+  return buf;
+}
+
+double lumped_mass_sag(const SagCase& c, int segments) {
+  System s;
+  s.environment.depth = 1000.0;
+  s.environment.water_density = 0.0;
+  LineType t;
+  t.name = "chain";
+  t.diameter = 0.05;
+  t.mass_per_length = c.mass;
+  t.axial_stiffness = c.ea;
+  s.line_types.push_back(t);
+  Point a, b;
+  a.id = 1;
+  a.position = {0.0, 0.0, -10.0};
+  b.id = 2;
+  b.position = {c.span, 0.0, -10.0};
+  s.points = {a, b};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = c.length;
+  l.segments = segments;
+  s.lines.push_back(l);
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(s, o);
+  DynamicState st = model.make_state({});
+  const LumpedMassStaticsSummary sum = model.solve_static(st);
+  EXPECT_TRUE(sum.converged()) << sum.message;
+  // 1e-9 of the line's weight: the round-off floor of EA = 1e9 N segments a few metres long.
+  EXPECT_LE(sum.residual, 1e-9 * c.mass * 9.80665 * c.length);
+  // Sag at mid-span: the middle node (even N) sits at x = span / 2 by symmetry.
+  return -10.0 - st.node_positions[0][static_cast<std::size_t>(segments / 2)].z();
+}
+
+TEST(LumpedMassValidation, VacuumCatenarySagConvergesAsNGrows) {
+  const SagCase c;
+  CatenaryProblem p;
+  p.horizontal_span = c.span;
+  p.vertical_span = 0.0;
+  p.unstretched_length = c.length;
+  p.axial_stiffness = c.ea;
+  p.weight_per_length = c.mass * 9.80665;
+  const CatenarySolution exact = solve_catenary(p);
+  ASSERT_TRUE(exact.converged());
+  const auto profile =
+      catenary_profile(p, exact, 3);  // the middle sample is at mid-length: the lowest point
+  const double sag = -profile[1].vertical;
+  double previous = 0.0;
+  for (const int n : {10, 20, 40, 80}) {
+    const double err = std::abs(lumped_mass_sag(c, n) - sag);
+    std::printf("vacuum catenary N=%d: sag error %.4e m (exact sag %.6f m)%s\n", n, err, sag,
+                previous > 0 ? fmt_ratio(previous / err).c_str() : "");
+    if (previous > 0) {
+      EXPECT_NEAR(previous / err, 4.0, 1.0) << "N = " << n;
+    }
+    previous = err;
+  }
+}
+
+}  // namespace
+}  // namespace moorsim
+
+#include "moorsim/statics.hpp"
+#include "support/systems.hpp"
+
+namespace moorsim {
+namespace {
+
+// OC3 (../shared/validation/oc3-hywind/lines.txt; no seabed friction in the lumped-mass model): the
+// static lumped-mass fairlead tension converges to the quasi-static catenary value as N = 10, 20,
+// 40, 80.
+TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
+  System s = testing::oc3();
+  s.line_types[0].seabed_friction = 0.0;
+  StaticsState qs = make_statics_state(s);
+  ASSERT_TRUE(solve_statics(s, Pose{}, qs).converged());
+  const double t_qs = qs.lines[0].force_on_fairlead.norm();
+  double previous = 0.0;
+  for (const int n : {10, 20, 40, 80}) {
+    for (Line& l : s.lines)
+      l.segments = n;
+    DynamicsOptions o;
+    o.ic_max_time = 0.0;
+    const DynamicModel model(s, o);
+    DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+    const LumpedMassStaticsSummary sum = model.solve_static(st);
+    ASSERT_TRUE(sum.converged()) << sum.message;
+    // FAIRTEN includes the end node's half segment of weight; the catenary tension at the fairlead
+    // does not.
+    const double t = st.node_forces[0].back().norm();
+    const double err = std::abs(t - t_qs) / t_qs;
+    std::printf(
+        "OC3 lumped-mass statics N=%d: fairlead tension %.3f N (catenary %.3f N, %+.4f%%), "
+        "residual %.2e N, "
+        "%d Newton iterations\n",
+        n, t, t_qs, 100.0 * (t / t_qs - 1.0), sum.residual, sum.iterations);
+    EXPECT_LE(sum.residual, 1e-10 * t_qs);  // the round-off floor of the nodal forces
+    if (previous > 0) {
+      EXPECT_LT(err, previous) << "N = " << n;
+    }
+    previous = err;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,409 @@
+// Static equilibrium of the lumped-mass model (paper Section 3.4; docs/theory.md, "Statics of the
+// lumped-mass model"): Newton on the nodal force residual with the analytic tangent stiffness, a
+// backtracking line search, and the artificial-force continuation of eq. 27-28 when plain Newton
+// fails.
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <numbers>
+
+#include "moorsim/dynamics.hpp"
+
+namespace moorsim {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Triplet = Eigen::Triplet<double>;
+
+// Tension and its slope dT/dstrain for a strain (eq. 17, or the tension curve); zero in
+// compression.
+std::pair<double, double> tension_and_slope(const DynamicModel::LineData& d, double strain) {
+  if (strain <= 0.0) return {0.0, 0.0};
+  const auto& c = d.tension_curve;
+  if (c.empty()) return {d.ea * strain, d.ea};
+  double prev_s = 0.0, prev_t = 0.0;
+  for (const TensionStrainPoint& p : c) {
+    if (strain <= p.strain && p.strain > prev_s) {
+      const double slope = (p.tension - prev_t) / (p.strain - prev_s);
+      return {prev_t + slope * (strain - prev_s), slope};
+    }
+    prev_s = p.strain;
+    prev_t = p.tension;
+  }
+  const double slope = c.size() >= 2 ? (c.back().tension - c[c.size() - 2].tension) /
+                                           (c.back().strain - c[c.size() - 2].strain)
+                                     : c.back().tension / c.back().strain;
+  return {c.back().tension + slope * (strain - c.back().strain), slope};
+}
+
+}  // namespace
+
+LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
+                                                    const LumpedMassStaticsOptions& opt) const {
+  LumpedMassStaticsSummary sum;
+  const Environment& env = system_.environment;
+  const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
+
+  // Unknown nodes: every interior line node and every free point, three coordinates each, at their
+  // place in x.
+  std::vector<Eigen::Index> unknown_x;  // x index of each unknown coordinate block
+  std::vector<std::vector<int>> node_unknown(lines_.size());  // per line node: unknown block or -1
+  std::vector<int> point_unknown(system_.points.size(), -1);
+  for (std::size_t i = 0; i < system_.points.size(); ++i) {
+    if (free_offset_[i] >= 0) {
+      point_unknown[i] = static_cast<int>(unknown_x.size());
+      unknown_x.push_back(free_offset_[i]);
+    }
+  }
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    auto& nu = node_unknown[l];
+    nu.assign(static_cast<std::size_t>(d.segments) + 1, -1);
+    nu.front() = point_unknown[static_cast<std::size_t>(d.anchor)];
+    nu.back() = point_unknown[static_cast<std::size_t>(d.fairlead)];
+    for (int i = 1; i < d.segments; ++i) {
+      nu[static_cast<std::size_t>(i)] = static_cast<int>(unknown_x.size());
+      unknown_x.push_back(d.offset + 3 * (i - 1));
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(3 * unknown_x.size());
+  const auto gather = [&](const Eigen::VectorXd& x, Eigen::VectorXd& u) {
+    for (std::size_t b = 0; b < unknown_x.size(); ++b)
+      u.segment<3>(3 * static_cast<Eigen::Index>(b)) = x.segment<3>(unknown_x[b]);
+  };
+  const auto scatter = [&](const Eigen::VectorXd& u, Eigen::VectorXd& x) {
+    for (std::size_t b = 0; b < unknown_x.size(); ++b)
+      x.segment<3>(unknown_x[b]) = u.segment<3>(3 * static_cast<Eigen::Index>(b));
+  };
+
+  // Residual (net static force on every unknown node) and, optionally, its Jacobian.
+  std::vector<Triplet> triplets;
+  const auto residual = [&](const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                            Eigen::SparseMatrix<double>* jac) {
+    f.setZero(n);
+    triplets.clear();
+    const auto position = [&](std::size_t l, int i, const std::vector<int>& nu) -> Vec3 {
+      const int b = nu[static_cast<std::size_t>(i)];
+      if (b >= 0) return u.segment<3>(3 * b);
+      const int p = i == 0 ? lines_[l].anchor : lines_[l].fairlead;
+      const int c = coupled_index_[static_cast<std::size_t>(p)];
+      return c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
+                    : system_.points[static_cast<std::size_t>(p)].position;
+    };
+    const auto add_block = [&](int rb, int cb, const Mat3& k) {
+      if (rb < 0 || cb < 0 || jac == nullptr) return;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+          triplets.emplace_back(3 * rb + r, 3 * cb + c, k(r, c));
+      }
+    };
+    for (std::size_t l = 0; l < lines_.size(); ++l) {
+      const LineData& d = lines_[l];
+      const auto& nu = node_unknown[l];
+      const double l0 = d.segment_length;
+      const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
+      const double wet_weight = (d.mass_per_length - rho * area) * g;
+      const double contact_k = env.seabed_stiffness * d.diameter;
+      Vec3 ra = position(l, 0, nu);
+      for (int i = 0; i < d.segments; ++i) {
+        const Vec3 rb = position(l, i + 1, nu);
+        const Vec3 dr = rb - ra;
+        const double length = dr.norm();
+        const Vec3 q = dr / length;
+        const auto [t, slope] = tension_and_slope(d, length / l0 - 1.0);  // eq. 16-17
+        const int ba = nu[static_cast<std::size_t>(i)], bb = nu[static_cast<std::size_t>(i) + 1];
+        if (ba >= 0) f.segment<3>(3 * ba) += t * q;
+        if (bb >= 0) f.segment<3>(3 * bb) -= t * q;
+        // The exact tangent d(T q)/d r_b = (dT/dl) q q^T + (T / l)(I - q q^T) (zero for a slack
+        // segment; the damping mu of the Newton step keeps the matrix regular).
+        const Mat3 qq = q * q.transpose();
+        const Mat3 k = (slope / l0) * qq + (t / length) * (Mat3::Identity() - qq);
+        add_block(ba, bb, k);
+        add_block(bb, ba, k);
+        add_block(ba, ba, -k);
+        add_block(bb, bb, -k);
+        ra = rb;
+      }
+      for (int i = 0; i <= d.segments; ++i) {
+        const int b = nu[static_cast<std::size_t>(i)];
+        if (b < 0) continue;
+        const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
+        f[3 * b + 2] -= wet_weight * share;  // eq. 26
+        const double z = u[3 * b + 2];
+        if (z < seabed_z) {
+          f[3 * b + 2] += contact_k * share * (seabed_z - z);
+          if (jac) triplets.emplace_back(3 * b + 2, 3 * b + 2, -contact_k * share);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < system_.points.size(); ++i) {
+      const int b = point_unknown[i];
+      if (b >= 0) f.segment<3>(3 * b) += system_.points[i].applied_force(env);
+    }
+    if (jac) {
+      jac->resize(n, n);
+      jac->setFromTriplets(triplets.begin(), triplets.end());
+    }
+  };
+
+  // A taut start: nodes placed on a catenary whose length is adjusted so that the chords between
+  // nodes (shorter than the arc they cut) match the segments' stretched lengths; from the
+  // arc-length placement of make_state the segments of a stiff line are all slightly slack, where
+  // the force residual is flat.
+  if (opt.taut_start) {
+    for (std::size_t l = 0; l < lines_.size(); ++l) {
+      const LineData& d = lines_[l];
+      const Line& line = system_.lines[l];
+      const LineType& type = system_.line_types[static_cast<std::size_t>(line.type)];
+      const auto end = [&](int p) -> Vec3 {
+        const auto k = static_cast<std::size_t>(p);
+        if (coupled_index_[k] >= 0)
+          return state.coupled.positions[static_cast<std::size_t>(coupled_index_[k])];
+        if (free_offset_[k] >= 0) return state.x.segment<3>(free_offset_[k]);
+        return system_.points[k].position;
+      };
+      const Vec3 ra = end(d.anchor), rb = end(d.fairlead), span = rb - ra;
+      const double xf = std::hypot(span.x(), span.y());
+      if (xf <= 0.0) continue;
+      CatenaryProblem p;
+      p.horizontal_span = xf;
+      p.vertical_span = span.z();
+      p.axial_stiffness = type.axial_stiffness;
+      p.weight_per_length = type.submerged_weight_per_length(env);
+      p.seabed_clearance = std::max(ra.z() + env.depth, 0.0);
+      double scale = 1.0;
+      std::vector<CatenaryProfileSample> best;
+      for (int k = 0; k < 4; ++k) {
+        p.unstretched_length = line.unstretched_length * scale;
+        const CatenarySolution c = solve_catenary(p);
+        if (!c.converged()) break;
+        best = catenary_profile(p, c, d.segments + 1);
+        double chords = 0.0, targets = 0.0;
+        for (std::size_t i = 1; i < best.size(); ++i) {
+          chords += std::hypot(best[i].horizontal - best[i - 1].horizontal,
+                               best[i].vertical - best[i - 1].vertical);
+          targets +=
+              d.segment_length * (1.0 + 0.5 * (best[i].tension + best[i - 1].tension) / d.ea);
+        }
+        const double ratio = targets / chords;
+        scale *= ratio;
+        if (std::abs(ratio - 1.0) < 1e-10) break;
+      }
+      if (best.empty()) continue;
+      const Vec3 eh(span.x() / xf, span.y() / xf, 0.0);
+      for (int i = 1; i < d.segments; ++i) {
+        const auto& b = best[static_cast<std::size_t>(i)];
+        state.x.segment<3>(d.offset + 3 * (i - 1)) =
+            ra + b.horizontal * eh + b.vertical * Vec3::UnitZ();
+      }
+    }
+  }
+
+  Eigen::VectorXd u(n), f(n), f0(n), step(n), trial(n), ftrial(n);
+  gather(state.x, u);
+  residual(u, f0, nullptr);
+  Eigen::SparseMatrix<double> jac;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  int iterations = 0;
+  double rnorm = f0.size() ? f0.cwiseAbs().maxCoeff() : 0.0;
+
+  // Newton on R(u) - beta R(u0) = 0 from the current u; true when it converged.
+  // Potential energy whose negative gradient is the residual: strain energy of the taut segments,
+  // weight, seabed springs and the points' applied forces. The line search decreases it (a slack
+  // segment leaves the force residual flat, the energy still falls as the nodes sag).
+  const auto energy = [&](const Eigen::VectorXd& uu, double beta) {
+    double e = 0.0;
+    for (std::size_t l = 0; l < lines_.size(); ++l) {
+      const LineData& d = lines_[l];
+      const auto& nu = node_unknown[l];
+      const double l0 = d.segment_length;
+      const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
+      const double wet_weight = (d.mass_per_length - rho * area) * g;
+      const double contact_k = env.seabed_stiffness * d.diameter;
+      const auto pos = [&](int i) -> Vec3 {
+        const int bb = nu[static_cast<std::size_t>(i)];
+        if (bb >= 0) return uu.segment<3>(3 * bb);
+        const int pp = i == 0 ? d.anchor : d.fairlead;
+        const int c = coupled_index_[static_cast<std::size_t>(pp)];
+        return c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
+                      : system_.points[static_cast<std::size_t>(pp)].position;
+      };
+      Vec3 ra = pos(0);
+      for (int i = 0; i < d.segments; ++i) {
+        const Vec3 rb = pos(i + 1);
+        const double strain = (rb - ra).norm() / l0 - 1.0;
+        if (strain > 0.0) {
+          if (d.tension_curve.empty()) {
+            e += 0.5 * d.ea * strain * strain * l0;
+          } else {
+            // Integral of the piecewise-linear tension curve up to the strain (trapezoids), times
+            // l0.
+            double prev_s = 0.0, prev_t = 0.0, work = 0.0;
+            for (const TensionStrainPoint& tp : d.tension_curve) {
+              const double upto = std::min(strain, tp.strain);
+              if (upto > prev_s) {
+                const double t_up =
+                    prev_t + (tp.tension - prev_t) * (upto - prev_s) / (tp.strain - prev_s);
+                work += 0.5 * (prev_t + t_up) * (upto - prev_s);
+              }
+              if (strain <= tp.strain) break;
+              prev_s = tp.strain;
+              prev_t = tp.tension;
+            }
+            if (strain > prev_s && strain > d.tension_curve.back().strain) {
+              const double t_end = tension_and_slope(d, strain).first;
+              work += 0.5 * (prev_t + t_end) * (strain - prev_s);
+            }
+            e += work * l0;
+          }
+        }
+        ra = rb;
+      }
+      for (int i = 0; i <= d.segments; ++i) {
+        const int bb = nu[static_cast<std::size_t>(i)];
+        if (bb < 0) continue;
+        const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
+        const double z = uu[3 * bb + 2];
+        e += wet_weight * share * z;
+        if (z < seabed_z) e += 0.5 * contact_k * share * (seabed_z - z) * (seabed_z - z);
+      }
+    }
+    for (std::size_t i = 0; i < system_.points.size(); ++i) {
+      const int bb = point_unknown[i];
+      if (bb >= 0) e -= system_.points[i].applied_force(env).dot(uu.segment<3>(3 * bb));
+    }
+    return e + beta * f0.dot(uu);
+  };
+
+  // Damped Newton on the energy: (K + mu I) step = R with K = -dR/du the tangent stiffness; mu
+  // grows when K is not positive definite along the step (slack segments) and shrinks again after a
+  // full step.
+  double mu = 0.0;
+  Eigen::SparseMatrix<double> system_matrix, identity(n, n);
+  identity.setIdentity();
+  const auto newton = [&](double beta) {
+    for (;;) {
+      residual(u, f, &jac);
+      f -= beta * f0;
+      rnorm = f.size() ? f.cwiseAbs().maxCoeff() : 0.0;
+      double stiffness_scale = 0.0;
+      for (int k = 0; k < jac.outerSize(); ++k) {
+        for (Eigen::SparseMatrix<double>::InnerIterator it(jac, k); it; ++it) {
+          if (it.row() == it.col()) stiffness_scale = std::max(stiffness_scale, -it.value());
+        }
+      }
+      // The residual cannot be resolved below the round-off of the positions times the stiffness.
+      const double floor = 16.0 * std::numeric_limits<double>::epsilon() *
+                           (u.size() ? u.cwiseAbs().maxCoeff() : 0.0) * stiffness_scale;
+      if (rnorm <= std::max(opt.force_tolerance, floor)) return true;
+      if (iterations >= opt.max_iterations) return false;
+      ++iterations;
+      const double e0 = energy(u, beta);
+      bool accepted = false;
+      for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+        system_matrix = -jac + mu * identity;
+        lu.compute(system_matrix);
+        if (lu.info() == Eigen::Success) step = lu.solve(f);
+        const double slope = step.dot(f);
+        if (lu.info() != Eigen::Success || !step.allFinite() || !(slope > 0.0)) {
+          mu = std::max(4.0 * mu, 1e-8 * stiffness_scale);
+          continue;
+        }
+        // Armijo backtracking on the energy, with no node moving more than a quarter of a segment.
+        double min_l0 = std::numeric_limits<double>::infinity();
+        for (const LineData& d : lines_)
+          min_l0 = std::min(min_l0, d.segment_length);
+        double alpha = 1.0;
+        for (Eigen::Index b = 0; b < n / 3; ++b) {
+          const double move = step.segment<3>(3 * b).norm();
+          if (alpha * move > 0.25 * min_l0) alpha = 0.25 * min_l0 / move;
+        }
+        for (int ls = 0; ls < 30; ++ls) {
+          trial = u + alpha * step;
+          const double e1 = energy(trial, beta);
+          // Near the solution the energy change falls below its round-off: then the force residual
+          // decides.
+          bool better = std::isfinite(e1) && e1 <= e0 - 1e-4 * alpha * slope;
+          if (!better && std::isfinite(e1) && std::abs(e1 - e0) <= 1e-11 * (std::abs(e0) + 1.0)) {
+            residual(trial, ftrial, nullptr);
+            ftrial -= beta * f0;
+            better = ftrial.norm() < f.norm();
+          }
+          if (better) {
+            u = trial;
+            accepted = true;
+            break;
+          }
+          alpha *= 0.5;
+        }
+        if (accepted) {
+          mu = alpha == 1.0 ? 0.25 * mu : mu;
+        } else {
+          mu = std::max(4.0 * mu, 1e-8 * stiffness_scale);
+        }
+      }
+      if (!accepted) {
+        // At the round-off floor no step lowers the energy: converged as far as doubles allow.
+        double scale = 0.0;
+        for (const auto& nf : state.node_forces) {
+          for (const Vec3& v : nf)
+            scale = std::max(scale, v.norm());
+        }
+        return rnorm <= 1e-11 * scale + opt.force_tolerance;
+      }
+    }
+  };
+
+  const Eigen::VectorXd u0 = u;
+  bool ok = newton(0.0);
+  if (!ok && opt.continuation) {
+    // eq. 27-28: 0 = R(u) - beta Gamma with Gamma = R(u0), beta from 1 (u0 solves it) down to 0 in
+    // adaptive steps.
+    u = u0;
+    double beta = 1.0, delta = 0.5;
+    ok = true;
+    while (beta > 0.0 && iterations < opt.max_iterations) {
+      const double next = std::max(beta - delta, 0.0);
+      const Eigen::VectorXd saved = u;
+      if (newton(next)) {
+        beta = next;
+        ++sum.continuation_steps;
+        delta = std::min(2.0 * delta, 1.0);
+      } else {
+        u = saved;
+        delta *= 0.5;
+        if (delta < 1e-6) {
+          ok = false;
+          break;
+        }
+      }
+    }
+    ok = ok && beta == 0.0 && newton(0.0);
+  }
+  sum.iterations = iterations;
+  sum.residual = rnorm;
+  sum.status = ok ? SolverStatus::Converged
+                  : (iterations >= opt.max_iterations ? SolverStatus::MaxIterations
+                                                      : SolverStatus::NoDescent);
+  if (!ok) {
+    sum.message = fmt::format(
+        "lumped-mass statics stopped after {} iterations with a force residual of {:.6g} N",
+        iterations, rnorm);
+  }
+  scatter(u, state.x);
+  // At rest.
+  for (const LineData& d : lines_)
+    state.x.segment(d.offset + 3 * (d.segments - 1), 3 * (d.segments - 1)).setZero();
+  for (const Eigen::Index off : free_offset_) {
+    if (off >= 0) state.x.segment<3>(off + 3).setZero();
+  }
+  for (auto& v : state.coupled.velocities)
+    v.setZero();
+  evaluate(state);
+  return sum;
+}
+
+}  // namespace moorsim
