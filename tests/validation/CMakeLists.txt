@@ -5,3 +5,4 @@ moorsim_add_test(map_validation_test SOURCES map_validation_test.cpp DEPS moorsi
 moorsim_add_test(lumped_mass_validation_test SOURCES lumped_mass_validation_test.cpp DEPS moorsim_dynamics
                  LABELS validation)
 moorsim_add_test(moordyn_validation_test SOURCES moordyn_validation_test.cpp DEPS moorsim_io LABELS validation)
+moorsim_add_test(dynamic_cases_test SOURCES dynamic_cases_test.cpp DEPS moorsim_io LABELS validation)
