@@ -29,6 +29,12 @@ struct CatenaryProblem {
   /// for this line.
   double seabed_clearance = std::numeric_limits<double>::infinity();
   bool linear_spring = false;  ///< weightless, tension-only straight spring instead of a catenary
+  /// Slope of the seabed along the line's horizontal direction from A toward B, rad: its rise
+  /// toward B
+  /// (|slope| < pi/2; a plane, so the same at both ends). Used when the lower end rests on the
+  /// seabed: the grounded length then lies along the slope (docs/theory.md). The U shape is solved
+  /// on a flat seabed only.
+  double seabed_slope = 0.0;
   /// True when end B is below end A: the flat-seabed results then refer to B as the lower end.
   bool lower_end_is_b() const { return vertical_span < 0.0; }
 };

@@ -56,6 +56,13 @@ struct DynamicState {
   std::vector<Eigen::Vector3d> point_velocities;     ///< per point, m/s
   std::vector<Eigen::Vector3d> point_accelerations;  ///< per point, m/s^2
 
+  /// Optional external loads on the line nodes (the hydrodynamic loads h of paper eq. 32, computed
+  /// by another code): per line, N+1 forces in N (world frame), added to each node's net force in
+  /// every evaluation of this state (an end node's load goes to its point). Empty: none. Not used
+  /// by solve_static. A non-empty array of the wrong shape makes evaluate, step, relax and
+  /// state_derivative throw InputError.
+  std::vector<std::vector<Eigen::Vector3d>> external_node_forces;
+
   // Work storage of the integrator (so that a step allocates nothing).
   Eigen::VectorXd k1_, k2_, k3_, k4_, xtmp_;
   CoupledKinematics coupled_tmp_, coupled_start_;
@@ -124,6 +131,14 @@ class DynamicModel {
   /// output fields.
   void evaluate(DynamicState& state) const;
 
+  /// The state derivative dx/dt (paper eq. 36 for the line nodes, and the free points) at time `t`
+  /// for the states `x` and the coupled kinematics `coupled`, with the external node forces of
+  /// `work` and unscaled drag. `work` is a state made by make_state() for this model; its output
+  /// fields are overwritten with this evaluation, `dxdt` is resized to state_size(). Throws
+  /// InputError for inputs of the wrong size.
+  void state_derivative(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
+                        Eigen::VectorXd& dxdt, DynamicState& work) const;
+
   /// Static equilibrium of the lumped-mass model with the coupled points where `state` has them
   /// (paper Section 3.4): Newton on the nodal force residual (tension, weight and buoyancy, seabed
   /// contact; no velocity terms) with the analytic tangent stiffness (block tridiagonal per line,
@@ -173,6 +188,7 @@ class DynamicModel {
   void integrate(DynamicState& state, const CoupledKinematics& next, double dt_coupling,
                  double drag_scale) const;
   void check_finite(const DynamicState& state) const;
+  void check_external_forces(const DynamicState& state) const;
 
   System system_;
   DynamicsOptions options_;

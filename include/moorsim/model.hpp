@@ -32,6 +32,18 @@ struct Environment {
   /// Current: (height z in m, velocity in m/s, world frame) samples with ascending z, interpolated
   /// linearly and held constant beyond the ends. Empty: still water; one sample: a uniform current.
   std::vector<std::pair<double, Eigen::Vector3d>> current;
+  /// Seabed slope: the seabed is the plane z = -depth + gx x + gy y (gradient (gx, gy),
+  /// dimensionless); zero: flat.
+  Eigen::Vector2d seabed_gradient = Eigen::Vector2d::Zero();
+
+  /// Height of the seabed below (x, y), m.
+  double seabed_height(double x, double y) const {
+    return -depth + seabed_gradient.x() * x + seabed_gradient.y() * y;
+  }
+  /// Unit normal of the seabed pointing up into the water.
+  Eigen::Vector3d seabed_normal() const {
+    return Eigen::Vector3d(-seabed_gradient.x(), -seabed_gradient.y(), 1.0).normalized();
+  }
 
   /// Throws InputError naming the bad value.
   void validate() const;

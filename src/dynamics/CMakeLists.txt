@@ -4,4 +4,7 @@ if(MOORSIM_BUILD_TESTS)
 endif()
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(no_allocation_test SOURCES no_allocation_test.cpp DEPS moorsim_dynamics LABELS unit)
+  # The test replaces operator new/delete with malloc/free counters; GCC 12 then warns about the pairing inside
+  # the standard library's inlined code, which is what the replacement intends.
+  target_compile_options(no_allocation_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 endif()

@@ -182,7 +182,8 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
     p.axial_stiffness = type.axial_stiffness;
     p.weight_per_length = type.submerged_weight_per_length(env);
     p.seabed_friction = 0.0;
-    p.seabed_clearance = std::max(ra.z() + env.depth, 0.0);
+    p.seabed_clearance = std::max(ra.z() - env.seabed_height(ra.x(), ra.y()), 0.0);
+    if (xf > 0.0) p.seabed_slope = std::atan(env.seabed_gradient.dot(span.head<2>() / xf));
     const CatenarySolution c = solve_catenary(p);
     std::vector<CatenaryProfileSample> prof;
     bool moordyn_rejects = false;
@@ -233,7 +234,50 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
 }
 
 void DynamicModel::evaluate(DynamicState& state) const {
+  check_external_forces(state);
   derivative(state.time, state.x, state.coupled, state.k4_, state, 1.0);
+}
+
+void DynamicModel::state_derivative(double t, const Eigen::VectorXd& x,
+                                    const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
+                                    DynamicState& work) const {
+  if (x.size() != state_size_) {
+    throw InputError(
+        fmt::format("state vector of size {} given, the model has {}", x.size(), state_size_));
+  }
+  if (coupled.positions.size() != coupled_points_.size() ||
+      coupled.velocities.size() != coupled_points_.size()) {
+    throw InputError(fmt::format("coupled kinematics for {} points given, the system has {}",
+                                 coupled.positions.size(), coupled_points_.size()));
+  }
+  if (work.node_positions.size() != lines_.size() ||
+      work.point_positions.size() != system_.points.size() ||
+      work.point_mass_.size() != system_.points.size()) {
+    throw InputError("work state was not made by make_state() for this model");
+  }
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    if (work.node_positions[l].size() != static_cast<std::size_t>(lines_[l].segments) + 1) {
+      throw InputError("work state was not made by make_state() for this model");
+    }
+  }
+  check_external_forces(work);
+  dxdt.resize(state_size_);
+  derivative(t, x, coupled, dxdt, work, 1.0);
+}
+
+void DynamicModel::check_external_forces(const DynamicState& state) const {
+  const auto& ext = state.external_node_forces;
+  if (ext.empty()) return;
+  if (ext.size() != lines_.size()) {
+    throw InputError(fmt::format("external node forces for {} lines given, the system has {}",
+                                 ext.size(), lines_.size()));
+  }
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    if (ext[l].size() != static_cast<std::size_t>(lines_[l].segments) + 1) {
+      throw InputError(fmt::format("line {}: external forces for {} nodes given, it has {}",
+                                   system_.lines[l].id, ext[l].size(), lines_[l].segments + 1));
+    }
+  }
 }
 
 void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
@@ -241,6 +285,8 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
                               DynamicState& out, double drag_scale) const {
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
+  const bool sloped = !env.seabed_gradient.isZero(0.0);
+  const Vec3 normal = env.seabed_normal();
   const bool has_current = !env.current.empty();
   const auto np = system_.points.size();
 
@@ -279,6 +325,9 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     auto& f = out.node_forces[l];
     auto& a = out.node_accelerations[l];
     auto& seg = out.segment_tensions[l];
+    // External node loads (eq. 32's h), when the caller provides them.
+    const std::vector<Vec3>* ext =
+        out.external_node_forces.empty() ? nullptr : &out.external_node_forces[l];
     const auto ia = static_cast<std::size_t>(d.anchor), ib = static_cast<std::size_t>(d.fairlead);
     r[0] = out.point_positions[ia];
     v[0] = out.point_velocities[ia];
@@ -340,8 +389,15 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       const Vec3 ut = uq * q;
       const Vec3 un = u - ut;
       fi += (drag_n_full * scale * un.norm()) * un + (drag_t_full * scale * std::abs(uq)) * ut;
-      const double pen = seabed_z - r[k].z();
-      if (pen > 0.0) fi.z() += (contact_k_full * pen - contact_c_full * v[k].z()) * scale;
+      if (!sloped) {
+        const double pen = seabed_z - r[k].z();
+        if (pen > 0.0) fi.z() += (contact_k_full * pen - contact_c_full * v[k].z()) * scale;
+      } else {
+        // Contact normal to the sloped seabed plane.
+        const double pen = (env.seabed_height(r[k].x(), r[k].y()) - r[k].z()) * normal.z();
+        if (pen > 0.0)
+          fi += ((contact_k_full * pen - contact_c_full * v[k].dot(normal)) * scale) * normal;
+      }
     };
     for (int i = 1; i < n; ++i) {
       const auto k = static_cast<std::size_t>(i);
@@ -350,6 +406,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       q = qn > 0.0 ? Vec3(q * (1.0 / qn)) : Vec3::UnitZ();
       Vec3& fi = f[k];
       node_loads(k, q, 1.0, fi);
+      if (ext != nullptr) fi += (*ext)[k];
       const Vec3 acc = (fi - (shrink * q.dot(fi)) * q) * inv_alpha;
       a[k] = acc;
       dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
@@ -362,6 +419,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       const double qn = q.norm();
       q = qn > 0.0 ? Vec3(q / qn) : Vec3::UnitZ();
       node_loads(k, q, 0.5, f[k]);
+      if (ext != nullptr) f[k] += (*ext)[k];
       const std::size_t pi = i == 0 ? ia : ib;
       out.point_forces[pi] += f[k];
       point_mass[pi] += 0.5 * (alpha_full * Mat3::Identity() + beta_full * q * q.transpose());
@@ -488,12 +546,14 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
                                    state.time + dt_coupling));
     }
   }
+  check_external_forces(state);
   integrate(state, next, dt_coupling, 1.0);
   evaluate(state);
 }
 
 InitialConditionSummary DynamicModel::relax(DynamicState& s) const {
   InitialConditionSummary sum;
+  check_external_forces(s);
   if (options_.ic_max_time <= 0.0) return sum;
   sum.relaxed = true;
   CoupledKinematics held = s.coupled;

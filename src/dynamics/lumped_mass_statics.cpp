@@ -45,7 +45,13 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                                                     const LumpedMassStaticsOptions& opt) const {
   LumpedMassStaticsSummary sum;
   const Environment& env = system_.environment;
-  const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
+  const double rho = env.water_density, g = env.gravity;
+  // Seabed contact normal to the (possibly sloped) seabed plane: penetration (height of the plane
+  // above the node) times n_z, the distance along the normal n.
+  const Vec3 normal = env.seabed_normal();
+  const auto penetration = [&](const Vec3& r) {
+    return (env.seabed_height(r.x(), r.y()) - r.z()) * normal.z();
+  };
 
   // Unknown nodes: every interior line node and every free point, three coordinates each, at their
   // place in x.
@@ -132,10 +138,10 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (b < 0) continue;
         const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
         f[3 * b + 2] -= wet_weight * share;  // eq. 26
-        const double z = u[3 * b + 2];
-        if (z < seabed_z) {
-          f[3 * b + 2] += contact_k * share * (seabed_z - z);
-          if (jac) triplets.emplace_back(3 * b + 2, 3 * b + 2, -contact_k * share);
+        const double pen = penetration(u.segment<3>(3 * b));
+        if (pen > 0.0) {
+          f.segment<3>(3 * b) += contact_k * share * pen * normal;
+          add_block(b, b, -contact_k * share * normal * normal.transpose());
         }
       }
     }
@@ -173,7 +179,8 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       p.vertical_span = span.z();
       p.axial_stiffness = type.axial_stiffness;
       p.weight_per_length = type.submerged_weight_per_length(env);
-      p.seabed_clearance = std::max(ra.z() + env.depth, 0.0);
+      p.seabed_clearance = std::max(ra.z() - env.seabed_height(ra.x(), ra.y()), 0.0);
+      p.seabed_slope = std::atan(env.seabed_gradient.dot(span.head<2>() / xf));
       double scale = 1.0;
       std::vector<CatenaryProfileSample> best;
       for (int k = 0; k < 4; ++k) {
@@ -266,9 +273,9 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         const int bb = nu[static_cast<std::size_t>(i)];
         if (bb < 0) continue;
         const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
-        const double z = uu[3 * bb + 2];
-        e += wet_weight * share * z;
-        if (z < seabed_z) e += 0.5 * contact_k * share * (seabed_z - z) * (seabed_z - z);
+        e += wet_weight * share * uu[3 * bb + 2];
+        const double pen = penetration(uu.segment<3>(3 * bb));
+        if (pen > 0.0) e += 0.5 * contact_k * share * pen * pen;
       }
     }
     for (std::size_t i = 0; i < system_.points.size(); ++i) {

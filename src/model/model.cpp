@@ -106,7 +106,9 @@ void System::validate() const {
       }
     }
   }
-  const double seabed_z = -environment.depth;
+  if (!environment.seabed_gradient.allFinite() || environment.seabed_gradient.norm() >= 10.0) {
+    throw InputError("environment: the seabed gradient must be finite and below 10 (84 degrees)");
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Point& p = points[i];
     p.validate();
@@ -117,9 +119,10 @@ void System::validate() const {
       }
     }
     // A fixed point below the seabed is a mistake; allow round-off.
-    if (p.kind == PointKind::Fixed && p.position.z() < seabed_z - 1e-6 * environment.depth) {
+    const double local_seabed = environment.seabed_height(p.position.x(), p.position.y());
+    if (p.kind == PointKind::Fixed && p.position.z() < local_seabed - 1e-6 * environment.depth) {
       throw InputError(p.source, fmt::format("point {}: z = {} m lies below the seabed at z = {} m",
-                                             p.id, p.position.z(), seabed_z));
+                                             p.id, p.position.z(), local_seabed));
     }
   }
   std::vector<int> attached(points.size(), 0);

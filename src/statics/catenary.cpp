@@ -76,6 +76,7 @@ Mat23 from_span_derivative(const Eigen::Matrix2d& d) {
 // The oriented problem: A is the lower end, ZF >= 0.
 struct Oriented {
   double xf, zf, length, ea, w, cb, clearance;
+  double slope = 0.0;  // rise of the seabed toward the upper end, rad
   bool contact_possible() const { return w > 0.0 && std::isfinite(clearance); }
 };
 
@@ -84,8 +85,11 @@ Oriented orient(const CatenaryProblem& q) {
   Oriented p{q.horizontal_span, std::abs(q.vertical_span), q.unstretched_length,
              q.axial_stiffness, q.weight_per_length,       q.seabed_friction,
              q.seabed_clearance};
-  if (q.lower_end_is_b())
+  p.slope = q.seabed_slope;
+  if (q.lower_end_is_b()) {
     p.clearance = q.seabed_clearance + q.vertical_span;  // height of B, the lower end
+    p.slope = -q.seabed_slope;                           // seen from B the seabed rises toward A
+  }
   return p;
 }
 
@@ -139,6 +143,64 @@ Eval2 evaluate_contact(const Oriented& p, double h, double v) {
 
 // Safeguarded Newton on (H, V): H stays positive and V above v_min (each shrinks toward its bound
 // by at most a factor of 10 per step); backtracking on the max-norm of the span residual.
+// Lower end on a seabed sloping at `slope` (rising toward the upper end), Coulomb friction cb: the
+// grounded length LB lies along the slope, the line lifts off tangent to it (there V = H
+// tan(slope)), and the suspended length Ls = (V - H tan(slope)) / w rises from the touchdown point
+// to the upper end. Along the slope the tension falls toward the lower end by g = w (sin + cb cos)
+// per unit length (floored at zero). docs/theory.md, "Sloped seabed".
+struct SlopedGround {
+  double lb = 0.0, tension_touchdown = 0.0, tension_lower = 0.0, gradient = 0.0;
+};
+
+SlopedGround sloped_ground(const Oriented& p, double h, double v) {
+  SlopedGround g;
+  const double c = std::cos(p.slope), t = std::tan(p.slope);
+  const double ls = std::clamp((v - h * t) / p.w, 0.0, p.length);
+  g.lb = p.length - ls;
+  g.tension_touchdown = h / c;
+  g.gradient = p.w * (std::sin(p.slope) + p.cb * c);
+  g.tension_lower = std::max(g.tension_touchdown - g.gradient * g.lb, 0.0);
+  return g;
+}
+
+Eval2 evaluate_sloped(const Oriented& p, double h, double v) {
+  const double c = std::cos(p.slope), sn = std::sin(p.slope), t = std::tan(p.slope);
+  const double ls_raw = (v - h * t) / p.w;
+  if (ls_raw >= p.length)
+    return evaluate_suspended(p, h, v);  // leaves the seabed steeper than it: no contact
+  const double ls = std::max(ls_raw, 1e-12 * p.length);
+  const double lb = p.length - ls;
+  const double tt = h / c;
+  const double g = p.w * (sn + p.cb * c);
+  // Stretch of the grounded part, (1/EA) times the integral of its tension.
+  double stretch, ds_dt, ds_dlb;
+  if (g > 0.0 && lb > tt / g) {
+    stretch = tt * tt / (2.0 * g * p.ea);
+    ds_dt = tt / (g * p.ea);
+    ds_dlb = 0.0;
+  } else {
+    stretch = (tt * lb - 0.5 * g * lb * lb) / p.ea;
+    ds_dt = lb / p.ea;
+    ds_dlb = (tt - g * lb) / p.ea;
+  }
+  const SuspendedSpans sus =
+      suspended_spans(h, v, p.w, ls, p.ea);  // its lower tension is Va = H tan(slope)
+  const double dxs_dls = c + h / p.ea, dzs_dls = sn + h * t / p.ea;
+  const double dls_dh = -t / p.w, dls_dv = 1.0 / p.w;
+  const double dtt_dh = 1.0 / c;
+  // Grounded extent along the slope and its derivatives (LB = L - Ls).
+  const double ground = lb + stretch;
+  const double dground_dh = -dls_dh + ds_dt * dtt_dh - ds_dlb * dls_dh;
+  const double dground_dv = -dls_dv - ds_dlb * dls_dv;
+  Eval2 e;
+  e.span = {ground * c + sus.x, ground * sn + sus.z};
+  e.jac(0, 0) = sus.jacobian(0, 0) + dxs_dls * dls_dh + c * dground_dh;
+  e.jac(0, 1) = sus.jacobian(0, 1) + dxs_dls * dls_dv + c * dground_dv;
+  e.jac(1, 0) = sus.jacobian(1, 0) + dzs_dls * dls_dh + sn * dground_dh;
+  e.jac(1, 1) = sus.jacobian(1, 1) + dzs_dls * dls_dv + sn * dground_dv;
+  return e;
+}
+
 template <typename Evaluate>
 void newton_hv(const Oriented& p, const CatenaryOptions& opt, Evaluate&& evaluate, double v_min,
                double& h, double& v, CatenarySolution& s) {
@@ -516,6 +578,42 @@ void solve_oriented(const Oriented& p, const CatenaryOptions& opt, const Eigen::
   if (warm) hv = initial->head<2>();
   double h = hv.x(), v = hv.y();
   const bool on_seabed = p.contact_possible() && p.clearance <= 1e-9 * span_scale(p);
+  if (on_seabed && p.slope != 0.0) {
+    // A sloped seabed: start where the line would leave it at the guess, then Newton on the sloped
+    // form.
+    if (v <= h * std::tan(p.slope)) v = h * std::tan(p.slope) + 0.5 * p.w * p.length;
+    const auto sloped = [&](double hh, double vv) { return evaluate_sloped(p, hh, vv); };
+    newton_hv(p, opt, sloped, -std::numeric_limits<double>::infinity(), h, v, s);
+    if (!s.converged() && warm) {
+      h = cold.x();
+      v = h * std::tan(p.slope) + 0.5 * p.w * p.length;
+      newton_hv(p, opt, sloped, -std::numeric_limits<double>::infinity(), h, v, s);
+    }
+    const Eval2 e = evaluate_sloped(p, h, v);
+    const Eigen::Matrix2d dhv = e.jac.inverse();
+    s.horizontal_tension = h;
+    s.vertical_tension = v;
+    s.force_on_b = {-h, -v};
+    s.unknowns = {h, v, 0.0};
+    if ((v - h * std::tan(p.slope)) / p.w >= p.length) {  // fully suspended after all
+      finish_hv(p, h, v, e.jac, false, s);
+      return;
+    }
+    const SlopedGround g = sloped_ground(p, h, v);
+    const Eigen::Vector2d along(std::cos(p.slope), std::sin(p.slope));
+    s.force_on_a = g.tension_lower * along;
+    s.seabed_length = g.lb;
+    s.kind = CatenaryProfileKind::SeabedContact;
+    // d(tension at the lower end)/d(H, V): 1/cos - g dLB/dH and -g dLB/dV, with LB = L - (V - H
+    // tan) / w.
+    Eigen::RowVector2d dta(1.0 / std::cos(p.slope) - g.gradient * std::tan(p.slope) / p.w,
+                           g.gradient / p.w);
+    if (g.tension_lower <= 0.0) dta.setZero();
+    const Eigen::Matrix2d ka = along * (dta * dhv);
+    s.stiffness_b = from_span_derivative(-dhv);
+    s.stiffness_a = from_span_derivative(ka);
+    return;
+  }
   if (on_seabed) {
     // Slack on the seabed: even with H -> 0 the grounded length exceeds the horizontal span.
     const double lh = vertical_hanging_length(p.zf, p.w, p.ea);
@@ -602,6 +700,38 @@ CatenaryProfileSample sample_oriented(const Oriented& p, const CatenarySolution&
       return q;
     }
     case CatenaryProfileKind::SeabedContact: {
+      if (p.slope != 0.0 && h > 0.0) {
+        // Along the slope, then the suspended part from the touchdown point (lower tension H
+        // tan(slope)).
+        const SlopedGround g = sloped_ground(p, h, v);
+        const double c = std::cos(p.slope), sn = std::sin(p.slope);
+        const auto tension_at = [&](double sg) {
+          return std::max(g.tension_touchdown - g.gradient * (g.lb - sg), 0.0);
+        };
+        // Stretched distance along the slope to arc sg: sg + (1/EA) * integral of the tension
+        // (trapezoids exact for the linear law, split at the point where it reaches zero).
+        const auto along = [&](double sg) {
+          const double s0 =
+              g.gradient > 0.0 ? std::max(g.lb - g.tension_touchdown / g.gradient, 0.0) : 0.0;
+          if (sg <= s0) return sg;
+          return sg + 0.5 * (tension_at(s0) + tension_at(sg)) * (sg - s0) / ea;
+        };
+        if (arc <= g.lb) {
+          const double d = along(arc);
+          q.horizontal = d * c;
+          q.vertical = d * sn;
+          q.tension = tension_at(arc);
+          return q;
+        }
+        const double d0 = along(g.lb);
+        const double sa = arc - g.lb, va = h * std::tan(p.slope), vs = va + w * sa;
+        q.horizontal =
+            d0 * c + sa * asinh_difference_ratio(vs / h, va / h, w * sa / h) + h * sa / ea;
+        q.vertical = d0 * sn + sa * (vs + va) / (hypot2(h, vs) + hypot2(h, va)) +
+                     (va * sa + 0.5 * w * sa * sa) / ea;
+        q.tension = hypot2(h, vs);
+        return q;
+      }
       const double lb = length - v / w;
       if (h <= 0.0) {  // slack on the seabed, hanging vertically below B
         if (arc <= lb) {

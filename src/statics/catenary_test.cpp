@@ -137,6 +137,14 @@ TEST(Catenary, JacobiansMatchFiniteDifferences) {
               (solve_catenary(vp).force_on_b.y() - solve_catenary(vm).force_on_b.y()) / 2e-4,
               1e-5 * std::abs(sv.stiffness_b(1, 2)));
 
+  for (const double slope : {0.1, -0.08}) {  // grounded on a slope, with and without friction
+    CatenaryProblem sloped = chain(400, 200, 500);
+    sloped.seabed_slope = slope;
+    expect_stiffness_matches_fd(sloped, 1e-4, 1e-5);
+    sloped.seabed_friction = 0.3;
+    expect_stiffness_matches_fd(sloped, 1e-4, 1e-5);
+  }
+
   CatenaryProblem taut = chain(300, 300, 420);
   taut.seabed_clearance = kInf;
   expect_stiffness_matches_fd(taut, 1e-5, 1e-5);

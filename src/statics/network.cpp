@@ -62,11 +62,15 @@ void evaluate_line(const System& system, int index, const Eigen::Vector3d& ra,
   p.linear_spring = line.linear_spring;
   // Contact only where a line end really is on the seabed: the clearance of end A (its height above
   // the seabed).
-  p.seabed_clearance = line.omit_contact ? std::numeric_limits<double>::infinity()
-                                         : std::max(ra.z() + env.depth, 0.0);
+  p.seabed_clearance = line.omit_contact
+                           ? std::numeric_limits<double>::infinity()
+                           : std::max(ra.z() - env.seabed_height(ra.x(), ra.y()), 0.0);
   if (xf > 1e-12 * line.unstretched_length) {
     out.horizontal_direction = {d.x() / xf, d.y() / xf, 0.0};
   }  // else: keep the previous direction (a vertical line has none of its own)
+  // A sloped seabed: its rise along the line's heading (the blocks below treat this angle as
+  // constant).
+  p.seabed_slope = std::atan(env.seabed_gradient.dot(out.horizontal_direction.head<2>()));
   const bool warm = out.catenary.status == SolverStatus::Converged;
   const Eigen::Vector3d guess = out.catenary.unknowns;
   out.catenary = solve_catenary(p, options, warm ? &guess : nullptr);
@@ -231,14 +235,17 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
   }
   state.pose = pose;
   detail::place_points(system, pose, state);
-  const double seabed_z = -system.environment.depth;
+  const Environment& env = system.environment;
+  const auto seabed_z_at = [&](const Eigen::Vector3d& r) {
+    return env.seabed_height(r.x(), r.y());
+  };
   const auto n = state.residual_.size();
 
   // Free points below the seabed start on it.
   for (std::size_t i = 0; i < system.points.size(); ++i) {
     if (state.free_index_[i] < 0) continue;
-    if (state.point_positions[i].z() <= seabed_z) {
-      state.point_positions[i].z() = seabed_z;
+    if (state.point_positions[i].z() <= seabed_z_at(state.point_positions[i])) {
+      state.point_positions[i].z() = seabed_z_at(state.point_positions[i]);
       state.point_grounded[i] = true;
     }
   }
@@ -333,8 +340,9 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
         const int k = state.free_index_[i];
         if (k < 0) continue;
         state.point_positions[i] = state.trial_.segment<3>(k);
-        if (state.point_positions[i].z() < seabed_z) {  // touches down: rest on the seabed
-          state.point_positions[i].z() = seabed_z;
+        if (state.point_positions[i].z() <
+            seabed_z_at(state.point_positions[i])) {  // rests on the seabed
+          state.point_positions[i].z() = seabed_z_at(state.point_positions[i]);
           state.point_grounded[i] = true;
         }
       }

@@ -248,3 +248,56 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
 
 }  // namespace
 }  // namespace moorsim
+
+namespace moorsim {
+namespace {
+
+// The sloped-seabed catenary of ../shared/validation/README.md with the lumped-mass model (N = 100,
+// seabed contact normal to the plane): end forces within 0.5% of the exact figures.
+TEST(LumpedMassValidation, SlopedSeabedLine) {
+  const double slope = 10.0 * std::numbers::pi / 180.0;
+  System s;
+  s.environment.depth = 100.0;
+  s.environment.seabed_gradient = {std::tan(slope), 0.0};  // rising toward +x, through (0, 0, -100)
+  LineType t;
+  t.name = "chain";
+  t.diameter = 0.05;
+  t.axial_stiffness = 1e12;
+  const double area = std::numbers::pi * t.diameter * t.diameter / 4.0;
+  t.mass_per_length =
+      100.0 / s.environment.gravity + s.environment.water_density * area;  // w = 100 N/m in water
+  s.line_types.push_back(t);
+  Point a, b;
+  a.id = 1;
+  a.position = {0.0, 0.0, -100.0};
+  b.id = 2;
+  b.position = {60.0, 0.0, -60.0};
+  s.points = {a, b};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = 80.0;
+  l.segments = 100;
+  s.lines.push_back(l);
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(s, o);
+  DynamicState st = model.make_state({});
+  const LumpedMassStaticsSummary sum = model.solve_static(st);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+  const Eigen::Vector3d fa = st.node_forces[0].front(), fb = st.node_forces[0].back();
+  std::printf(
+      "sloped seabed, N=100: force on A (%.3f, %.3f) N (exact 670.840, 118.287), on B (%.3f, %.3f) "
+      "N (exact "
+      "-1309.866, -4494.194)\n",
+      fa.x(), fa.z(), fb.x(), fb.z());
+  constexpr double kRtol = 0.005;  // the criterion
+  EXPECT_NEAR(fb.x(), -1309.865537, kRtol * 1309.865537);
+  EXPECT_NEAR(fb.z(), -4494.194286, kRtol * 4494.194286);
+  EXPECT_NEAR(fa.norm(), std::hypot(670.840172, 118.287222),
+              kRtol * std::hypot(670.840172, 118.287222));
+}
+
+}  // namespace
+}  // namespace moorsim
