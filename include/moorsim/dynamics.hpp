@@ -67,6 +67,9 @@ struct DynamicState {
   Eigen::VectorXd k1_, k2_, k3_, k4_, xtmp_;
   CoupledKinematics coupled_tmp_, coupled_start_;
   std::vector<Eigen::Matrix3d> point_mass_;
+  /// Seabed friction: per line node, the point it sticks to (updated after every mooring step;
+  /// equal to the node's position when it is off the seabed or sliding freely).
+  std::vector<std::vector<Eigen::Vector3d>> friction_anchors_;
 };
 
 /// Summary of the initial-condition phase.
@@ -188,6 +191,7 @@ class DynamicModel {
   void integrate(DynamicState& state, const CoupledKinematics& next, double dt_coupling,
                  double drag_scale) const;
   void check_finite(const DynamicState& state) const;
+  void update_friction_anchors(DynamicState& state, const CoupledKinematics& coupled) const;
   void check_external_forces(const DynamicState& state) const;
 
   System system_;

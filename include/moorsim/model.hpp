@@ -35,6 +35,14 @@ struct Environment {
   /// Seabed slope: the seabed is the plane z = -depth + gx x + gy y (gradient (gx, gy),
   /// dimensionless); zero: flat.
   Eigen::Vector2d seabed_gradient = Eigen::Vector2d::Zero();
+  /// Seabed friction of the lumped-mass model: kinetic Coulomb coefficients across and along the
+  /// line (MoorDyn's FrictionCoefficient, MU_KT, MU_KA) and the ratio of static to kinetic friction
+  /// (StatDynFricScale, MC), >= 1. A grounded node sticks to an anchor through a tangential
+  /// spring-damper of the seabed's stiffness and damping until the spring force reaches the static
+  /// limit; then it slides with the kinetic force. Zero: no friction.
+  double friction_transverse = 0.0;
+  double friction_axial = 0.0;
+  double friction_static_ratio = 1.0;
 
   /// Height of the seabed below (x, y), m.
   double seabed_height(double x, double y) const {

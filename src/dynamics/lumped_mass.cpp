@@ -81,6 +81,31 @@ double stable_step(double m, double c, double k, TimeScheme scheme) {
   return lo;
 }
 
+// Seabed friction on a grounded node (docs/theory.md, "Seabed friction"): the tangential
+// spring-damper to its anchor, split into the axial part (along the line's tangent projected on the
+// seabed) and the transverse part; each is capped at the static limit, and beyond it replaced by
+// the kinetic force opposing the motion.
+Vec3 friction_force_impl(const Environment& env, const Vec3& r, const Vec3& v, const Vec3& q,
+                         const Vec3& anchor, double normal_force, double k, double c,
+                         const Vec3& n) {
+  const auto tangential = [&](const Vec3& a) { return Vec3(a - a.dot(n) * n); };
+  Vec3 qa = tangential(q);
+  const double qa_norm = qa.norm();
+  qa = qa_norm > 1e-9 ? Vec3(qa / qa_norm) : Vec3::Zero();
+  const Vec3 disp = tangential(r - anchor), vel = tangential(v);
+  const auto part = [&](const Vec3& d, const Vec3& u, double mu) -> Vec3 {
+    if (mu <= 0.0) return Vec3::Zero();
+    const Vec3 stick = -(k * d + c * u);
+    const double cap = env.friction_static_ratio * mu * normal_force;
+    if (stick.norm() <= cap) return stick;
+    // Sliding: the kinetic force, opposing the velocity (or the spring when at rest).
+    const Vec3 dir = u.norm() > 1e-12 ? Vec3(-u / u.norm()) : Vec3(stick / stick.norm());
+    return mu * normal_force * dir;
+  };
+  const Vec3 da = disp.dot(qa) * qa, va = vel.dot(qa) * qa;
+  return part(da, va, env.friction_axial) + part(disp - da, vel - va, env.friction_transverse);
+}
+
 }  // namespace
 
 DynamicModel::DynamicModel(System system, DynamicsOptions options)
@@ -228,7 +253,13 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
   s.coupled_tmp_ = coupled;
   s.coupled_start_ = coupled;
   s.point_mass_.assign(np, Mat3::Zero());
+  s.friction_anchors_.resize(nl);
+  for (std::size_t l = 0; l < nl; ++l) {
+    s.friction_anchors_[l].assign(static_cast<std::size_t>(lines_[l].segments) + 1, Vec3::Zero());
+  }
   if (summary != nullptr) summary->lines_straight = straight;
+  evaluate(s);
+  s.friction_anchors_ = s.node_positions;  // every grounded node starts stuck where it is
   evaluate(s);
   return s;
 }
@@ -286,6 +317,11 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
   const bool sloped = !env.seabed_gradient.isZero(0.0);
+  const bool has_friction = env.friction_transverse > 0.0 || env.friction_axial > 0.0;
+  const auto friction_force = [&](const Vec3& r, const Vec3& v, const Vec3& q, const Vec3& anchor,
+                                  double nf, double k, double c, const Vec3& n) {
+    return friction_force_impl(env, r, v, q, anchor, nf, k, c, n);
+  };
   const Vec3 normal = env.seabed_normal();
   const bool has_current = !env.current.empty();
   const auto np = system_.points.size();
@@ -389,14 +425,24 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       const Vec3 ut = uq * q;
       const Vec3 un = u - ut;
       fi += (drag_n_full * scale * un.norm()) * un + (drag_t_full * scale * std::abs(uq)) * ut;
+      double normal_force = 0.0;
       if (!sloped) {
         const double pen = seabed_z - r[k].z();
-        if (pen > 0.0) fi.z() += (contact_k_full * pen - contact_c_full * v[k].z()) * scale;
+        if (pen > 0.0) {
+          normal_force = (contact_k_full * pen - contact_c_full * v[k].z()) * scale;
+          fi.z() += normal_force;
+        }
       } else {
         // Contact normal to the sloped seabed plane.
         const double pen = (env.seabed_height(r[k].x(), r[k].y()) - r[k].z()) * normal.z();
-        if (pen > 0.0)
-          fi += ((contact_k_full * pen - contact_c_full * v[k].dot(normal)) * scale) * normal;
+        if (pen > 0.0) {
+          normal_force = (contact_k_full * pen - contact_c_full * v[k].dot(normal)) * scale;
+          fi += normal_force * normal;
+        }
+      }
+      if (has_friction && normal_force > 0.0) {
+        fi += friction_force(r[k], v[k], q, out.friction_anchors_[l][k], normal_force,
+                             contact_k_full * scale, contact_c_full * scale, normal);
       }
     };
     for (int i = 1; i < n; ++i) {
@@ -470,6 +516,8 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
     }
   };
   const double t0 = s.time;
+  const bool env_has_friction =
+      system_.environment.friction_transverse > 0.0 || system_.environment.friction_axial > 0.0;
   for (int j = 0; j < steps; ++j) {
     const double tau = j * h;
     interpolate(tau, s.coupled);
@@ -494,11 +542,63 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
     }
     s.time = t0 + (j + 1) * h;
     check_finite(s);
+    if (env_has_friction) {
+      interpolate(tau + h, s.coupled_tmp_);
+      update_friction_anchors(s, s.coupled_tmp_);
+    }
   }
   s.time = t0 + dt_coupling;
   for (std::size_t k = 0; k < next.positions.size(); ++k) {
     s.coupled.positions[k] = next.positions[k];
     s.coupled.velocities[k] = next.velocities[k];
+  }
+}
+
+// After a mooring step: a grounded node whose tangential spring exceeds the static limit has slid,
+// so its anchor is moved to where the spring carries the kinetic force; a node off the seabed is
+// anchored where it is.
+void DynamicModel::update_friction_anchors(DynamicState& s,
+                                           const CoupledKinematics& coupled) const {
+  const Environment& env = system_.environment;
+  const Vec3 n = env.seabed_normal();
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    const int segs = d.segments;
+    auto& anchors = s.friction_anchors_[l];
+    const auto node = [&](int i) -> Vec3 {
+      if (i > 0 && i < segs) return s.x.segment<3>(d.offset + 3 * (i - 1));
+      const auto p = static_cast<std::size_t>(i == 0 ? d.anchor : d.fairlead);
+      if (coupled_index_[p] >= 0)
+        return coupled.positions[static_cast<std::size_t>(coupled_index_[p])];
+      if (free_offset_[p] >= 0) return s.x.segment<3>(free_offset_[p]);
+      return system_.points[p].position;
+    };
+    const double k_full = env.seabed_stiffness * d.diameter * d.segment_length;
+    for (int i = 0; i <= segs; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Vec3 r = node(i);
+      const double pen = (env.seabed_height(r.x(), r.y()) - r.z()) * n.z();
+      if (pen <= 0.0) {
+        anchors[k] = r;
+        continue;
+      }
+      const double scale = (i == 0 || i == segs) ? 0.5 : 1.0;
+      const double kt = k_full * scale, normal_force = kt * pen;
+      Vec3 q = node(std::min(i + 1, segs)) - node(std::max(i - 1, 0));
+      q -= q.dot(n) * n;
+      const double qn = q.norm();
+      q = qn > 1e-9 ? Vec3(q / qn) : Vec3::Zero();
+      Vec3 disp = r - anchors[k];
+      disp -= disp.dot(n) * n;
+      const Vec3 da = disp.dot(q) * q, dt = disp - da;
+      const auto relaxed = [&](const Vec3& part, double mu) -> Vec3 {
+        if (mu <= 0.0) return Vec3::Zero();  // no friction this way: the anchor follows
+        const double spring = kt * part.norm();
+        if (spring <= env.friction_static_ratio * mu * normal_force) return part;  // sticking
+        return part * (mu * normal_force / spring);  // slid: kinetic level
+      };
+      anchors[k] = r - (relaxed(da, env.friction_axial) + relaxed(dt, env.friction_transverse));
+    }
   }
 }
 

@@ -892,11 +892,35 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
     case Target::OutputInterval:
       d.output_interval = v;
       break;
-    case Target::Friction:
+    case Target::Friction: {
+      // Seabed friction of the lumped-mass model (Environment::friction_*); FricDamp and CV
+      // (MoorDyn's velocity regularisation) have no counterpart in moorsim's stick-slip law.
       deck.extra_options.emplace_back(std::string(spec.name), v);
-      warnings.push_back(
-          located(where, fmt::format("option '{}' has no effect in moorsim (yet)", name)));
+      Environment& seabed = deck.system.environment;
+      const std::string key(spec.name);
+      if (key == "FrictionCoefficient") {
+        seabed.friction_transverse = seabed.friction_axial = v;
+      } else if (key == "MU_KT") {
+        seabed.friction_transverse = v;
+      } else if (key == "MU_KA") {
+        seabed.friction_axial = v;
+      } else if (key == "StatDynFricScale" || key == "MC") {
+        seabed.friction_static_ratio = v;
+      } else {
+        warnings.push_back(located(
+            where,
+            fmt::format(
+                "option '{}' has no effect in moorsim: sticking uses the seabed stiffness and "
+                "damping (kBot, cBot)",
+                name)));
+      }
+      const bool ratio = key == "StatDynFricScale" || key == "MC";
+      if (v < 0.0 || (ratio && v < 1.0)) {
+        throw InputError(
+            where, fmt::format("option '{}' must be {}, got {}", name, ratio ? ">= 1" : ">= 0", v));
+      }
       break;
+    }
     case Target::Scheme:
     case Target::NoEffect:
       break;

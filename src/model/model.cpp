@@ -106,6 +106,13 @@ void System::validate() const {
       }
     }
   }
+  if (!(environment.friction_transverse >= 0.0) || !(environment.friction_axial >= 0.0) ||
+      !std::isfinite(environment.friction_transverse) ||
+      !std::isfinite(environment.friction_axial) || !(environment.friction_static_ratio >= 1.0) ||
+      !std::isfinite(environment.friction_static_ratio)) {
+    throw InputError(
+        "environment: friction coefficients must be >= 0 and the static/kinetic ratio >= 1");
+  }
   if (!environment.seabed_gradient.allFinite() || environment.seabed_gradient.norm() >= 10.0) {
     throw InputError("environment: the seabed gradient must be finite and below 10 (84 degrees)");
   }

@@ -301,3 +301,125 @@ TEST(LumpedMassValidation, SlopedSeabedLine) {
 
 }  // namespace
 }  // namespace moorsim
+
+namespace moorsim {
+namespace {
+
+// A chain lying straight on a flat seabed along x, 100 m, N = 50, no drag (to isolate the
+// friction).
+System friction_system(double mu, double static_ratio, PointKind pulled_kind) {
+  System s;
+  s.environment.depth = 50.0;
+  s.environment.friction_axial = s.environment.friction_transverse = mu;
+  s.environment.friction_static_ratio = static_ratio;
+  LineType t;
+  t.name = "chain";
+  t.diameter = 0.1;
+  t.mass_per_length = 100.0;
+  t.axial_stiffness = 1e8;
+  t.internal_damping = -0.5;
+  s.line_types.push_back(t);
+  Point tail, head;
+  tail.id = 1;
+  tail.kind = PointKind::Free;  // the far end drags freely
+  tail.position = {0.0, 0.0, -50.0};
+  head.id = 2;
+  head.kind = pulled_kind;
+  head.position = {100.0, 0.0, -50.0};
+  s.points = {tail, head};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = 100.0;
+  l.segments = 50;
+  s.lines.push_back(l);
+  return s;
+}
+
+TEST(LumpedMassValidation, DraggedLineCarriesKineticFriction) {
+  const double mu = 0.6;
+  const System s = friction_system(mu, 1.3, PointKind::Vessel);
+  DynamicsOptions o;
+  o.time_step = 2e-4;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(s, o);
+  Pose p;
+  DynamicState st = model.make_state(model.vessel_kinematics(p));
+  // Settle onto the seabed, then drag the head along +x at 0.2 m/s for 20 s.
+  for (int k = 0; k < 200; ++k)
+    model.step(st, model.vessel_kinematics(p), 0.01);
+  const double speed = 0.2;
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 1; k <= 2000; ++k) {
+    p.translation.x() = speed * 0.01 * k;
+    CoupledKinematics next = model.vessel_kinematics(p);
+    next.velocities[0] = {speed, 0.0, 0.0};
+    model.step(st, next, 0.01);
+    if (k > 1000) {  // steady sliding over the last 10 s
+      sum += st.node_forces[0].back().x();
+      ++count;
+    }
+  }
+  const double area = std::numbers::pi * 0.1 * 0.1 / 4;
+  const double wet_weight =
+      (100.0 - s.environment.water_density * area) * s.environment.gravity * 100.0;
+  const double friction = -sum / count;  // the line pulls the head back
+  // The head node's half segment hangs on the pulled point (held at the seabed's height, not
+  // pressed into it): the length resting on the seabed is L - l0/2.
+  const double grounded = wet_weight * (1.0 - 0.5 / 50.0);
+  std::printf(
+      "dragged line: mean pull %.2f N, mu x submerged weight on the seabed %.2f N (%+.3f%%)\n",
+      friction, mu * grounded, 100.0 * (friction / (mu * grounded) - 1.0));
+  EXPECT_NEAR(friction, mu * grounded, 0.01 * mu * grounded);  // the 1%
+}
+
+// Sticking, not creeping: a pull below the friction limit stretches the line a little and then
+// holds it still (a viscous regularisation would creep at a steady speed); a pull beyond the static
+// limit makes it slide.
+TEST(LumpedMassValidation, StaticFrictionHoldsASmallerPull) {
+  const double mu = 0.6, ratio = 1.3;
+  const double area = std::numbers::pi * 0.1 * 0.1 / 4;
+  // Shares of the static limit: 0.6 (below the kinetic limit 1/1.3 = 0.77: a line that has started
+  // to slip locally re-sticks) and 1.2.
+  for (const double share_of_static : {0.6, 1.2}) {
+    System s = friction_system(mu, ratio, PointKind::Free);
+    const double wet_weight =
+        (100.0 - s.environment.water_density * area) * s.environment.gravity * 100.0;
+    DynamicsOptions o;
+    o.time_step = 2e-4;
+    o.ic_max_time = 0.0;
+    // Let the line settle on the seabed before the pull (a model without the pull, then the same
+    // state).
+    const DynamicModel settle(s, o);
+    DynamicState st = settle.make_state({});
+    for (int k = 0; k < 200; ++k)
+      settle.step(st, {}, 0.01);
+    s.points[1].external_force = {share_of_static * ratio * mu * wet_weight, 0.0, 0.0};
+    const DynamicModel model(s, o);
+    const double x0 = st.point_positions[1].x();
+    double x5 = 0.0;
+    for (int k = 0; k < 1000; ++k) {  // 10 s of pull
+      model.step(st, {}, 0.01);
+      if (k == 499) x5 = st.point_positions[1].x();
+    }
+    const double moved = st.point_positions[1].x() - x0, creep = st.point_positions[1].x() - x5;
+    std::printf(
+        "pull %.0f%% of the static friction limit: the end moved %.4f m in 10 s, %.2e m in the "
+        "last 5 s\n",
+        100 * share_of_static, moved, creep);
+    if (share_of_static < 1.0) {
+      // Only the elastic give: bounded by the stretch the whole pull would cause along the whole
+      // line, F L / EA.
+      EXPECT_LT(std::abs(moved), s.points[1].external_force.x() * 100.0 / 1e8)
+          << "static friction must hold";
+      EXPECT_LT(std::abs(creep), 1e-4) << "and without creeping";
+    } else {
+      EXPECT_GT(moved, 1.0) << "beyond the static limit the line must slide";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace moorsim
