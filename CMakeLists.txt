@@ -7,6 +7,7 @@ option(MOORSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MOORSIM_BUILD_APPS "Build the moorsim command-line tool" ON)
 option(MOORSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(MOORSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOORSIM_BUILD_PYTHON "Build the Python package (pybind11 extension moorsim._moorsim)" ON)
 set(MOORSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter for the Python and CLI tests (Debian's, which sees the apt packages)")
 
@@ -35,6 +36,13 @@ if(MOORSIM_BUILD_APPS)
   add_subdirectory(apps/moorsim)
 endif()
 
+if(MOORSIM_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()
+add_subdirectory(bindings/c)
+add_subdirectory(bindings/fortran)
+add_subdirectory(examples)
+
 if(MOORSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
@@ -45,7 +53,7 @@ endif()
 
 # Install: the public headers, the library and an exported CMake package.
 install(DIRECTORY include/moorsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS moorsim moorsim_model moorsim_statics moorsim_dynamics moorsim_io moorsim_options
+install(TARGETS moorsim moorsim_model moorsim_statics moorsim_dynamics moorsim_module moorsim_io moorsim_options
         EXPORT moorsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

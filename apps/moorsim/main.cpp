@@ -7,6 +7,7 @@
 #include <exception>
 #include <string>
 
+#include "equilibrium_command.hpp"
 #include "exit_status.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/version.hpp"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
 
   StaticsArguments statics_args;
   CLI::App* statics = add_statics_command(app, statics_args);
+  EquilibriumArguments equilibrium_args;
+  CLI::App* equilibrium = add_equilibrium_command(app, equilibrium_args);
   RunArguments run_args;
   CLI::App* run = add_run_command(app, run_args);
   SimulateArguments simulate_args;
@@ -46,7 +49,7 @@ int main(int argc, char** argv) {
     print_error(error.what());
     // Point at the help of the subcommand being parsed, if any.
     std::string help = "Run 'moorsim --help'";
-    for (const CLI::App* sub : {statics, run, simulate}) {
+    for (const CLI::App* sub : {statics, equilibrium, run, simulate}) {
       if (sub->parsed()) help += fmt::format(" or 'moorsim {} --help'", sub->get_name());
     }
     fmt::print(stderr, "{} for usage.\n", help);
@@ -55,6 +58,7 @@ int main(int argc, char** argv) {
 
   try {
     if (statics->parsed()) return run_statics_command(statics_args);
+    if (equilibrium->parsed()) return run_equilibrium_command(equilibrium_args);
     if (run->parsed()) return run_run_command(run_args);
     if (simulate->parsed()) return run_simulate_command(simulate_args);
     print_error("no subcommand given");

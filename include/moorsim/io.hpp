@@ -2,6 +2,7 @@
 // message".
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -61,6 +62,10 @@ Deck read_moordyn_deck(const std::string& path, const ReadOptions& options = {})
 /// tension-strain files are looked for.
 Deck parse_moordyn_deck(std::string_view text, const std::string& name,
                         const ReadOptions& options = {});
+
+/// Reads a gridded seabed in MoorDyn's SeafloorFile layout (see src/io/bathymetry.cpp); InputError
+/// at file:line.
+std::shared_ptr<const SeabedGrid> read_seabed_grid(const std::string& path);
 
 /// Reads any supported deck, recognising the format from its content.
 Deck read_deck(const std::string& path, const ReadOptions& options = {});

@@ -14,12 +14,27 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "moorsim/error.hpp"
 
 namespace moorsim {
+
+/// A gridded seabed (MoorDyn's SeafloorFile): heights z (m, negative below the surface) at the
+/// nodes of a rectangular grid with ascending x and y ticks, interpolated bilinearly and held at
+/// the edge values outside it.
+struct SeabedGrid {
+  std::vector<double> x, y;  ///< grid ticks, m, strictly ascending (at least 2 each)
+  std::vector<double> z;     ///< z[i * y.size() + j] is the seabed height at (x[i], y[j]), m
+
+  /// Bilinear height at (x, y), m.
+  double height(double px, double py) const;
+  /// Gradient (dz/dx, dz/dy) of the bilinear surface at (x, y) (zero along a clamped direction
+  /// outside the grid).
+  Eigen::Vector2d gradient(double px, double py) const;
+};
 
 /// Fluid and seabed environment.
 struct Environment {
@@ -44,14 +59,30 @@ struct Environment {
   double friction_axial = 0.0;
   double friction_static_ratio = 1.0;
 
+  /// A gridded seabed; when set it replaces the plane of depth and seabed_gradient for contact (the
+  /// depth stays the water depth of the still-water column, e.g. for the deck's defaults).
+  std::shared_ptr<const SeabedGrid> seabed_grid;
+
   /// Height of the seabed below (x, y), m.
   double seabed_height(double x, double y) const {
+    if (seabed_grid) return seabed_grid->height(x, y);
     return -depth + seabed_gradient.x() * x + seabed_gradient.y() * y;
   }
-  /// Unit normal of the seabed pointing up into the water.
+  /// Slope (dz/dx, dz/dy) of the seabed at (x, y).
+  Eigen::Vector2d seabed_slope_at(double x, double y) const {
+    return seabed_grid ? seabed_grid->gradient(x, y) : seabed_gradient;
+  }
+  /// Unit normal of the seabed at (x, y), pointing up into the water.
+  Eigen::Vector3d seabed_normal_at(double x, double y) const {
+    const Eigen::Vector2d g = seabed_slope_at(x, y);
+    return Eigen::Vector3d(-g.x(), -g.y(), 1.0).normalized();
+  }
+  /// Unit normal of the seabed plane (the grid's is local: use seabed_normal_at).
   Eigen::Vector3d seabed_normal() const {
     return Eigen::Vector3d(-seabed_gradient.x(), -seabed_gradient.y(), 1.0).normalized();
   }
+  /// True when the seabed is not the flat plane z = -depth.
+  bool seabed_is_flat() const { return !seabed_grid && seabed_gradient.isZero(0.0); }
 
   /// Throws InputError naming the bad value.
   void validate() const;

@@ -208,7 +208,8 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
     p.weight_per_length = type.submerged_weight_per_length(env);
     p.seabed_friction = 0.0;
     p.seabed_clearance = std::max(ra.z() - env.seabed_height(ra.x(), ra.y()), 0.0);
-    if (xf > 0.0) p.seabed_slope = std::atan(env.seabed_gradient.dot(span.head<2>() / xf));
+    if (xf > 0.0)
+      p.seabed_slope = std::atan(env.seabed_slope_at(ra.x(), ra.y()).dot(span.head<2>() / xf));
     const CatenarySolution c = solve_catenary(p);
     std::vector<CatenaryProfileSample> prof;
     bool moordyn_rejects = false;
@@ -316,7 +317,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
                               DynamicState& out, double drag_scale) const {
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
-  const bool sloped = !env.seabed_gradient.isZero(0.0);
+  const bool sloped = !env.seabed_is_flat();
   const bool has_friction = env.friction_transverse > 0.0 || env.friction_axial > 0.0;
   const auto friction_force = [&](const Vec3& r, const Vec3& v, const Vec3& q, const Vec3& anchor,
                                   double nf, double k, double c, const Vec3& n) {
@@ -426,6 +427,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       const Vec3 un = u - ut;
       fi += (drag_n_full * scale * un.norm()) * un + (drag_t_full * scale * std::abs(uq)) * ut;
       double normal_force = 0.0;
+      Vec3 local_normal = normal;
       if (!sloped) {
         const double pen = seabed_z - r[k].z();
         if (pen > 0.0) {
@@ -433,11 +435,12 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
           fi.z() += normal_force;
         }
       } else {
-        // Contact normal to the sloped seabed plane.
-        const double pen = (env.seabed_height(r[k].x(), r[k].y()) - r[k].z()) * normal.z();
+        // Contact normal to the local seabed (sloped plane or grid).
+        local_normal = env.seabed_normal_at(r[k].x(), r[k].y());
+        const double pen = (env.seabed_height(r[k].x(), r[k].y()) - r[k].z()) * local_normal.z();
         if (pen > 0.0) {
-          normal_force = (contact_k_full * pen - contact_c_full * v[k].dot(normal)) * scale;
-          fi += normal_force * normal;
+          normal_force = (contact_k_full * pen - contact_c_full * v[k].dot(local_normal)) * scale;
+          fi += normal_force * local_normal;
         }
       }
       if (has_friction && normal_force > 0.0) {
@@ -560,7 +563,6 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
 void DynamicModel::update_friction_anchors(DynamicState& s,
                                            const CoupledKinematics& coupled) const {
   const Environment& env = system_.environment;
-  const Vec3 n = env.seabed_normal();
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     const LineData& d = lines_[l];
     const int segs = d.segments;
@@ -577,6 +579,7 @@ void DynamicModel::update_friction_anchors(DynamicState& s,
     for (int i = 0; i <= segs; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const Vec3 r = node(i);
+      const Vec3 n = env.seabed_normal_at(r.x(), r.y());
       const double pen = (env.seabed_height(r.x(), r.y()) - r.z()) * n.z();
       if (pen <= 0.0) {
         anchors[k] = r;

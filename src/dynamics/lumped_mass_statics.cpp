@@ -46,11 +46,10 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   LumpedMassStaticsSummary sum;
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
-  // Seabed contact normal to the (possibly sloped) seabed plane: penetration (height of the plane
+  // Seabed contact normal to the local seabed (plane or grid): penetration (height of the seabed
   // above the node) times n_z, the distance along the normal n.
-  const Vec3 normal = env.seabed_normal();
   const auto penetration = [&](const Vec3& r) {
-    return (env.seabed_height(r.x(), r.y()) - r.z()) * normal.z();
+    return (env.seabed_height(r.x(), r.y()) - r.z()) * env.seabed_normal_at(r.x(), r.y()).z();
   };
 
   // Unknown nodes: every interior line node and every free point, three coordinates each, at their
@@ -138,8 +137,10 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (b < 0) continue;
         const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
         f[3 * b + 2] -= wet_weight * share;  // eq. 26
-        const double pen = penetration(u.segment<3>(3 * b));
+        const Vec3 rb_node = u.segment<3>(3 * b);
+        const double pen = penetration(rb_node);
         if (pen > 0.0) {
+          const Vec3 normal = env.seabed_normal_at(rb_node.x(), rb_node.y());
           f.segment<3>(3 * b) += contact_k * share * pen * normal;
           add_block(b, b, -contact_k * share * normal * normal.transpose());
         }
@@ -180,7 +181,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       p.axial_stiffness = type.axial_stiffness;
       p.weight_per_length = type.submerged_weight_per_length(env);
       p.seabed_clearance = std::max(ra.z() - env.seabed_height(ra.x(), ra.y()), 0.0);
-      p.seabed_slope = std::atan(env.seabed_gradient.dot(span.head<2>() / xf));
+      p.seabed_slope = std::atan(env.seabed_slope_at(ra.x(), ra.y()).dot(span.head<2>() / xf));
       double scale = 1.0;
       std::vector<CatenaryProfileSample> best;
       for (int k = 0; k < 4; ++k) {

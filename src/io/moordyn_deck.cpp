@@ -720,6 +720,7 @@ enum class Target {
   Scheme,
   Friction,  // kept in Deck::extra_options
   NoEffect,
+  SeafloorFile,  // a path: the gridded seabed
 };
 
 struct OptionSpec {
@@ -771,7 +772,7 @@ constexpr OptionSpec kOptions[] = {
     {"WriteUnits", Target::NoEffect},
     {"inertialF", Target::NoEffect},
     {"inertialF_rampT", Target::NoEffect},
-    {"SeafloorFile", Target::NoEffect},
+    {"SeafloorFile", Target::SeafloorFile},
     {"dtM0", Target::NoEffect},
     {"ICgenDynamic", Target::NoEffect},
     {"OutSwitch", Target::NoEffect},
@@ -812,6 +813,16 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
   if (spec.target == Target::NoEffect) {
     warnings.push_back(
         located(where, fmt::format("option '{}' has no effect in moorsim (yet)", name)));
+    return;
+  }
+  if (spec.target == Target::SeafloorFile) {
+    namespace fs = std::filesystem;
+    fs::path file{std::string(value)};
+    if (file.string().size() >= 2 && file.string().front() == '"' && file.string().back() == '"') {
+      file = file.string().substr(1, file.string().size() - 2);
+    }
+    if (file.is_relative()) file = fs::path(where.file).parent_path() / file;
+    deck.system.environment.seabed_grid = read_seabed_grid(file.string());
     return;
   }
   if (spec.target == Target::Scheme) {
@@ -923,6 +934,7 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
     }
     case Target::Scheme:
     case Target::NoEffect:
+    case Target::SeafloorFile:
       break;
   }
   try {

@@ -202,13 +202,14 @@ TEST(MoorDynDeck, ReadsTheOrcaFlexChainDecks) {
     EXPECT_EQ(deck.dynamics.time_step, DynamicsOptions{}.time_step);  // no dtM: the default
     EXPECT_EQ(deck.dynamics.ic_threshold, 1.0e-4);
     EXPECT_EQ(deck.dynamics.ic_max_time, 100.0);
-    // The seabed friction is kept for later; cfl, writeLog and disableOutTime only warn.
+    // The seabed friction sets both coefficients; cfl, writeLog and disableOutTime only warn.
     ASSERT_EQ(deck.extra_options.size(), 1u);
     EXPECT_EQ(deck.extra_options[0].first, "FrictionCoefficient");
     EXPECT_EQ(deck.extra_options[0].second, 0.5);
-    EXPECT_EQ(s.warnings.size(), 4u);
+    EXPECT_EQ(s.environment.friction_axial, 0.5);
+    EXPECT_EQ(s.environment.friction_transverse, 0.5);
+    EXPECT_EQ(s.warnings.size(), 3u);
     EXPECT_EQ(count_warnings(deck, ":18: option 'cfl' has no effect in moorsim (yet)"), 1);
-    EXPECT_EQ(count_warnings(deck, ":26: option 'FrictionCoefficient' has no effect"), 1);
   }
 }
 
@@ -460,9 +461,12 @@ TEST(MoorDynDeck, CurrentLayoutSmallDeck) {
   EXPECT_EQ(d.output_interval, 0.25);
   EXPECT_EQ(deck.extra_options, (std::vector<std::pair<std::string, double>>{
                                     {"FrictionCoefficient", 0.3}, {"FricDamp", 150.0}}));
-  ASSERT_EQ(s.warnings.size(), 4u);
+  EXPECT_EQ(s.environment.friction_axial, 0.3);  // FrictionCoefficient applies; FricDamp only warns
+  ASSERT_EQ(s.warnings.size(), 3u);
   EXPECT_EQ(s.warnings[0], path + ":23: option 'writeLog' has no effect in moorsim (yet)");
-  EXPECT_EQ(s.warnings[3], path + ":38: option 'disableOutTime' has no effect in moorsim (yet)");
+  EXPECT_NE(s.warnings[1].find(":37: option 'FricDamp' has no effect in moorsim: sticking"),
+            std::string::npos);
+  EXPECT_EQ(s.warnings[2], path + ":38: option 'disableOutTime' has no effect in moorsim (yet)");
 
   // Several channels a row, commas, quotes, any case, a comment.
   ASSERT_EQ(deck.outputs.size(), 14u);
@@ -683,23 +687,27 @@ TEST(MoorDynDeck, NamesAreCaseInsensitive) {
 
 TEST(MoorDynDeck, NoEffectAndUnknownOptionsWarn) {
   const std::vector<std::string> no_effect = {
-      "writeLog", "disableOutTime", "disableOutput", "CFL",  "Echo",        "WaterKin",
-      "dtWave",   "inertialF",      "SeafloorFile",  "dtM0", "ICgenDynamic"};
+      "writeLog", "disableOutTime", "disableOutput", "CFL",  "Echo",
+      "WaterKin", "dtWave",         "inertialF",     "dtM0", "ICgenDynamic"};
   std::string options = "320 WtrDpth\n";
   for (const auto& name : no_effect)
-    options += (name == "SeafloorFile" ? "bathy.txt " : "1 ") + name + " some comment\n";
+    options += "1 " + name + " some comment\n";
   options += "0.7 FrictionCoefficient\n2.0 StatDynFricScale\n300 FricDamp\n";
   options += "5 NoSuchOption\n";
   const Deck deck = parse_moordyn_deck(small_deck(options), "w.dat");
   const auto& w = deck.system.warnings;
-  ASSERT_EQ(w.size(), no_effect.size() + 4);
+  // FrictionCoefficient and StatDynFricScale set the seabed friction; FricDamp has no counterpart.
+  ASSERT_EQ(w.size(), no_effect.size() + 2);
   for (std::size_t i = 0; i < no_effect.size(); ++i) {
     EXPECT_EQ(w[i], "w.dat:" + std::to_string(kOptionsLine + 2 + static_cast<int>(i)) +
                         ": option '" + no_effect[i] + "' has no effect in moorsim (yet)");
   }
-  EXPECT_EQ(w[no_effect.size()].find("option 'FrictionCoefficient' has no effect"),
-            std::string("w.dat:28: ").size());
-  EXPECT_EQ(w.back(), "w.dat:31: unknown option 'NoSuchOption' is ignored");
+  EXPECT_EQ(w[no_effect.size()].find("option 'FricDamp' has no effect in moorsim: sticking uses"),
+            std::string("w.dat:29: ").size());
+  EXPECT_EQ(w.back(), "w.dat:30: unknown option 'NoSuchOption' is ignored");
+  EXPECT_EQ(deck.system.environment.friction_axial, 0.7);
+  EXPECT_EQ(deck.system.environment.friction_transverse, 0.7);
+  EXPECT_EQ(deck.system.environment.friction_static_ratio, 2.0);
   // The friction settings, in deck order.
   EXPECT_EQ(deck.extra_options,
             (std::vector<std::pair<std::string, double>>{

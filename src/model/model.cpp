@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -29,6 +30,40 @@ bool any_finite(double) {
 }
 
 }  // namespace
+
+namespace {
+// Index of the cell [t[i], t[i+1]] holding v (clamped) and the fraction within it.
+std::pair<std::size_t, double> locate(const std::vector<double>& t, double v) {
+  if (v <= t.front()) return {0, 0.0};
+  if (v >= t.back()) return {t.size() - 2, 1.0};
+  const auto it = std::upper_bound(t.begin(), t.end(), v);
+  const auto i = static_cast<std::size_t>(it - t.begin()) - 1;
+  return {i, (v - t[i]) / (t[i + 1] - t[i])};
+}
+}  // namespace
+
+double SeabedGrid::height(double px, double py) const {
+  const auto [i, fx] = locate(x, px);
+  const auto [j, fy] = locate(y, py);
+  const std::size_t ny = y.size();
+  const double z00 = z[i * ny + j], z10 = z[(i + 1) * ny + j], z01 = z[i * ny + j + 1],
+               z11 = z[(i + 1) * ny + j + 1];
+  return (1 - fx) * (1 - fy) * z00 + fx * (1 - fy) * z10 + (1 - fx) * fy * z01 + fx * fy * z11;
+}
+
+Eigen::Vector2d SeabedGrid::gradient(double px, double py) const {
+  const auto [i, fx] = locate(x, px);
+  const auto [j, fy] = locate(y, py);
+  const std::size_t ny = y.size();
+  const double z00 = z[i * ny + j], z10 = z[(i + 1) * ny + j], z01 = z[i * ny + j + 1],
+               z11 = z[(i + 1) * ny + j + 1];
+  const bool inside_x = px > x.front() && px<x.back(), inside_y = py> y.front() && py < y.back();
+  const double gx =
+      inside_x ? ((1 - fy) * (z10 - z00) + fy * (z11 - z01)) / (x[i + 1] - x[i]) : 0.0;
+  const double gy =
+      inside_y ? ((1 - fx) * (z01 - z00) + fx * (z11 - z10)) / (y[j + 1] - y[j]) : 0.0;
+  return {gx, gy};
+}
 
 void Environment::validate() const {
   const SourceLocation none;

@@ -70,7 +70,8 @@ void evaluate_line(const System& system, int index, const Eigen::Vector3d& ra,
   }  // else: keep the previous direction (a vertical line has none of its own)
   // A sloped seabed: its rise along the line's heading (the blocks below treat this angle as
   // constant).
-  p.seabed_slope = std::atan(env.seabed_gradient.dot(out.horizontal_direction.head<2>()));
+  p.seabed_slope =
+      std::atan(env.seabed_slope_at(ra.x(), ra.y()).dot(out.horizontal_direction.head<2>()));
   const bool warm = out.catenary.status == SolverStatus::Converged;
   const Eigen::Vector3d guess = out.catenary.unknowns;
   out.catenary = solve_catenary(p, options, warm ? &guess : nullptr);

@@ -11,3 +11,8 @@ set_tests_properties(cli_statics PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_c
 add_test(NAME cli_dynamics
          COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_dynamics.py -p no:cacheprovider)
 set_tests_properties(cli_dynamics PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
+
+# `moorsim equilibrium` (the lumped-mass statics; a few seconds).
+add_test(NAME cli_equilibrium
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_equilibrium.py -p no:cacheprovider)
+set_tests_properties(cli_equilibrium PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")

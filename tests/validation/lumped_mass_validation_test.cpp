@@ -423,3 +423,58 @@ TEST(LumpedMassValidation, StaticFrictionHoldsASmallerPull) {
 
 }  // namespace
 }  // namespace moorsim
+
+namespace moorsim {
+namespace {
+
+// A gridded seabed that describes the same 10-degree plane gives the same static line as the plane
+// itself.
+TEST(LumpedMassValidation, GriddedSeabedEqualsItsPlane) {
+  const double slope = std::tan(10.0 * std::numbers::pi / 180.0);
+  auto grid = std::make_shared<SeabedGrid>();
+  grid->x = {-20.0, 30.0, 80.0};
+  grid->y = {-10.0, 10.0};
+  for (const double x : grid->x) {
+    for (int j = 0; j < 2; ++j)
+      grid->z.push_back(-100.0 + slope * x);
+  }
+  const auto solve = [&](bool gridded) {
+    System s;
+    s.environment.depth = 100.0;
+    if (gridded) {
+      s.environment.seabed_grid = grid;
+    } else {
+      s.environment.seabed_gradient = {slope, 0.0};
+    }
+    LineType t;
+    t.name = "chain";
+    t.diameter = 0.05;
+    t.axial_stiffness = 1e9;
+    t.mass_per_length = 12.0;
+    s.line_types.push_back(t);
+    Point a, b;
+    a.id = 1;
+    a.position = {0.0, 0.0, -100.0};
+    b.id = 2;
+    b.position = {60.0, 0.0, -60.0};
+    s.points = {a, b};
+    Line l;
+    l.id = 1;
+    l.anchor = 0;
+    l.fairlead = 1;
+    l.unstretched_length = 80.0;
+    l.segments = 40;
+    s.lines.push_back(l);
+    DynamicsOptions o;
+    o.ic_max_time = 0.0;
+    const DynamicModel model(s, o);
+    DynamicState st = model.make_state({});
+    EXPECT_TRUE(model.solve_static(st).converged());
+    return st.node_forces[0].back();
+  };
+  const Eigen::Vector3d plane = solve(false), gridded = solve(true);
+  EXPECT_LE((plane - gridded).norm(), 1e-6 * plane.norm());
+}
+
+}  // namespace
+}  // namespace moorsim

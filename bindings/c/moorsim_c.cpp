@@ -1,0 +1,977 @@
+// The C API (include/moorsim/moorsim.h) over the C++ library: every function catches everything and
+// returns a status code, with the message kept per thread for moorsim_last_error().
+#include "moorsim/moorsim.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <new>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/text.hpp"  // detect_deck_format, for decks given as text
+#include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+#include "moorsim/io.hpp"
+#include "moorsim/module.hpp"
+#include "moorsim/statics.hpp"
+#include "moorsim/version.hpp"
+
+namespace mm = moorsim::module;
+using Vec3 = Eigen::Vector3d;
+
+/// The opaque handle.
+struct moorsim_system {
+  moorsim::Deck deck;
+  std::vector<moorsim::OutputChannel> channels;  // the deck's, or FAIRTEN/ANCHTEN of every line
+  // Quasi-static analysis.
+  moorsim::StaticsState statics;
+  bool statics_solved = false;
+  // Dynamic analysis: one module instance. `other` is evaluated at (t, u, x) and read by the
+  // getters; trial calls and linearization use `scratch`.
+  std::shared_ptr<const moorsim::DynamicModel> model;
+  bool dynamics_ready = false;
+  mm::Parameters p;
+  mm::Inputs u;
+  mm::ContinuousStates x;
+  mm::ConstraintStates z;
+  mm::OtherStates other, scratch;
+  mm::Outputs y;
+  mm::InitOutput init_out;
+  double t = 0.0;
+  int n = 0;
+  std::optional<mm::Linearization> lin;
+};
+
+namespace {
+
+// ---- Errors
+// --------------------------------------------------------------------------------------
+
+thread_local std::string t_message;
+thread_local bool t_message_lost = false;  // the message could not be stored (out of memory)
+
+// Thrown inside the API functions for a failure with its own status.
+struct Failure {
+  int status;
+  std::string message;
+};
+
+[[noreturn]] void fail(int status, std::string message) {
+  throw Failure{status, std::move(message)};
+}
+
+int record(int status, const char* function, const char* message) noexcept {
+  try {
+    t_message.assign(function).append(": ").append(message);
+    t_message_lost = false;
+  } catch (...) {
+    t_message_lost = true;
+  }
+  return status;
+}
+
+// Runs `body`, turning every exception into a status code and a message.
+template <class Body>
+int guarded(const char* function, Body&& body) noexcept {
+  try {
+    body();
+    t_message.clear();
+    t_message_lost = false;
+    return MOORSIM_OK;
+  } catch (const Failure& e) {
+    return record(e.status, function, e.message.c_str());
+  } catch (const moorsim::InputError& e) {
+    return record(MOORSIM_ERROR_INPUT, function, e.what());
+  } catch (const moorsim::SolverError& e) {
+    return record(MOORSIM_ERROR_SOLVER, function, e.what());
+  } catch (const std::bad_alloc&) {
+    return record(MOORSIM_ERROR_INTERNAL, function, "out of memory");
+  } catch (const std::exception& e) {
+    return record(MOORSIM_ERROR_INTERNAL, function, e.what());
+  } catch (...) {
+    return record(MOORSIM_ERROR_INTERNAL, function, "unknown exception");
+  }
+}
+
+// ---- Argument checks
+// ------------------------------------------------------------------------------
+
+template <class T>
+T& need_handle(T* handle) {
+  if (handle == nullptr) fail(MOORSIM_ERROR_NULL, "the system handle is NULL");
+  return *handle;
+}
+
+template <class T>
+T* need(T* pointer, const char* name) {
+  if (pointer == nullptr) fail(MOORSIM_ERROR_NULL, fmt::format("argument '{}' is NULL", name));
+  return pointer;
+}
+
+std::size_t need_index(int index, std::size_t count, const char* what) {
+  if (index < 0 || static_cast<std::size_t>(index) >= count) {
+    fail(MOORSIM_ERROR_INDEX,
+         count == 0 ? fmt::format("{} index {}: there are none", what, index)
+                    : fmt::format("{} index {} out of range [0, {})", what, index, count));
+  }
+  return static_cast<std::size_t>(index);
+}
+
+double need_finite(double value, const char* name) {
+  if (!std::isfinite(value))
+    fail(MOORSIM_ERROR_INPUT, fmt::format("argument '{}' is not finite ({})", name, value));
+  return value;
+}
+
+// `count` vectors of 3 finite doubles from `data`.
+std::vector<Vec3> read_vectors(const double* data, std::size_t count, const char* name) {
+  std::vector<Vec3> out(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    out[k] = Vec3(data[3 * k], data[3 * k + 1], data[3 * k + 2]);
+    if (!out[k].allFinite()) {
+      fail(MOORSIM_ERROR_INPUT, fmt::format("argument '{}': entry {} ({}, {}, {}) is not finite",
+                                            name, k, out[k].x(), out[k].y(), out[k].z()));
+    }
+  }
+  return out;
+}
+
+void write3(const Vec3& v, double* out) {
+  out[0] = v.x();
+  out[1] = v.y();
+  out[2] = v.z();
+}
+
+std::size_t coupled_count(const moorsim_system& s) {
+  return static_cast<std::size_t>(s.deck.system.count(moorsim::PointKind::Vessel));
+}
+
+const moorsim_system& need_dynamics(const moorsim_system& s) {
+  if (!s.dynamics_ready) {
+    fail(MOORSIM_ERROR_INPUT,
+         "the dynamic model is not initialised: call moorsim_dynamics_init (or restore a "
+         "checkpoint) first");
+  }
+  return s;
+}
+
+const moorsim_system& need_statics(const moorsim_system& s) {
+  if (!s.statics_solved) {
+    fail(MOORSIM_ERROR_INPUT,
+         "there is no quasi-static solution: call moorsim_statics_solve (successfully) first");
+  }
+  return s;
+}
+
+// Coupled kinematics from caller arrays (NULL allowed only without coupled points).
+moorsim::CoupledKinematics read_kinematics(const moorsim_system& s, const double* positions,
+                                           const double* velocities) {
+  const std::size_t nc = coupled_count(s);
+  moorsim::CoupledKinematics k;
+  if (nc == 0) return k;
+  k.positions = read_vectors(need(positions, "positions"), nc, "positions");
+  k.velocities = read_vectors(need(velocities, "velocities"), nc, "velocities");
+  return k;
+}
+
+// ---- Handles -----------------------------------------------------------------------------------
+
+moorsim::ReadOptions read_options(double depth) {
+  moorsim::ReadOptions o;
+  if (std::isnan(depth)) return o;
+  if (!std::isfinite(depth) || !(depth > 0.0)) {
+    fail(MOORSIM_ERROR_INPUT,
+         fmt::format("argument 'depth' must be positive and finite (or NaN: the deck's), got {}",
+                     depth));
+  }
+  o.depth = depth;
+  return o;
+}
+
+// The channels a deck asks for, or the fairlead and anchor tensions of every line.
+std::vector<moorsim::OutputChannel> channels_of(const moorsim::Deck& deck) {
+  if (!deck.outputs.empty()) return deck.outputs;
+  std::vector<moorsim::OutputChannel> out;
+  for (const moorsim::Line& l : deck.system.lines) {
+    moorsim::OutputChannel c;
+    c.object = moorsim::ChannelObject::LineNode;
+    c.id = l.id;
+    c.quantity = moorsim::ChannelQuantity::Tension;
+    c.unit = "(N)";
+    c.node = -1;
+    c.name = fmt::format("FAIRTEN{}", l.id);
+    out.push_back(c);
+    c.node = 0;
+    c.name = fmt::format("ANCHTEN{}", l.id);
+    out.push_back(c);
+  }
+  return out;
+}
+
+void make_handle(moorsim::Deck deck, moorsim_system** out) {
+  auto h = std::make_unique<moorsim_system>();
+  h->deck = std::move(deck);
+  h->channels = channels_of(h->deck);
+  h->statics = moorsim::make_statics_state(h->deck.system);
+  *out = h.release();
+}
+
+const std::shared_ptr<const moorsim::DynamicModel>& model_of(moorsim_system& s) {
+  if (!s.model) {
+    s.model = std::make_shared<const moorsim::DynamicModel>(s.deck.system, s.deck.dynamics);
+  }
+  return s.model;
+}
+
+double channel_tension(const moorsim_system& s, std::size_t line, int node) {
+  moorsim::OutputChannel c;
+  c.object = moorsim::ChannelObject::LineNode;
+  c.id = s.deck.system.lines[line].id;
+  c.node = node;
+  c.quantity = moorsim::ChannelQuantity::Tension;
+  return s.model->channel_value(s.other.work, c);
+}
+
+std::size_t need_node(const moorsim_system& s, std::size_t line, int node) {
+  return need_index(node, static_cast<std::size_t>(s.deck.system.lines[line].segments) + 1, "node");
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* moorsim_version(void) {
+  return moorsim::kVersion;
+}
+
+const char* moorsim_last_error(void) {
+  return t_message_lost ? "out of memory (the error message could not be stored)"
+                        : t_message.c_str();
+}
+
+const char* moorsim_status_string(int status) {
+  switch (status) {
+#define MOORSIM_STATUS_CASE(name, value, description) \
+  case value:                                         \
+    return description;
+    MOORSIM_STATUS_LIST(MOORSIM_STATUS_CASE)
+#undef MOORSIM_STATUS_CASE
+  }
+  return "unknown status";
+}
+
+// ---- Systems
+// --------------------------------------------------------------------------------------
+
+int moorsim_system_create_from_file(const char* path, double depth, moorsim_system** out) {
+  return guarded(__func__, [&] {
+    need(out, "out");
+    need(path, "path");
+    const moorsim::ReadOptions options = read_options(depth);
+    make_handle(moorsim::read_deck(path, options), out);
+  });
+}
+
+int moorsim_system_create_from_string(const char* text, const char* name, double depth,
+                                      moorsim_system** out) {
+  return guarded(__func__, [&] {
+    need(out, "out");
+    need(text, "text");
+    const std::string file = name != nullptr ? name : "<string>";
+    const moorsim::ReadOptions options = read_options(depth);
+    const std::string format = moorsim::detail::detect_deck_format(text);
+    if (format == "map") {
+      make_handle(moorsim::parse_map_deck(text, file, options), out);
+    } else if (format == "moordyn") {
+      make_handle(moorsim::parse_moordyn_deck(text, file, options), out);
+    } else {
+      throw moorsim::InputError(
+          moorsim::SourceLocation{file, 0},
+          "unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE "
+          "PROPERTIES, LINE PROPERTIES, SOLVER OPTIONS) or a MoorDyn deck (sections LINE TYPES, "
+          "POINTS, LINES, OPTIONS)");
+    }
+  });
+}
+
+int moorsim_system_destroy(moorsim_system* system) {
+  return guarded(__func__, [&] { delete &need_handle(system); });
+}
+
+int moorsim_system_line_count(const moorsim_system* system, int* count) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    *need(count, "count") = static_cast<int>(s.deck.system.lines.size());
+  });
+}
+
+int moorsim_system_point_count(const moorsim_system* system, int* count) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    *need(count, "count") = static_cast<int>(s.deck.system.points.size());
+  });
+}
+
+int moorsim_system_coupled_point_count(const moorsim_system* system, int* count) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    *need(count, "count") = static_cast<int>(coupled_count(s));
+  });
+}
+
+int moorsim_system_coupled_point(const moorsim_system* system, int coupled, int* point) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(point, "point");
+    std::size_t k = need_index(coupled, coupled_count(s), "coupled point");
+    for (std::size_t i = 0; i < s.deck.system.points.size(); ++i) {
+      if (s.deck.system.points[i].kind != moorsim::PointKind::Vessel) continue;
+      if (k-- == 0) {
+        *point = static_cast<int>(i);
+        return;
+      }
+    }
+  });
+}
+
+int moorsim_system_line_id(const moorsim_system* system, int line, int* id) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(id, "id");
+    *id = s.deck.system.lines[need_index(line, s.deck.system.lines.size(), "line")].id;
+  });
+}
+
+int moorsim_system_line_segment_count(const moorsim_system* system, int line, int* segments) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(segments, "segments");
+    *segments = s.deck.system.lines[need_index(line, s.deck.system.lines.size(), "line")].segments;
+  });
+}
+
+int moorsim_system_point_id(const moorsim_system* system, int point, int* id) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(id, "id");
+    *id = s.deck.system.points[need_index(point, s.deck.system.points.size(), "point")].id;
+  });
+}
+
+int moorsim_system_point_kind(const moorsim_system* system, int point, int* kind) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(kind, "kind");
+    switch (s.deck.system.points[need_index(point, s.deck.system.points.size(), "point")].kind) {
+      case moorsim::PointKind::Fixed:
+        *kind = MOORSIM_POINT_FIXED;
+        break;
+      case moorsim::PointKind::Vessel:
+        *kind = MOORSIM_POINT_VESSEL;
+        break;
+      case moorsim::PointKind::Free:
+        *kind = MOORSIM_POINT_FREE;
+        break;
+    }
+  });
+}
+
+int moorsim_system_point_position(const moorsim_system* system, int point, double position[3]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(position, "position");
+    write3(s.deck.system.points[need_index(point, s.deck.system.points.size(), "point")].position,
+           position);
+  });
+}
+
+int moorsim_system_depth(const moorsim_system* system, double* depth) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    *need(depth, "depth") = s.deck.system.environment.depth;
+  });
+}
+
+// ---- Quasi-static analysis ---------------------------------------------------------------------
+
+int moorsim_statics_solve(moorsim_system* system, const double offset[6]) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need(offset, "offset");
+    moorsim::Pose pose;
+    for (int k = 0; k < 3; ++k) {
+      pose.translation[k] = need_finite(offset[k], "offset");
+      pose.rotation[k] = need_finite(offset[3 + k], "offset");
+    }
+    // Solve on a copy: a failed solve leaves the last good solution (and its warm start) in place.
+    moorsim::StaticsState trial = s.statics;
+    const moorsim::StaticsSummary sum =
+        moorsim::solve_statics(s.deck.system, pose, trial, s.deck.statics);
+    if (!sum.converged()) {
+      fail(MOORSIM_ERROR_SOLVER,
+           fmt::format("the quasi-static solve did not converge ({}) after {} iterations, "
+                       "residual {:.3g} N: {}",
+                       moorsim::to_string(sum.status), sum.iterations, sum.residual, sum.message));
+    }
+    s.statics = std::move(trial);
+    s.statics_solved = true;
+  });
+}
+
+int moorsim_statics_fairlead_tension(const moorsim_system* system, int line, double* tension) {
+  return guarded(__func__, [&] {
+    const auto& s = need_statics(need_handle(system));
+    need(tension, "tension");
+    *tension = s.statics.lines[need_index(line, s.deck.system.lines.size(), "line")]
+                   .force_on_fairlead.norm();
+  });
+}
+
+int moorsim_statics_anchor_tension(const moorsim_system* system, int line, double* tension) {
+  return guarded(__func__, [&] {
+    const auto& s = need_statics(need_handle(system));
+    need(tension, "tension");
+    *tension = s.statics.lines[need_index(line, s.deck.system.lines.size(), "line")]
+                   .force_on_anchor.norm();
+  });
+}
+
+int moorsim_statics_point_position(const moorsim_system* system, int point, double position[3]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_statics(need_handle(system));
+    need(position, "position");
+    write3(s.statics.point_positions[need_index(point, s.deck.system.points.size(), "point")],
+           position);
+  });
+}
+
+int moorsim_statics_vessel_load(const moorsim_system* system, double load[6]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_statics(need_handle(system));
+    need(load, "load");
+    for (int k = 0; k < 6; ++k)
+      load[k] = s.statics.vessel_load[k];
+  });
+}
+
+int moorsim_statics_stiffness(const moorsim_system* system, double stiffness[36]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_statics(need_handle(system));
+    need(stiffness, "stiffness");
+    const moorsim::Matrix6d k =
+        moorsim::vessel_stiffness(s.deck.system, s.statics, s.deck.statics.line);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j)
+        stiffness[6 * i + j] = k(i, j);
+    }
+  });
+}
+
+// ---- Dynamic analysis
+// ----------------------------------------------------------------------------
+
+int moorsim_dynamics_init(moorsim_system* system, double t0, double dt_coupling,
+                          const double* positions, const double* velocities) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need_finite(t0, "t0");
+    need_finite(dt_coupling, "dt_coupling");
+    const auto& model = model_of(s);
+    const std::size_t nc = coupled_count(s);
+    mm::InitInput in;
+    in.model = model;
+    in.time = t0;
+    in.options.coupling_step = dt_coupling;
+    in.channels = s.channels;
+    in.coupled = model->vessel_kinematics(moorsim::Pose{});
+    if (positions != nullptr) in.coupled.positions = read_vectors(positions, nc, "positions");
+    if (velocities != nullptr) in.coupled.velocities = read_vectors(velocities, nc, "velocities");
+    mm::Parameters p;
+    mm::Inputs u;
+    mm::ContinuousStates x;
+    mm::ConstraintStates z;
+    mm::OtherStates other;
+    mm::Outputs y;
+    mm::InitOutput out;
+    mm::init(in, p, u, x, z, other, y, out);
+    s.p = std::move(p);
+    s.u = std::move(u);
+    s.x = std::move(x);
+    s.z = z;
+    s.other = std::move(other);
+    s.y = std::move(y);
+    s.init_out = std::move(out);
+    s.t = t0;
+    s.n = 0;
+    s.lin.reset();
+    s.dynamics_ready = true;
+  });
+}
+
+int moorsim_dynamics_relaxation(const moorsim_system* system, int* relaxed, int* converged,
+                                double* simulated_time) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(relaxed, "relaxed");
+    need(converged, "converged");
+    need(simulated_time, "simulated_time");
+    *relaxed = s.init_out.initial.relaxed ? 1 : 0;
+    *converged = s.init_out.initial.converged ? 1 : 0;
+    *simulated_time = s.init_out.initial.simulated_time;
+  });
+}
+
+int moorsim_dynamics_step(moorsim_system* system, double t, double dt, const double* positions,
+                          const double* velocities, double* forces) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need_dynamics(s);
+    need_finite(t, "t");
+    need_finite(dt, "dt");
+    if (!(dt > 0.0))
+      fail(MOORSIM_ERROR_INPUT, fmt::format("argument 'dt' must be positive, got {}", dt));
+    if (std::abs(t - s.t) > 1e-6 * dt) {
+      fail(MOORSIM_ERROR_INPUT,
+           fmt::format("argument 't' = {} is not the state's time {} (step from where the last "
+                       "step ended)",
+                       t, s.t));
+    }
+    mm::Inputs next;
+    next.coupled = read_kinematics(s, positions, velocities);
+    next.node_loads = s.u.node_loads;
+    mm::Parameters p = s.p;
+    p.options.coupling_step = dt;
+    const mm::Inputs inputs[2] = {s.u, next};
+    const double times[2] = {t, t + dt};
+    mm::ContinuousStates x = s.x;
+    mm::update_states(t, s.n, inputs, times, p, x, s.z, s.scratch);
+    mm::Outputs y;
+    mm::calc_output(t + dt, next, p, x, s.z, s.scratch, y);
+    // Commit (the evaluated scratch becomes the handle's other states).
+    std::swap(s.other, s.scratch);
+    s.x = std::move(x);
+    s.u = std::move(next);
+    s.y = std::move(y);
+    s.t = t + dt;
+    ++s.n;
+    s.lin.reset();
+    if (forces != nullptr) {
+      for (std::size_t k = 0; k < s.y.coupled_forces.size(); ++k)
+        write3(s.y.coupled_forces[k], forces + 3 * k);
+    }
+  });
+}
+
+int moorsim_dynamics_time(const moorsim_system* system, double* t) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    *need(t, "t") = s.t;
+  });
+}
+
+int moorsim_dynamics_state_size(const moorsim_system* system, int* size) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    *need(size, "size") = static_cast<int>(s.x.x.size());
+  });
+}
+
+int moorsim_dynamics_coupled_forces(const moorsim_system* system, double* forces) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(forces, "forces");
+    for (std::size_t k = 0; k < s.y.coupled_forces.size(); ++k)
+      write3(s.y.coupled_forces[k], forces + 3 * k);
+  });
+}
+
+int moorsim_dynamics_node_position(const moorsim_system* system, int line, int node,
+                                   double position[3]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(position, "position");
+    const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
+    write3(s.other.work.node_positions[l][need_node(s, l, node)], position);
+  });
+}
+
+int moorsim_dynamics_node_velocity(const moorsim_system* system, int line, int node,
+                                   double velocity[3]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(velocity, "velocity");
+    const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
+    write3(s.other.work.node_velocities[l][need_node(s, l, node)], velocity);
+  });
+}
+
+int moorsim_dynamics_node_tension(const moorsim_system* system, int line, int node,
+                                  double* tension) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(tension, "tension");
+    const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
+    *tension = channel_tension(s, l, static_cast<int>(need_node(s, l, node)));
+  });
+}
+
+int moorsim_dynamics_fairlead_tension(const moorsim_system* system, int line, double* tension) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(tension, "tension");
+    const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
+    *tension = channel_tension(s, l, s.deck.system.lines[l].segments);
+  });
+}
+
+int moorsim_dynamics_anchor_tension(const moorsim_system* system, int line, double* tension) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(tension, "tension");
+    *tension = channel_tension(s, need_index(line, s.deck.system.lines.size(), "line"), 0);
+  });
+}
+
+int moorsim_dynamics_point_force(const moorsim_system* system, int point, double force[3]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(force, "force");
+    write3(s.other.work.point_forces[need_index(point, s.deck.system.points.size(), "point")],
+           force);
+  });
+}
+
+int moorsim_dynamics_point_position(const moorsim_system* system, int point, double position[3]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(position, "position");
+    write3(s.other.work.point_positions[need_index(point, s.deck.system.points.size(), "point")],
+           position);
+  });
+}
+
+int moorsim_dynamics_set_node_loads(moorsim_system* system, int line, const double* loads) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need_dynamics(s);
+    const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
+    const auto nodes = static_cast<std::size_t>(s.deck.system.lines[l].segments) + 1;
+    mm::Inputs u = s.u;
+    if (loads != nullptr) {
+      if (u.node_loads.empty()) {
+        u.node_loads.resize(s.deck.system.lines.size());
+        for (std::size_t k = 0; k < u.node_loads.size(); ++k) {
+          u.node_loads[k].assign(static_cast<std::size_t>(s.deck.system.lines[k].segments) + 1,
+                                 Vec3::Zero());
+        }
+      }
+      u.node_loads[l] = read_vectors(loads, nodes, "loads");
+    } else if (!u.node_loads.empty()) {
+      u.node_loads[l].assign(nodes, Vec3::Zero());
+      bool any = false;
+      for (const auto& line_loads : u.node_loads) {
+        for (const Vec3& f : line_loads)
+          any = any || !f.isZero(0.0);
+      }
+      if (!any) u.node_loads.clear();
+    }
+    mm::Outputs y;
+    mm::calc_output(s.t, u, s.p, s.x, s.z, s.scratch, y);
+    std::swap(s.other, s.scratch);
+    s.u = std::move(u);
+    s.y = std::move(y);
+    s.lin.reset();
+  });
+}
+
+// ---- Output channels
+// -----------------------------------------------------------------------------
+
+int moorsim_channel_count(const moorsim_system* system, int* count) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    *need(count, "count") = static_cast<int>(s.channels.size());
+  });
+}
+
+int moorsim_channel_name(const moorsim_system* system, int channel, char* buffer, size_t capacity) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(buffer, "buffer");
+    const std::string& name = s.channels[need_index(channel, s.channels.size(), "channel")].name;
+    if (name.size() + 1 > capacity) {
+      fail(MOORSIM_ERROR_INPUT,
+           fmt::format("buffer of {} bytes is too small for channel name '{}' ({} bytes with the "
+                       "terminating NUL)",
+                       capacity, name, name.size() + 1));
+    }
+    std::memcpy(buffer, name.c_str(), name.size() + 1);
+  });
+}
+
+int moorsim_channel_value(const moorsim_system* system, int channel, double* value) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(value, "value");
+    const std::size_t c = need_index(channel, s.channels.size(), "channel");
+    need_dynamics(s);
+    *value = s.y.channels[c];
+  });
+}
+
+// ---- Module interface --------------------------------------------------------------------------
+
+int moorsim_module_update_states(moorsim_system* system, double t, int count, const double* times,
+                                 const double* positions, const double* velocities) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need_dynamics(s);
+    need_finite(t, "t");
+    if (count < 1)
+      fail(MOORSIM_ERROR_INPUT, fmt::format("argument 'count' must be >= 1, got {}", count));
+    need(times, "times");
+    if (std::abs(t - s.t) > 1e-6 * s.p.options.coupling_step) {
+      fail(MOORSIM_ERROR_INPUT,
+           fmt::format("argument 't' = {} is not the state's time {}", t, s.t));
+    }
+    const std::size_t nc = coupled_count(s);
+    std::vector<mm::Inputs> inputs(static_cast<std::size_t>(count));
+    std::vector<double> input_times(static_cast<std::size_t>(count));
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      input_times[k] = need_finite(times[k], "times");
+      inputs[k].coupled =
+          read_kinematics(s, positions == nullptr ? nullptr : positions + 3 * nc * k,
+                          velocities == nullptr ? nullptr : velocities + 3 * nc * k);
+      inputs[k].node_loads = s.u.node_loads;
+    }
+    mm::ContinuousStates x = s.x;
+    mm::update_states(t, s.n, inputs, input_times, s.p, x, s.z, s.scratch);
+    const double t_next = t + s.p.options.coupling_step;
+    mm::Inputs u = mm::interpolate_inputs(inputs, input_times, t_next);
+    mm::Outputs y;
+    mm::calc_output(t_next, u, s.p, x, s.z, s.scratch, y);
+    std::swap(s.other, s.scratch);
+    s.x = std::move(x);
+    s.u = std::move(u);
+    s.y = std::move(y);
+    s.t = t_next;
+    ++s.n;
+    s.lin.reset();
+  });
+}
+
+int moorsim_module_calc_output(moorsim_system* system, double t, const double* positions,
+                               const double* velocities, double* forces, double* moments) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need_dynamics(s);
+    need_finite(t, "t");
+    need(forces, "forces");
+    mm::Inputs u;
+    u.coupled = read_kinematics(s, positions, velocities);
+    u.node_loads = s.u.node_loads;
+    mm::Outputs y;
+    mm::calc_output(t, u, s.p, s.x, s.z, s.scratch, y);
+    for (std::size_t k = 0; k < y.coupled_forces.size(); ++k) {
+      write3(y.coupled_forces[k], forces + 3 * k);
+      if (moments != nullptr) write3(y.coupled_moments[k], moments + 3 * k);
+    }
+  });
+}
+
+int moorsim_module_linearize(moorsim_system* system, int* nx, int* nu, int* ny) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need_dynamics(s);
+    need(nx, "nx");
+    need(nu, "nu");
+    need(ny, "ny");
+    s.lin = mm::linearize(s.t, s.u, s.p, s.x, s.z, s.scratch);
+    *nx = static_cast<int>(s.lin->x_op.size());
+    *nu = static_cast<int>(s.lin->u_op.size());
+    *ny = static_cast<int>(s.lin->y_op.size());
+  });
+}
+
+int moorsim_module_jacobian(const moorsim_system* system, int which, double* matrix,
+                            size_t capacity) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(matrix, "matrix");
+    if (!s.lin) fail(MOORSIM_ERROR_INPUT, "no linearization: call moorsim_module_linearize first");
+    const Eigen::MatrixXd* m = nullptr;
+    switch (which) {
+      case MOORSIM_DXDX:
+        m = &s.lin->dXdx;
+        break;
+      case MOORSIM_DXDU:
+        m = &s.lin->dXdu;
+        break;
+      case MOORSIM_DYDX:
+        m = &s.lin->dYdx;
+        break;
+      case MOORSIM_DYDU:
+        m = &s.lin->dYdu;
+        break;
+      default:
+        fail(MOORSIM_ERROR_INDEX,
+             fmt::format("jacobian {} is not one of MOORSIM_DXDX, MOORSIM_DXDU, MOORSIM_DYDX, "
+                         "MOORSIM_DYDU (0 to 3)",
+                         which));
+    }
+    const auto size = static_cast<std::size_t>(m->size());
+    if (capacity < size) {
+      fail(MOORSIM_ERROR_INPUT, fmt::format("capacity {} is smaller than the {} x {} = {} entries",
+                                            capacity, m->rows(), m->cols(), size));
+    }
+    for (Eigen::Index i = 0; i < m->rows(); ++i) {
+      for (Eigen::Index j = 0; j < m->cols(); ++j)
+        matrix[static_cast<std::size_t>(i * m->cols() + j)] = (*m)(i, j);
+    }
+  });
+}
+
+int moorsim_module_operating_point(const moorsim_system* system, int which, double* values,
+                                   size_t capacity) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(values, "values");
+    if (!s.lin) fail(MOORSIM_ERROR_INPUT, "no linearization: call moorsim_module_linearize first");
+    const Eigen::VectorXd* v = nullptr;
+    switch (which) {
+      case MOORSIM_OP_X:
+        v = &s.lin->x_op;
+        break;
+      case MOORSIM_OP_XDOT:
+        v = &s.lin->xdot_op;
+        break;
+      case MOORSIM_OP_U:
+        v = &s.lin->u_op;
+        break;
+      case MOORSIM_OP_Y:
+        v = &s.lin->y_op;
+        break;
+      default:
+        fail(MOORSIM_ERROR_INDEX,
+             fmt::format("operating point {} is not one of MOORSIM_OP_X, MOORSIM_OP_XDOT, "
+                         "MOORSIM_OP_U, MOORSIM_OP_Y (0 to 3)",
+                         which));
+    }
+    const auto size = static_cast<std::size_t>(v->size());
+    if (capacity < size)
+      fail(MOORSIM_ERROR_INPUT, fmt::format("capacity {} is smaller than {}", capacity, size));
+    for (std::size_t k = 0; k < size; ++k)
+      values[k] = (*v)[static_cast<Eigen::Index>(k)];
+  });
+}
+
+int moorsim_module_end(moorsim_system* system) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    mm::end(s.p, s.u, s.x, s.z, s.other, s.y);
+    s.scratch = mm::OtherStates{};
+    s.init_out = mm::InitOutput{};
+    s.lin.reset();
+    s.t = 0.0;
+    s.n = 0;
+    s.dynamics_ready = false;
+  });
+}
+
+// ---- Checkpoints
+// ---------------------------------------------------------------------------------
+
+int moorsim_checkpoint_save(const moorsim_system* system, unsigned char* buffer, size_t capacity,
+                            size_t* size) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(size, "size");
+    const std::vector<std::uint8_t> bytes = mm::save_checkpoint(s.t, s.u, s.p, s.x, s.z);
+    *size = bytes.size();
+    if (buffer == nullptr) return;
+    if (capacity < bytes.size()) {
+      fail(MOORSIM_ERROR_INPUT, fmt::format("capacity {} is smaller than the checkpoint's {} bytes",
+                                            capacity, bytes.size()));
+    }
+    std::memcpy(buffer, bytes.data(), bytes.size());
+  });
+}
+
+namespace {
+
+// Restores bytes into the handle, initialising its dynamics when it has none.
+void restore_into(moorsim_system& s, std::span<const std::uint8_t> bytes) {
+  const mm::CheckpointInfo info = mm::read_checkpoint_info(bytes);
+  mm::Parameters p = s.dynamics_ready ? s.p : mm::Parameters{};
+  if (!s.dynamics_ready) {
+    mm::ModuleOptions options;
+    options.coupling_step = info.coupling_step;
+    p = mm::make_parameters(model_of(s), options, s.channels);
+  }
+  p.options.coupling_step = info.coupling_step;
+  mm::Inputs u;
+  mm::ContinuousStates x;
+  mm::ConstraintStates z;
+  mm::OtherStates other;
+  const double t = mm::restore_checkpoint(bytes, p, u, x, z, other);
+  mm::Outputs y;
+  mm::calc_output(t, u, p, x, z, other, y);
+  s.p = std::move(p);
+  s.u = std::move(u);
+  s.x = std::move(x);
+  s.z = z;
+  s.other = std::move(other);
+  s.y = std::move(y);
+  s.t = t;
+  s.n = static_cast<int>(std::lround(t / info.coupling_step));
+  s.lin.reset();
+  if (!s.dynamics_ready) s.init_out = mm::InitOutput{};
+  s.dynamics_ready = true;
+}
+
+}  // namespace
+
+int moorsim_checkpoint_restore(moorsim_system* system, const unsigned char* buffer, size_t size) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need(buffer, "buffer");
+    restore_into(s, std::span<const std::uint8_t>(buffer, size));
+  });
+}
+
+int moorsim_checkpoint_save_file(const moorsim_system* system, const char* path) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(path, "path");
+    mm::save_checkpoint_file(path, s.t, s.u, s.p, s.x, s.z);
+  });
+}
+
+int moorsim_checkpoint_restore_file(moorsim_system* system, const char* path) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    need(path, "path");
+    std::ifstream f(path, std::ios::binary);
+    if (!f) {
+      throw moorsim::InputError(moorsim::SourceLocation{path, 0},
+                                "cannot open the checkpoint file");
+    }
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                          std::istreambuf_iterator<char>());
+    try {
+      restore_into(s, bytes);
+    } catch (const moorsim::InputError& e) {
+      throw moorsim::InputError(moorsim::SourceLocation{path, 0}, e.message());
+    }
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,836 @@
+// The C API through its header only: results, and an error status (never a crash) for a NULL
+// handle, a NULL argument, a bad index, a bad or non-finite argument and calls out of order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "moorsim/moorsim.h"
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDt = 0.01;
+
+// OC3-Hywind (../shared/validation/oc3-hywind/lines.txt) with 10 segments per line and a short
+// relaxation, so that the tests run quickly.
+const char* const kDeck =
+    R"(--------------------- MoorDyn Input File ------------------------------------
+OC3-Hywind, coarse
+----------------------- LINE TYPES ------------------------------------------
+TypeName   Diam    Mass/m     EA         BA/-zeta    EI         Cd     Ca     CdAx    CaAx
+(name)     (m)     (kg/m)     (N)        (N-s/-)     (N-m^2)    (-)    (-)    (-)     (-)
+main       0.09    77.7066    384.243E6  -0.8        0          1.6    1.0    0.1     0.0
+---------------------- POINT PROPERTIES --------------------------------
+ID    Type      X       Y       Z       Mass   Volume  CdA    Ca
+(#)   (-)       (m)     (m)     (m)     (kg)   (m^3)   (m^2)  (-)
+1     Fixed     853.87  0       -320.0  0      0       0      0
+2     Fixed     -426.94 739.47  -320.0  0      0       0      0
+3     Fixed     -426.94 -739.47 -320.0  0      0       0      0
+4     Vessel    5.2     0.0     -70.0   0      0       0      0
+5     Vessel    -2.6    4.5     -70.0   0      0       0      0
+6     Vessel    -2.6    -4.5    -70.0   0      0       0      0
+---------------------- LINES ----------------------------------------
+ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
+(#)   (name)     (#)      (#)       (m)       (-)     (-)
+1     main       1        4         902.2     10      -
+2     main       2        5         902.2     10      -
+3     main       3        6         902.2     10      -
+---------------------- OPTIONS -----------------------------------------
+0.002         dtM           time step to use in mooring integration (s)
+3.0e6         kBot          bottom stiffness (Pa/m)
+3.0e5         cBot          bottom damping (Pa-s/m)
+1025.0        WtrDnsty      water density (kg/m^3)
+320           WtrDpth       water depth (m)
+1.0           dtIC          time interval for analyzing convergence during IC gen (s)
+3.0           TmaxIC        max time for ic gen (s)
+4.0           CdScaleIC     factor by which to scale drag coefficients during dynamic relaxation (-)
+0.001         threshIC      threshold for IC convergence (-)
+------------------------- need this line --------------------------------------
+)";
+
+std::string oc3_deck_path() {
+  return std::string(MOORSIM_SHARED_DIR) + "/validation/oc3-hywind/lines.txt";
+}
+
+// A status and the message it left.
+struct Outcome {
+  int status;
+  std::string message;
+};
+
+Outcome run(const std::function<int()>& call) {
+  const int status = call();
+  return {status, moorsim_last_error()};
+}
+
+// An RAII handle.
+struct System {
+  moorsim_system* h = nullptr;
+  explicit System(const char* text = kDeck) {
+    EXPECT_EQ(moorsim_system_create_from_string(text, "coarse.dat", kNaN, &h), MOORSIM_OK)
+        << moorsim_last_error();
+  }
+  ~System() {
+    if (h != nullptr) moorsim_system_destroy(h);
+  }
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+};
+
+// Kinematics of the three coupled points surging by x with velocity v.
+struct Kinematics {
+  double positions[9];
+  double velocities[9];
+};
+
+Kinematics surge(double t, double amplitude = 5.0) {
+  const double r0[9] = {5.2, 0.0, -70.0, -2.6, 4.5, -70.0, -2.6, -4.5, -70.0};
+  const double w = 2.0 * M_PI / 20.0;
+  Kinematics k{};
+  for (int i = 0; i < 9; ++i)
+    k.positions[i] = r0[i];
+  for (int p = 0; p < 3; ++p) {
+    k.positions[3 * p] += amplitude * std::sin(w * t);
+    k.velocities[3 * p] = amplitude * w * std::cos(w * t);
+  }
+  return k;
+}
+
+// Initialises and runs `steps` coupling steps.
+void run_steps(moorsim_system* h, int steps, double amplitude = 5.0, int first = 1) {
+  for (int k = first; k < first + steps; ++k) {
+    const Kinematics next = surge(k * kDt, amplitude);
+    ASSERT_EQ(
+        moorsim_dynamics_step(h, (k - 1) * kDt, kDt, next.positions, next.velocities, nullptr),
+        MOORSIM_OK)
+        << moorsim_last_error();
+  }
+}
+
+void init(moorsim_system* h, double amplitude = 5.0) {
+  const Kinematics k0 = surge(0.0, amplitude);
+  ASSERT_EQ(moorsim_dynamics_init(h, 0.0, kDt, k0.positions, k0.velocities), MOORSIM_OK)
+      << moorsim_last_error();
+}
+
+std::vector<unsigned char> checkpoint(const moorsim_system* h) {
+  size_t size = 0;
+  EXPECT_EQ(moorsim_checkpoint_save(h, nullptr, 0, &size), MOORSIM_OK) << moorsim_last_error();
+  std::vector<unsigned char> bytes(size);
+  EXPECT_EQ(moorsim_checkpoint_save(h, bytes.data(), bytes.size(), &size), MOORSIM_OK);
+  return bytes;
+}
+
+std::vector<double> fairlead_tensions(const moorsim_system* h) {
+  std::vector<double> t(3);
+  for (int l = 0; l < 3; ++l)
+    EXPECT_EQ(moorsim_dynamics_fairlead_tension(h, l, &t[static_cast<std::size_t>(l)]), MOORSIM_OK);
+  return t;
+}
+
+bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+TEST(CApi, LibraryFunctions) {
+  EXPECT_TRUE(std::regex_match(std::string(moorsim_version()), std::regex(R"(\d+\.\d+\.\d+)")));
+  EXPECT_STREQ(moorsim_status_string(MOORSIM_OK), "success");
+  for (const int s : {MOORSIM_ERROR_INPUT, MOORSIM_ERROR_SOLVER, MOORSIM_ERROR_NULL,
+                      MOORSIM_ERROR_INDEX, MOORSIM_ERROR_INTERNAL}) {
+    EXPECT_GT(std::strlen(moorsim_status_string(s)), 5u);
+  }
+  EXPECT_STREQ(moorsim_status_string(42), "unknown status");
+  EXPECT_EQ(MOORSIM_OK, 0);
+}
+
+TEST(CApi, CreateFromFileAndString) {
+  moorsim_system* h = nullptr;
+  ASSERT_EQ(moorsim_system_create_from_file(oc3_deck_path().c_str(), kNaN, &h), MOORSIM_OK)
+      << moorsim_last_error();
+  EXPECT_STREQ(moorsim_last_error(), "") << "a success leaves no message";
+  int lines = 0, points = 0, coupled = 0, segments = 0, id = 0, kind = -1, point = -1;
+  EXPECT_EQ(moorsim_system_line_count(h, &lines), MOORSIM_OK);
+  EXPECT_EQ(moorsim_system_point_count(h, &points), MOORSIM_OK);
+  EXPECT_EQ(moorsim_system_coupled_point_count(h, &coupled), MOORSIM_OK);
+  EXPECT_EQ(lines, 3);
+  EXPECT_EQ(points, 6);
+  EXPECT_EQ(coupled, 3);
+  EXPECT_EQ(moorsim_system_line_segment_count(h, 2, &segments), MOORSIM_OK);
+  EXPECT_EQ(segments, 20);
+  EXPECT_EQ(moorsim_system_line_id(h, 2, &id), MOORSIM_OK);
+  EXPECT_EQ(id, 3);
+  EXPECT_EQ(moorsim_system_coupled_point(h, 1, &point), MOORSIM_OK);
+  EXPECT_EQ(point, 4);
+  EXPECT_EQ(moorsim_system_point_id(h, point, &id), MOORSIM_OK);
+  EXPECT_EQ(id, 5);
+  EXPECT_EQ(moorsim_system_point_kind(h, point, &kind), MOORSIM_OK);
+  EXPECT_EQ(kind, MOORSIM_POINT_VESSEL);
+  EXPECT_EQ(moorsim_system_point_kind(h, 0, &kind), MOORSIM_OK);
+  EXPECT_EQ(kind, MOORSIM_POINT_FIXED);
+  double r[3], depth = 0;
+  EXPECT_EQ(moorsim_system_point_position(h, point, r), MOORSIM_OK);
+  EXPECT_EQ(r[1], 4.5);
+  EXPECT_EQ(moorsim_system_depth(h, &depth), MOORSIM_OK);
+  EXPECT_EQ(depth, 320.0);
+  EXPECT_EQ(moorsim_system_destroy(h), MOORSIM_OK);
+  // A depth given overrides the deck's.
+  ASSERT_EQ(moorsim_system_create_from_string(kDeck, nullptr, 400.0, &h), MOORSIM_OK);
+  EXPECT_EQ(moorsim_system_depth(h, &depth), MOORSIM_OK);
+  EXPECT_EQ(depth, 400.0);
+  EXPECT_EQ(moorsim_system_destroy(h), MOORSIM_OK);
+}
+
+TEST(CApi, DeckErrorsAreInputErrorsWithTheirLocation) {
+  moorsim_system* h = nullptr;
+  Outcome o = run([&] { return moorsim_system_create_from_file("/no/such/deck.txt", kNaN, &h); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("moorsim_system_create_from_file: "), std::string::npos) << o.message;
+  EXPECT_NE(o.message.find("/no/such/deck.txt"), std::string::npos) << o.message;
+  EXPECT_EQ(h, nullptr);
+  o = run([&] { return moorsim_system_create_from_string("hello\nworld\n", "x.dat", kNaN, &h); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("unrecognised deck format"), std::string::npos) << o.message;
+  std::string bad = kDeck;
+  bad.replace(bad.find("902.2     10"), 12, "902.2     ab");
+  o = run([&] { return moorsim_system_create_from_string(bad.c_str(), "bad.dat", kNaN, &h); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_TRUE(std::regex_search(o.message, std::regex(R"(bad\.dat:19: )"))) << o.message;
+  EXPECT_EQ(h, nullptr);
+  for (const double depth : {-1.0, 0.0, kInf}) {
+    o = run([&] { return moorsim_system_create_from_string(kDeck, "x", depth, &h); });
+    EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+    EXPECT_NE(o.message.find("depth"), std::string::npos) << o.message;
+  }
+}
+
+TEST(CApi, Statics) {
+  System s;
+  double t = 0;
+  Outcome o = run([&] { return moorsim_statics_fairlead_tension(s.h, 0, &t); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << "no solution yet";
+  EXPECT_NE(o.message.find("moorsim_statics_solve"), std::string::npos) << o.message;
+  const double offset[6] = {0, 0, 0, 0, 0, 0};
+  ASSERT_EQ(moorsim_statics_solve(s.h, offset), MOORSIM_OK) << moorsim_last_error();
+  double t0[3];
+  for (int l = 0; l < 3; ++l) {
+    EXPECT_EQ(moorsim_statics_fairlead_tension(s.h, l, &t0[l]), MOORSIM_OK);
+    EXPECT_GT(t0[l], 8e5);
+    double ta = 0;
+    EXPECT_EQ(moorsim_statics_anchor_tension(s.h, l, &ta), MOORSIM_OK);
+    EXPECT_LT(ta, t0[l]);
+  }
+  EXPECT_NEAR(t0[1], t0[2], 1e-6 * t0[1]);
+  double load[6], k[36], r[3];
+  EXPECT_EQ(moorsim_statics_vessel_load(s.h, load), MOORSIM_OK);
+  EXPECT_NEAR(load[0], 0.0, 1e-3 * t0[0]);
+  EXPECT_LT(load[2], 0.0) << "the lines pull the vessel down";
+  EXPECT_EQ(moorsim_statics_stiffness(s.h, k), MOORSIM_OK);
+  EXPECT_GT(k[0], 1e4);
+  EXPECT_NEAR(k[0], k[7], 1e-3 * k[0]) << "surge and sway stiffness of three symmetric lines";
+  EXPECT_EQ(moorsim_statics_point_position(s.h, 3, r), MOORSIM_OK);
+  EXPECT_EQ(r[0], 5.2);
+  // A surge offset: line 1 (toward +x) slackens.
+  const double surge_offset[6] = {10, 0, 0, 0, 0, 0};
+  ASSERT_EQ(moorsim_statics_solve(s.h, surge_offset), MOORSIM_OK);
+  double t1 = 0;
+  EXPECT_EQ(moorsim_statics_fairlead_tension(s.h, 0, &t1), MOORSIM_OK);
+  EXPECT_LT(t1, t0[0]);
+  EXPECT_EQ(moorsim_statics_point_position(s.h, 3, r), MOORSIM_OK);
+  EXPECT_EQ(r[0], 15.2);
+  // A non-finite offset is refused and the last solution kept.
+  const double nan_offset[6] = {0, 0, 0, kNaN, 0, 0};
+  o = run([&] { return moorsim_statics_solve(s.h, nan_offset); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("offset"), std::string::npos) << o.message;
+  double t2 = 0;
+  EXPECT_EQ(moorsim_statics_fairlead_tension(s.h, 0, &t2), MOORSIM_OK);
+  EXPECT_EQ(t2, t1);
+}
+
+TEST(CApi, DynamicsStepsAndReports) {
+  System s;
+  double t = 0;
+  Outcome o = run([&] { return moorsim_dynamics_time(s.h, &t); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("moorsim_dynamics_init"), std::string::npos) << o.message;
+  init(s.h);
+  int relaxed = 0, converged = 0, size = 0;
+  double simulated = 0;
+  EXPECT_EQ(moorsim_dynamics_relaxation(s.h, &relaxed, &converged, &simulated), MOORSIM_OK);
+  EXPECT_EQ(relaxed, 1);
+  EXPECT_GT(simulated, 0.0);
+  EXPECT_EQ(moorsim_dynamics_state_size(s.h, &size), MOORSIM_OK);
+  EXPECT_EQ(size, 3 * 6 * 9);
+  run_steps(s.h, 50);
+  EXPECT_EQ(moorsim_dynamics_time(s.h, &t), MOORSIM_OK);
+  EXPECT_NEAR(t, 0.5, 1e-12);
+  double forces[9], tension = 0, r[3], v[3], f[3], rp[3];
+  EXPECT_EQ(moorsim_dynamics_coupled_forces(s.h, forces), MOORSIM_OK);
+  EXPECT_GT(forces[0], 1e5) << "line 1 pulls its fairlead toward its anchor (+x)";
+  EXPECT_EQ(moorsim_dynamics_fairlead_tension(s.h, 0, &tension), MOORSIM_OK);
+  EXPECT_NEAR(tension,
+              std::sqrt(forces[0] * forces[0] + forces[1] * forces[1] + forces[2] * forces[2]),
+              1e-9 * tension)
+      << "a point with one line and no loads of its own: the line's end force";
+  double node_n = 0, anchor = 0;
+  EXPECT_EQ(moorsim_dynamics_node_tension(s.h, 0, 10, &node_n), MOORSIM_OK);
+  EXPECT_EQ(node_n, tension);
+  EXPECT_EQ(moorsim_dynamics_anchor_tension(s.h, 0, &anchor), MOORSIM_OK);
+  EXPECT_LT(anchor, tension);
+  EXPECT_EQ(moorsim_dynamics_node_position(s.h, 0, 10, r), MOORSIM_OK);
+  const Kinematics now = surge(0.5);
+  EXPECT_EQ(r[0], now.positions[0]);
+  EXPECT_EQ(moorsim_dynamics_node_velocity(s.h, 0, 10, v), MOORSIM_OK);
+  EXPECT_EQ(v[0], now.velocities[0]);
+  EXPECT_EQ(moorsim_dynamics_point_force(s.h, 3, f), MOORSIM_OK);
+  EXPECT_EQ(f[0], forces[0]);
+  EXPECT_EQ(moorsim_dynamics_point_position(s.h, 0, rp), MOORSIM_OK);
+  EXPECT_EQ(rp[0], 853.87);
+  // Channels: FAIRTEN and ANCHTEN of every line (the deck lists none).
+  int count = 0;
+  EXPECT_EQ(moorsim_channel_count(s.h, &count), MOORSIM_OK);
+  EXPECT_EQ(count, 6);
+  char name[16];
+  EXPECT_EQ(moorsim_channel_name(s.h, 0, name, sizeof name), MOORSIM_OK);
+  EXPECT_STREQ(name, "FAIRTEN1");
+  double value = 0;
+  EXPECT_EQ(moorsim_channel_value(s.h, 0, &value), MOORSIM_OK);
+  EXPECT_EQ(value, tension);
+  char tiny[4];
+  o = run([&] { return moorsim_channel_name(s.h, 0, tiny, sizeof tiny); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("too small"), std::string::npos) << o.message;
+  // The step's t must be the state's.
+  const Kinematics next = surge(0.51);
+  o = run([&] {
+    return moorsim_dynamics_step(s.h, 0.2, kDt, next.positions, next.velocities, nullptr);
+  });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("state's time"), std::string::npos) << o.message;
+  // End releases the dynamics.
+  EXPECT_EQ(moorsim_module_end(s.h), MOORSIM_OK);
+  EXPECT_EQ(moorsim_dynamics_time(s.h, &t), MOORSIM_ERROR_INPUT);
+}
+
+TEST(CApi, TrialCalcOutputChangesNothing) {
+  System s;
+  init(s.h);
+  run_steps(s.h, 20);
+  const std::vector<unsigned char> before = checkpoint(s.h);
+  const std::vector<double> tensions = fairlead_tensions(s.h);
+  double forces_now[9], forces[9], moments[9];
+  EXPECT_EQ(moorsim_dynamics_coupled_forces(s.h, forces_now), MOORSIM_OK);
+  const Kinematics now = surge(0.2);
+  for (const double offset : {-2.0, 0.0, 3.0}) {
+    Kinematics trial = now;
+    for (int p = 0; p < 3; ++p)
+      trial.positions[3 * p] += offset;
+    ASSERT_EQ(
+        moorsim_module_calc_output(s.h, 0.2, trial.positions, trial.velocities, forces, moments),
+        MOORSIM_OK)
+        << moorsim_last_error();
+    EXPECT_EQ(moments[4], 0.0);
+    if (offset == 0.0) {
+      EXPECT_EQ(std::memcmp(forces, forces_now, sizeof forces), 0);
+    } else {
+      EXPECT_NE(forces[0], forces_now[0]);
+    }
+  }
+  EXPECT_EQ(checkpoint(s.h), before);
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(s.h), tensions)) << "the getters are unchanged";
+}
+
+TEST(CApi, UpdateStatesEqualsStepAndRedoesFromACheckpoint) {
+  System a, b;
+  init(a.h);
+  init(b.h);
+  run_steps(a.h, 10);
+  run_steps(b.h, 10);
+  // b: module_update_states with the inputs at t_n and t_{n+1}; a: dynamics_step.
+  const Kinematics k0 = surge(0.10), k1 = surge(0.11);
+  double times[2] = {0.10, 0.11}, positions[18], velocities[18];
+  std::memcpy(positions, k0.positions, sizeof k0.positions);
+  std::memcpy(positions + 9, k1.positions, sizeof k1.positions);
+  std::memcpy(velocities, k0.velocities, sizeof k0.velocities);
+  std::memcpy(velocities + 9, k1.velocities, sizeof k1.velocities);
+  // Predict with wrong inputs, then go back to the checkpoint and correct.
+  const std::vector<unsigned char> saved = checkpoint(b.h);
+  double wrong[18];
+  for (int i = 0; i < 18; ++i)
+    wrong[i] = positions[i] + 1.0;
+  ASSERT_EQ(moorsim_module_update_states(b.h, 0.10, 2, times, wrong, velocities), MOORSIM_OK)
+      << moorsim_last_error();
+  ASSERT_EQ(moorsim_checkpoint_restore(b.h, saved.data(), saved.size()), MOORSIM_OK)
+      << moorsim_last_error();
+  ASSERT_EQ(moorsim_module_update_states(b.h, 0.10, 2, times, positions, velocities), MOORSIM_OK)
+      << moorsim_last_error();
+  run_steps(a.h, 1, 5.0, 11);
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(a.h), fairlead_tensions(b.h)));
+  EXPECT_EQ(checkpoint(a.h), checkpoint(b.h));
+  const Outcome o =
+      run([&] { return moorsim_module_update_states(b.h, 0.11, 0, times, positions, velocities); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  double equal_times[2] = {0.11, 0.11};
+  EXPECT_EQ(moorsim_module_update_states(b.h, 0.11, 2, equal_times, positions, velocities),
+            MOORSIM_ERROR_INPUT);
+}
+
+TEST(CApi, CheckpointRestoreContinueIsBitwise) {
+  System straight, first, second;
+  init(straight.h);
+  run_steps(straight.h, 40);
+  init(first.h);
+  run_steps(first.h, 20);
+  const std::vector<unsigned char> bytes = checkpoint(first.h);
+  // A handle of the same deck that was never initialised continues the run.
+  ASSERT_EQ(moorsim_checkpoint_restore(second.h, bytes.data(), bytes.size()), MOORSIM_OK)
+      << moorsim_last_error();
+  double t = 0;
+  EXPECT_EQ(moorsim_dynamics_time(second.h, &t), MOORSIM_OK);
+  EXPECT_NEAR(t, 0.2, 1e-12);
+  run_steps(second.h, 20, 5.0, 21);
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(second.h), fairlead_tensions(straight.h)));
+  EXPECT_EQ(checkpoint(second.h), checkpoint(straight.h));
+  // Through a file.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "moorsim_c_test.ckpt").string();
+  ASSERT_EQ(moorsim_checkpoint_save_file(first.h, path.c_str()), MOORSIM_OK)
+      << moorsim_last_error();
+  System third;
+  ASSERT_EQ(moorsim_checkpoint_restore_file(third.h, path.c_str()), MOORSIM_OK)
+      << moorsim_last_error();
+  EXPECT_EQ(checkpoint(third.h), bytes);
+  std::filesystem::remove(path);
+}
+
+TEST(CApi, CheckpointErrors) {
+  System s;
+  size_t size = 0;
+  EXPECT_EQ(moorsim_checkpoint_save(s.h, nullptr, 0, &size), MOORSIM_ERROR_INPUT)
+      << "nothing to save before init";
+  init(s.h);
+  run_steps(s.h, 3);
+  std::vector<unsigned char> bytes = checkpoint(s.h);
+  unsigned char small[16];
+  Outcome o = run([&] { return moorsim_checkpoint_save(s.h, small, sizeof small, &size); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_EQ(size, bytes.size()) << "the size needed is reported";
+  // Another deck (other segment counts) is another model.
+  std::string other = kDeck;
+  other.replace(other.find("902.2     10"), 12, "902.2     12");
+  System different(other.c_str());
+  o = run([&] { return moorsim_checkpoint_restore(different.h, bytes.data(), bytes.size()); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("another model"), std::string::npos) << o.message;
+  std::vector<unsigned char> corrupt = bytes;
+  corrupt[corrupt.size() / 2] ^= 0x10;
+  o = run([&] { return moorsim_checkpoint_restore(s.h, corrupt.data(), corrupt.size()); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("checksum"), std::string::npos) << o.message;
+  o = run([&] { return moorsim_checkpoint_restore(s.h, bytes.data(), 7); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_EQ(checkpoint(s.h), bytes) << "a failed restore leaves the state";
+  o = run([&] { return moorsim_checkpoint_restore_file(s.h, "/no/such/file.ckpt"); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("/no/such/file.ckpt"), std::string::npos) << o.message;
+  o = run([&] { return moorsim_checkpoint_save_file(s.h, "/no/such/dir/file.ckpt"); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+}
+
+TEST(CApi, TwoHandlesInterleavedMatchEachAlone) {
+  std::vector<double> alone_a, alone_b;
+  {
+    System a;
+    init(a.h, 5.0);
+    run_steps(a.h, 30, 5.0);
+    alone_a = fairlead_tensions(a.h);
+  }
+  std::string other = kDeck;
+  other.replace(other.find("902.2     10"), 12, "902.2     8 ");
+  {
+    System b(other.c_str());
+    init(b.h, 2.0);
+    run_steps(b.h, 30, 2.0);
+    alone_b = fairlead_tensions(b.h);
+  }
+  System a, b(other.c_str());
+  init(a.h, 5.0);
+  init(b.h, 2.0);
+  for (int k = 1; k <= 30; ++k) {
+    run_steps(a.h, 1, 5.0, k);
+    run_steps(b.h, 1, 2.0, k);
+  }
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(a.h), alone_a));
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(b.h), alone_b));
+}
+
+TEST(CApi, NodeLoads) {
+  System s;
+  init(s.h);
+  double before[9], after[9];
+  EXPECT_EQ(moorsim_dynamics_coupled_forces(s.h, before), MOORSIM_OK);
+  std::vector<double> loads(3 * 11, 0.0);
+  loads[3 * 10 + 2] = -1000.0;  // 1 kN down on line 1's fairlead node
+  ASSERT_EQ(moorsim_dynamics_set_node_loads(s.h, 0, loads.data()), MOORSIM_OK)
+      << moorsim_last_error();
+  EXPECT_EQ(moorsim_dynamics_coupled_forces(s.h, after), MOORSIM_OK);
+  EXPECT_NEAR(after[2] - before[2], -1000.0, 1e-6);
+  run_steps(s.h, 2);
+  ASSERT_EQ(moorsim_dynamics_set_node_loads(s.h, 0, nullptr), MOORSIM_OK);
+  loads[5] = kNaN;
+  const Outcome o = run([&] { return moorsim_dynamics_set_node_loads(s.h, 1, loads.data()); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("not finite"), std::string::npos) << o.message;
+}
+
+TEST(CApi, Linearization) {
+  System s;
+  init(s.h);
+  double matrix[1];
+  EXPECT_EQ(moorsim_module_jacobian(s.h, MOORSIM_DXDX, matrix, 1), MOORSIM_ERROR_INPUT)
+      << "no linearization yet";
+  int nx = 0, nu = 0, ny = 0;
+  ASSERT_EQ(moorsim_module_linearize(s.h, &nx, &nu, &ny), MOORSIM_OK) << moorsim_last_error();
+  EXPECT_EQ(nx, 162);
+  EXPECT_EQ(nu, 18);
+  EXPECT_EQ(ny, 18 + 6 * 3 * 11 + 6);
+  std::vector<double> a(static_cast<std::size_t>(nx * nx)), b(static_cast<std::size_t>(nx * nu)),
+      c(static_cast<std::size_t>(ny * nx)), d(static_cast<std::size_t>(ny * nu)),
+      y(static_cast<std::size_t>(ny));
+  EXPECT_EQ(moorsim_module_jacobian(s.h, MOORSIM_DXDX, a.data(), a.size()), MOORSIM_OK);
+  EXPECT_EQ(moorsim_module_jacobian(s.h, MOORSIM_DXDU, b.data(), b.size()), MOORSIM_OK);
+  EXPECT_EQ(moorsim_module_jacobian(s.h, MOORSIM_DYDX, c.data(), c.size()), MOORSIM_OK);
+  EXPECT_EQ(moorsim_module_jacobian(s.h, MOORSIM_DYDU, d.data(), d.size()), MOORSIM_OK);
+  EXPECT_EQ(moorsim_module_operating_point(s.h, MOORSIM_OP_Y, y.data(), y.size()), MOORSIM_OK);
+  // Row 0 of dX/dx (line 1 node 1 position x): d(x rate)/d(x velocity) = 1 at column nx/6 * ...
+  const int velocity_column = 27;  // line 1 has 9 interior nodes: velocities start at 27
+  EXPECT_NEAR(a[static_cast<std::size_t>(velocity_column)], 1.0, 1e-9);
+  double tension = 0;
+  EXPECT_EQ(moorsim_dynamics_fairlead_tension(s.h, 0, &tension), MOORSIM_OK);
+  EXPECT_NEAR(y[static_cast<std::size_t>(ny - 6)], tension, 1e-9 * tension)
+      << "channel FAIRTEN1 at the end of y";
+  Outcome o = run([&] { return moorsim_module_jacobian(s.h, MOORSIM_DYDU, d.data(), 3); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_EQ(moorsim_module_jacobian(s.h, 9, d.data(), d.size()), MOORSIM_ERROR_INDEX);
+  EXPECT_EQ(moorsim_module_operating_point(s.h, -1, y.data(), y.size()), MOORSIM_ERROR_INDEX);
+  EXPECT_EQ(moorsim_module_operating_point(s.h, MOORSIM_OP_X, y.data(), 2), MOORSIM_ERROR_INPUT);
+}
+
+// Every function that takes a handle, called with NULL.
+TEST(CApi, EveryFunctionRefusesANullHandle) {
+  double d[64] = {0};
+  unsigned char bytes[8] = {0};
+  char text[8];
+  int i = 0, j = 0, k = 0;
+  size_t size = 0;
+  const std::vector<std::pair<const char*, std::function<int()>>> calls = {
+      {"moorsim_system_destroy", [&] { return moorsim_system_destroy(nullptr); }},
+      {"moorsim_system_line_count", [&] { return moorsim_system_line_count(nullptr, &i); }},
+      {"moorsim_system_point_count", [&] { return moorsim_system_point_count(nullptr, &i); }},
+      {"moorsim_system_coupled_point_count",
+       [&] { return moorsim_system_coupled_point_count(nullptr, &i); }},
+      {"moorsim_system_coupled_point",
+       [&] { return moorsim_system_coupled_point(nullptr, 0, &i); }},
+      {"moorsim_system_line_id", [&] { return moorsim_system_line_id(nullptr, 0, &i); }},
+      {"moorsim_system_line_segment_count",
+       [&] { return moorsim_system_line_segment_count(nullptr, 0, &i); }},
+      {"moorsim_system_point_id", [&] { return moorsim_system_point_id(nullptr, 0, &i); }},
+      {"moorsim_system_point_kind", [&] { return moorsim_system_point_kind(nullptr, 0, &i); }},
+      {"moorsim_system_point_position",
+       [&] { return moorsim_system_point_position(nullptr, 0, d); }},
+      {"moorsim_system_depth", [&] { return moorsim_system_depth(nullptr, d); }},
+      {"moorsim_statics_solve", [&] { return moorsim_statics_solve(nullptr, d); }},
+      {"moorsim_statics_fairlead_tension",
+       [&] { return moorsim_statics_fairlead_tension(nullptr, 0, d); }},
+      {"moorsim_statics_anchor_tension",
+       [&] { return moorsim_statics_anchor_tension(nullptr, 0, d); }},
+      {"moorsim_statics_point_position",
+       [&] { return moorsim_statics_point_position(nullptr, 0, d); }},
+      {"moorsim_statics_vessel_load", [&] { return moorsim_statics_vessel_load(nullptr, d); }},
+      {"moorsim_statics_stiffness", [&] { return moorsim_statics_stiffness(nullptr, d); }},
+      {"moorsim_dynamics_init",
+       [&] { return moorsim_dynamics_init(nullptr, 0.0, kDt, nullptr, nullptr); }},
+      {"moorsim_dynamics_relaxation",
+       [&] { return moorsim_dynamics_relaxation(nullptr, &i, &j, d); }},
+      {"moorsim_dynamics_step", [&] { return moorsim_dynamics_step(nullptr, 0.0, kDt, d, d, d); }},
+      {"moorsim_dynamics_time", [&] { return moorsim_dynamics_time(nullptr, d); }},
+      {"moorsim_dynamics_state_size", [&] { return moorsim_dynamics_state_size(nullptr, &i); }},
+      {"moorsim_dynamics_coupled_forces",
+       [&] { return moorsim_dynamics_coupled_forces(nullptr, d); }},
+      {"moorsim_dynamics_node_position",
+       [&] { return moorsim_dynamics_node_position(nullptr, 0, 0, d); }},
+      {"moorsim_dynamics_node_velocity",
+       [&] { return moorsim_dynamics_node_velocity(nullptr, 0, 0, d); }},
+      {"moorsim_dynamics_node_tension",
+       [&] { return moorsim_dynamics_node_tension(nullptr, 0, 0, d); }},
+      {"moorsim_dynamics_fairlead_tension",
+       [&] { return moorsim_dynamics_fairlead_tension(nullptr, 0, d); }},
+      {"moorsim_dynamics_anchor_tension",
+       [&] { return moorsim_dynamics_anchor_tension(nullptr, 0, d); }},
+      {"moorsim_dynamics_point_force", [&] { return moorsim_dynamics_point_force(nullptr, 0, d); }},
+      {"moorsim_dynamics_point_position",
+       [&] { return moorsim_dynamics_point_position(nullptr, 0, d); }},
+      {"moorsim_dynamics_set_node_loads",
+       [&] { return moorsim_dynamics_set_node_loads(nullptr, 0, d); }},
+      {"moorsim_channel_count", [&] { return moorsim_channel_count(nullptr, &i); }},
+      {"moorsim_channel_name", [&] { return moorsim_channel_name(nullptr, 0, text, sizeof text); }},
+      {"moorsim_channel_value", [&] { return moorsim_channel_value(nullptr, 0, d); }},
+      {"moorsim_module_update_states",
+       [&] { return moorsim_module_update_states(nullptr, 0.0, 1, d, d, d); }},
+      {"moorsim_module_calc_output",
+       [&] { return moorsim_module_calc_output(nullptr, 0.0, d, d, d, d); }},
+      {"moorsim_module_linearize", [&] { return moorsim_module_linearize(nullptr, &i, &j, &k); }},
+      {"moorsim_module_jacobian", [&] { return moorsim_module_jacobian(nullptr, 0, d, 64); }},
+      {"moorsim_module_operating_point",
+       [&] { return moorsim_module_operating_point(nullptr, 0, d, 64); }},
+      {"moorsim_module_end", [&] { return moorsim_module_end(nullptr); }},
+      {"moorsim_checkpoint_save",
+       [&] { return moorsim_checkpoint_save(nullptr, bytes, sizeof bytes, &size); }},
+      {"moorsim_checkpoint_restore",
+       [&] { return moorsim_checkpoint_restore(nullptr, bytes, sizeof bytes); }},
+      {"moorsim_checkpoint_save_file", [&] { return moorsim_checkpoint_save_file(nullptr, "x"); }},
+      {"moorsim_checkpoint_restore_file",
+       [&] { return moorsim_checkpoint_restore_file(nullptr, "x"); }},
+  };
+  for (const auto& [name, call] : calls) {
+    const Outcome o = run(call);
+    EXPECT_EQ(o.status, MOORSIM_ERROR_NULL) << name;
+    EXPECT_EQ(o.message, std::string(name) + ": the system handle is NULL") << name;
+  }
+}
+
+// Every required pointer argument, NULL, on an initialised handle.
+TEST(CApi, EveryFunctionRefusesANullArgument) {
+  System s;
+  init(s.h);
+  int nx = 0, nu = 0, ny = 0;
+  ASSERT_EQ(moorsim_module_linearize(s.h, &nx, &nu, &ny), MOORSIM_OK);
+  const double offset[6] = {0, 0, 0, 0, 0, 0};
+  ASSERT_EQ(moorsim_statics_solve(s.h, offset), MOORSIM_OK);
+  const Kinematics k = surge(kDt);
+  const double times[1] = {0.0};
+  moorsim_system* out = nullptr;
+  const std::vector<std::pair<const char*, std::function<int()>>> calls = {
+      {"create_from_file path",
+       [&] { return moorsim_system_create_from_file(nullptr, kNaN, &out); }},
+      {"create_from_file out", [&] { return moorsim_system_create_from_file("x", kNaN, nullptr); }},
+      {"create_from_string text",
+       [&] { return moorsim_system_create_from_string(nullptr, "x", kNaN, &out); }},
+      {"create_from_string out",
+       [&] { return moorsim_system_create_from_string(kDeck, "x", kNaN, nullptr); }},
+      {"line_count", [&] { return moorsim_system_line_count(s.h, nullptr); }},
+      {"point_count", [&] { return moorsim_system_point_count(s.h, nullptr); }},
+      {"coupled_point_count", [&] { return moorsim_system_coupled_point_count(s.h, nullptr); }},
+      {"coupled_point", [&] { return moorsim_system_coupled_point(s.h, 0, nullptr); }},
+      {"line_id", [&] { return moorsim_system_line_id(s.h, 0, nullptr); }},
+      {"line_segment_count", [&] { return moorsim_system_line_segment_count(s.h, 0, nullptr); }},
+      {"point_id", [&] { return moorsim_system_point_id(s.h, 0, nullptr); }},
+      {"point_kind", [&] { return moorsim_system_point_kind(s.h, 0, nullptr); }},
+      {"point_position", [&] { return moorsim_system_point_position(s.h, 0, nullptr); }},
+      {"depth", [&] { return moorsim_system_depth(s.h, nullptr); }},
+      {"statics_solve", [&] { return moorsim_statics_solve(s.h, nullptr); }},
+      {"statics_fairlead_tension",
+       [&] { return moorsim_statics_fairlead_tension(s.h, 0, nullptr); }},
+      {"statics_anchor_tension", [&] { return moorsim_statics_anchor_tension(s.h, 0, nullptr); }},
+      {"statics_point_position", [&] { return moorsim_statics_point_position(s.h, 0, nullptr); }},
+      {"statics_vessel_load", [&] { return moorsim_statics_vessel_load(s.h, nullptr); }},
+      {"statics_stiffness", [&] { return moorsim_statics_stiffness(s.h, nullptr); }},
+      {"relaxation",
+       [&] {
+         int a = 0;
+         double t = 0;
+         return moorsim_dynamics_relaxation(s.h, nullptr, &a, &t);
+       }},
+      {"step positions",
+       [&] { return moorsim_dynamics_step(s.h, 0.0, kDt, nullptr, k.velocities, nullptr); }},
+      {"step velocities",
+       [&] { return moorsim_dynamics_step(s.h, 0.0, kDt, k.positions, nullptr, nullptr); }},
+      {"time", [&] { return moorsim_dynamics_time(s.h, nullptr); }},
+      {"state_size", [&] { return moorsim_dynamics_state_size(s.h, nullptr); }},
+      {"coupled_forces", [&] { return moorsim_dynamics_coupled_forces(s.h, nullptr); }},
+      {"node_position", [&] { return moorsim_dynamics_node_position(s.h, 0, 0, nullptr); }},
+      {"node_velocity", [&] { return moorsim_dynamics_node_velocity(s.h, 0, 0, nullptr); }},
+      {"node_tension", [&] { return moorsim_dynamics_node_tension(s.h, 0, 0, nullptr); }},
+      {"fairlead_tension", [&] { return moorsim_dynamics_fairlead_tension(s.h, 0, nullptr); }},
+      {"anchor_tension", [&] { return moorsim_dynamics_anchor_tension(s.h, 0, nullptr); }},
+      {"point_force", [&] { return moorsim_dynamics_point_force(s.h, 0, nullptr); }},
+      {"dynamics_point_position", [&] { return moorsim_dynamics_point_position(s.h, 0, nullptr); }},
+      {"channel_count", [&] { return moorsim_channel_count(s.h, nullptr); }},
+      {"channel_name", [&] { return moorsim_channel_name(s.h, 0, nullptr, 16); }},
+      {"channel_value", [&] { return moorsim_channel_value(s.h, 0, nullptr); }},
+      {"update_states times",
+       [&] {
+         return moorsim_module_update_states(s.h, 0.0, 1, nullptr, k.positions, k.velocities);
+       }},
+      {"update_states positions",
+       [&] { return moorsim_module_update_states(s.h, 0.0, 1, times, nullptr, k.velocities); }},
+      {"calc_output forces",
+       [&] {
+         return moorsim_module_calc_output(s.h, 0.0, k.positions, k.velocities, nullptr, nullptr);
+       }},
+      {"calc_output positions",
+       [&] {
+         double f[9];
+         return moorsim_module_calc_output(s.h, 0.0, nullptr, k.velocities, f, nullptr);
+       }},
+      {"linearize", [&] { return moorsim_module_linearize(s.h, nullptr, &nu, &ny); }},
+      {"jacobian", [&] { return moorsim_module_jacobian(s.h, 0, nullptr, 10); }},
+      {"operating_point", [&] { return moorsim_module_operating_point(s.h, 0, nullptr, 10); }},
+      {"checkpoint_save size", [&] { return moorsim_checkpoint_save(s.h, nullptr, 0, nullptr); }},
+      {"checkpoint_restore buffer", [&] { return moorsim_checkpoint_restore(s.h, nullptr, 10); }},
+      {"checkpoint_save_file path", [&] { return moorsim_checkpoint_save_file(s.h, nullptr); }},
+      {"checkpoint_restore_file path",
+       [&] { return moorsim_checkpoint_restore_file(s.h, nullptr); }},
+  };
+  for (const auto& [name, call] : calls) {
+    const Outcome o = run(call);
+    EXPECT_EQ(o.status, MOORSIM_ERROR_NULL) << name << ": " << o.message;
+    EXPECT_TRUE(std::regex_search(o.message, std::regex("argument '\\w+' is NULL"))) << o.message;
+  }
+  EXPECT_EQ(out, nullptr);
+  double t = 0;
+  EXPECT_EQ(moorsim_dynamics_time(s.h, &t), MOORSIM_OK);
+  EXPECT_EQ(t, 0.0) << "nothing stepped";
+}
+
+TEST(CApi, EveryIndexIsChecked) {
+  System s;
+  init(s.h);
+  const double offset[6] = {0, 0, 0, 0, 0, 0};
+  ASSERT_EQ(moorsim_statics_solve(s.h, offset), MOORSIM_OK);
+  int i = 0;
+  double d[3];
+  char text[16];
+  const std::vector<std::pair<const char*, std::function<int()>>> calls = {
+      {"coupled_point 3", [&] { return moorsim_system_coupled_point(s.h, 3, &i); }},
+      {"line_id -1", [&] { return moorsim_system_line_id(s.h, -1, &i); }},
+      {"line_segment_count 3", [&] { return moorsim_system_line_segment_count(s.h, 3, &i); }},
+      {"point_id 6", [&] { return moorsim_system_point_id(s.h, 6, &i); }},
+      {"point_kind -1", [&] { return moorsim_system_point_kind(s.h, -1, &i); }},
+      {"point_position 99", [&] { return moorsim_system_point_position(s.h, 99, d); }},
+      {"statics_fairlead_tension 3", [&] { return moorsim_statics_fairlead_tension(s.h, 3, d); }},
+      {"statics_anchor_tension -2", [&] { return moorsim_statics_anchor_tension(s.h, -2, d); }},
+      {"statics_point_position 6", [&] { return moorsim_statics_point_position(s.h, 6, d); }},
+      {"node_position node 11", [&] { return moorsim_dynamics_node_position(s.h, 0, 11, d); }},
+      {"node_position line 3", [&] { return moorsim_dynamics_node_position(s.h, 3, 0, d); }},
+      {"node_velocity node -1", [&] { return moorsim_dynamics_node_velocity(s.h, 0, -1, d); }},
+      {"node_tension node 12", [&] { return moorsim_dynamics_node_tension(s.h, 1, 12, d); }},
+      {"fairlead_tension 3", [&] { return moorsim_dynamics_fairlead_tension(s.h, 3, d); }},
+      {"anchor_tension -1", [&] { return moorsim_dynamics_anchor_tension(s.h, -1, d); }},
+      {"point_force 6", [&] { return moorsim_dynamics_point_force(s.h, 6, d); }},
+      {"dynamics_point_position 7", [&] { return moorsim_dynamics_point_position(s.h, 7, d); }},
+      {"set_node_loads 3", [&] { return moorsim_dynamics_set_node_loads(s.h, 3, nullptr); }},
+      {"channel_name 6", [&] { return moorsim_channel_name(s.h, 6, text, sizeof text); }},
+      {"channel_value -1", [&] { return moorsim_channel_value(s.h, -1, d); }},
+  };
+  for (const auto& [name, call] : calls) {
+    const Outcome o = run(call);
+    EXPECT_EQ(o.status, MOORSIM_ERROR_INDEX) << name << ": " << o.message;
+    EXPECT_TRUE(std::regex_search(o.message, std::regex("index -?\\d+ out of range"))) << o.message;
+  }
+}
+
+TEST(CApi, NonFiniteAndBadArgumentsAreInputErrors) {
+  System s;
+  init(s.h);
+  run_steps(s.h, 2);
+  const std::vector<unsigned char> before = checkpoint(s.h);
+  const double t = 0.02;
+  const Kinematics good = surge(t + kDt);
+  Kinematics nan_position = good, inf_velocity = good;
+  nan_position.positions[4] = kNaN;
+  inf_velocity.velocities[8] = -kInf;
+  double forces[9];
+  const double times[2] = {t, t + kDt};
+  double positions[18], velocities[18];
+  std::memcpy(positions, good.positions, sizeof good.positions);
+  std::memcpy(positions + 9, nan_position.positions, sizeof good.positions);
+  std::memcpy(velocities, good.velocities, sizeof good.velocities);
+  std::memcpy(velocities + 9, good.velocities, sizeof good.velocities);
+  const double nan_times[2] = {t, kNaN};
+  const std::vector<std::pair<const char*, std::function<int()>>> calls = {
+      {"step NaN position",
+       [&] {
+         return moorsim_dynamics_step(s.h, t, kDt, nan_position.positions, good.velocities, forces);
+       }},
+      {"step inf velocity",
+       [&] {
+         return moorsim_dynamics_step(s.h, t, kDt, good.positions, inf_velocity.velocities, forces);
+       }},
+      {"step NaN t",
+       [&] {
+         return moorsim_dynamics_step(s.h, kNaN, kDt, good.positions, good.velocities, forces);
+       }},
+      {"step NaN dt",
+       [&] {
+         return moorsim_dynamics_step(s.h, t, kNaN, good.positions, good.velocities, forces);
+       }},
+      {"step negative dt",
+       [&] {
+         return moorsim_dynamics_step(s.h, t, -kDt, good.positions, good.velocities, forces);
+       }},
+      {"step zero dt",
+       [&] { return moorsim_dynamics_step(s.h, t, 0.0, good.positions, good.velocities, forces); }},
+      {"calc_output NaN position",
+       [&] {
+         return moorsim_module_calc_output(s.h, t, nan_position.positions, good.velocities, forces,
+                                           nullptr);
+       }},
+      {"calc_output inf t",
+       [&] {
+         return moorsim_module_calc_output(s.h, kInf, good.positions, good.velocities, forces,
+                                           nullptr);
+       }},
+      {"update_states NaN input",
+       [&] { return moorsim_module_update_states(s.h, t, 2, times, positions, velocities); }},
+      {"update_states NaN time",
+       [&] { return moorsim_module_update_states(s.h, t, 2, nan_times, velocities, velocities); }},
+      {"init NaN t0", [&] { return moorsim_dynamics_init(s.h, kNaN, kDt, nullptr, nullptr); }},
+      {"init zero dt", [&] { return moorsim_dynamics_init(s.h, 0.0, 0.0, nullptr, nullptr); }},
+      {"init NaN position",
+       [&] { return moorsim_dynamics_init(s.h, 0.0, kDt, nan_position.positions, nullptr); }},
+      {"init inf velocity",
+       [&] { return moorsim_dynamics_init(s.h, 0.0, kDt, nullptr, inf_velocity.velocities); }},
+  };
+  for (const auto& [name, call] : calls) {
+    const Outcome o = run(call);
+    EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << name << ": " << o.message;
+    EXPECT_TRUE(std::regex_search(o.message, std::regex("not finite|non-finite|positive")))
+        << name << ": " << o.message;
+  }
+  EXPECT_EQ(checkpoint(s.h), before) << "failed calls leave the state as it was";
+}
+
+TEST(CApi, DivergenceIsASolverErrorAndLeavesTheState) {
+  // A mooring step far beyond the stable step makes the state blow up.
+  std::string deck = kDeck;
+  deck.replace(deck.find("0.002         dtM"), 17, "0.05          dtM");
+  deck.replace(deck.find("3.0           TmaxIC"), 20, "0.0           TmaxIC");
+  System s(deck.c_str());
+  ASSERT_EQ(moorsim_dynamics_init(s.h, 0.0, 0.05, nullptr, nullptr), MOORSIM_OK)
+      << moorsim_last_error();
+  double r[9], v[9] = {0};
+  for (int p = 0; p < 3; ++p)
+    moorsim_system_point_position(s.h, 3 + p, r + 3 * p);
+  Outcome o{MOORSIM_OK, ""};
+  double t = 0;
+  for (int k = 0; k < 200 && o.status == MOORSIM_OK; ++k) {
+    moorsim_dynamics_time(s.h, &t);
+    o = run([&] { return moorsim_dynamics_step(s.h, t, 0.05, r, v, nullptr); });
+  }
+  EXPECT_EQ(o.status, MOORSIM_ERROR_SOLVER);
+  EXPECT_NE(o.message.find("largest stable step"), std::string::npos) << o.message;
+  double after = -1;
+  EXPECT_EQ(moorsim_dynamics_time(s.h, &after), MOORSIM_OK);
+  EXPECT_EQ(after, t) << "the failed step left the time where it was";
+}
+
+}  // namespace

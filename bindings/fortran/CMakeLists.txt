@@ -1,0 +1,47 @@
+# The Fortran binding: module `moorsim` (iso_c_binding over the C API, docs/api-fortran.md) and the
+# Fortran example (examples/fortran/oc3.f90, defined here because Fortran is enabled here only).
+option(MOORSIM_BUILD_FORTRAN "Build the Fortran module over the C API and its example (needs a Fortran compiler)" ON)
+if(NOT MOORSIM_BUILD_FORTRAN)
+  return()
+endif()
+include(CheckLanguage)
+check_language(Fortran)
+if(NOT CMAKE_Fortran_COMPILER)
+  message(STATUS "moorsim: no Fortran compiler found, the Fortran binding is not built")
+  return()
+endif()
+enable_language(Fortran)
+
+# Flags for the Fortran targets (moorsim_options carries C++-only flags).
+set(_moorsim_fortran_flags
+    $<$<Fortran_COMPILER_ID:GNU>:-std=f2018 -Wall -Wextra -pedantic -fimplicit-none>
+    $<$<AND:$<Fortran_COMPILER_ID:GNU>,$<BOOL:${MOORSIM_WERROR}>>:-Werror>)
+if(MOORSIM_SANITIZE)
+  set(_moorsim_sanitize -fsanitize=address,undefined -fno-omit-frame-pointer)
+endif()
+
+add_library(moorsim_fortran STATIC moorsim.f90)
+set_target_properties(moorsim_fortran PROPERTIES
+  Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules POSITION_INDEPENDENT_CODE ON)
+target_include_directories(moorsim_fortran PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/modules>)
+target_compile_options(moorsim_fortran PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize})
+target_link_libraries(moorsim_fortran PUBLIC moorsim_c)
+
+add_executable(moorsim_example_fortran ${PROJECT_SOURCE_DIR}/examples/fortran/oc3.f90)
+target_compile_options(moorsim_example_fortran PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize})
+target_link_options(moorsim_example_fortran PRIVATE ${_moorsim_sanitize})
+target_link_libraries(moorsim_example_fortran PRIVATE moorsim_fortran)
+
+# The module source, for Fortran programs built against an installed moorsim (.mod files are
+# compiler-specific).
+install(FILES moorsim.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/moorsim/fortran)
+
+if(MOORSIM_BUILD_TESTS)
+  add_executable(moorsim_fortran_test moorsim_fortran_test.f90)
+  target_compile_options(moorsim_fortran_test PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize})
+  target_link_options(moorsim_fortran_test PRIVATE ${_moorsim_sanitize})
+  target_link_libraries(moorsim_fortran_test PRIVATE moorsim_fortran)
+  add_test(NAME fortran_binding_test
+           COMMAND moorsim_fortran_test ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt)
+  set_tests_properties(fortran_binding_test PROPERTIES LABELS unit)
+endif()

@@ -1,0 +1,97 @@
+!> Tests of the Fortran binding: strings, optional arguments (NULL in C), checkpoints, and error
+!> statuses for a null handle, a bad index and non-finite input. Argument: the OC3 MoorDyn deck.
+program moorsim_fortran_test
+  use, intrinsic :: iso_c_binding, only: c_int, c_double, c_ptr, c_null_ptr, c_size_t, c_int8_t
+  use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_quiet_nan
+  use moorsim
+  implicit none
+
+  type(c_ptr) :: h = c_null_ptr
+  character(len=4096) :: deck
+  character(len=32) :: name
+  character(len=4) :: short_name
+  integer(c_int) :: n, relaxed, converged
+  integer(c_size_t) :: size
+  integer(c_int8_t), allocatable :: bytes(:)
+  real(c_double) :: nan, t, tension, tension_again, simulated, positions(9), velocities(9), &
+                    forces(9), moments(9), load(6), offset(6) = 0.0_c_double
+  integer :: failures = 0
+
+  call get_command_argument(1, deck)
+  nan = ieee_value(0.0_c_double, ieee_quiet_nan)
+
+  call expect(len(moorsim_version()) >= 5, 'version')
+  call expect(moorsim_status_string(MOORSIM_ERROR_INDEX) == 'an index is out of range', &
+              'status string')
+  ! A null handle.
+  call expect(moorsim_system_line_count(c_null_ptr, n) == MOORSIM_ERROR_NULL, 'null handle')
+  call expect(moorsim_last_error() == 'moorsim_system_line_count: the system handle is NULL', &
+              'null handle message')
+  ! A missing file.
+  call expect(moorsim_system_create_from_file('/no/such/deck.txt', nan, h) == MOORSIM_ERROR_INPUT, &
+              'missing file')
+  call expect(index(moorsim_last_error(), '/no/such/deck.txt') > 0, 'missing file message')
+
+  call expect(moorsim_system_create_from_file(trim(deck), nan, h) == MOORSIM_OK, 'create')
+  call expect(moorsim_last_error() == '', 'no message after a success')
+  call expect(moorsim_system_line_count(h, n) == MOORSIM_OK .and. n == 3, 'line count')
+  call expect(moorsim_channel_name(h, 0, name) == MOORSIM_OK .and. name == 'FAIRTEN1', 'channel name')
+  call expect(moorsim_channel_name(h, 0, short_name) == MOORSIM_ERROR_INPUT, 'short channel name')
+  call expect(moorsim_system_line_id(h, 3, n) == MOORSIM_ERROR_INDEX, 'bad line index')
+  ! Statics.
+  call expect(moorsim_statics_solve(h, offset) == MOORSIM_OK, 'statics')
+  call expect(moorsim_statics_vessel_load(h, load) == MOORSIM_OK .and. load(3) < 0, 'vessel load')
+  offset(4) = nan
+  call expect(moorsim_statics_solve(h, offset) == MOORSIM_ERROR_INPUT, 'NaN offset')
+  ! Dynamics with the optional arguments left out: the deck positions at rest.
+  call expect(moorsim_dynamics_init(h, 0.0_c_double, 0.01_c_double) == MOORSIM_OK, 'init')
+  call expect(moorsim_dynamics_relaxation(h, relaxed, converged, simulated) == MOORSIM_OK &
+              .and. relaxed == 1, 'relaxation')
+  call expect(moorsim_dynamics_coupled_forces(h, forces) == MOORSIM_OK, 'coupled forces')
+  positions = [5.2_c_double, 0.0_c_double, -70.0_c_double, -2.6_c_double, 4.5_c_double, &
+               -70.0_c_double, -2.6_c_double, -4.5_c_double, -70.0_c_double]
+  velocities = 0.0_c_double
+  call expect(moorsim_dynamics_step(h, 0.0_c_double, 0.01_c_double, positions, velocities) &
+              == MOORSIM_OK, 'step without forces')
+  call expect(moorsim_module_calc_output(h, 0.01_c_double, positions, velocities, forces, moments) &
+              == MOORSIM_OK .and. moments(1) == 0.0_c_double, 'calc_output')
+  ! Checkpoint: the size first (buffer left out), then save, step, restore.
+  call expect(moorsim_checkpoint_save(h, capacity=0_c_size_t, size=size) == MOORSIM_OK &
+              .and. size > 0, 'checkpoint size')
+  allocate (bytes(size))
+  call expect(moorsim_checkpoint_save(h, bytes, size, size) == MOORSIM_OK, 'checkpoint save')
+  call expect(moorsim_dynamics_step(h, 0.01_c_double, 0.01_c_double, positions, velocities, &
+                                    forces) == MOORSIM_OK, 'step')
+  call expect(moorsim_dynamics_fairlead_tension(h, 0, tension) == MOORSIM_OK, 'tension')
+  call expect(moorsim_checkpoint_restore(h, bytes, size) == MOORSIM_OK, 'restore')
+  call expect(moorsim_dynamics_time(h, t) == MOORSIM_OK .and. abs(t - 0.01_c_double) < 1e-12_c_double, &
+              'restored time')
+  call expect(moorsim_dynamics_step(h, 0.01_c_double, 0.01_c_double, positions, velocities, &
+                                    forces) == MOORSIM_OK, 'step again')
+  call expect(moorsim_dynamics_fairlead_tension(h, 0, tension_again) == MOORSIM_OK &
+              .and. tension_again == tension, 'bit-identical continuation')
+  ! Non-finite input and a bad node index.
+  positions(2) = nan
+  call expect(moorsim_dynamics_step(h, 0.02_c_double, 0.01_c_double, positions, velocities) &
+              == MOORSIM_ERROR_INPUT, 'NaN position')
+  call expect(index(moorsim_last_error(), 'not finite') > 0, 'NaN message')
+  call expect(moorsim_dynamics_node_tension(h, 0, 21, tension) == MOORSIM_ERROR_INDEX, 'bad node')
+  call expect(moorsim_system_destroy(h) == MOORSIM_OK, 'destroy')
+
+  if (failures > 0) then
+    write (*, '(i0,a)') failures, ' check(s) failed'
+    error stop 1
+  end if
+  write (*, '(a)') 'all Fortran binding checks passed'
+
+contains
+
+  subroutine expect(condition, what)
+    logical, intent(in) :: condition
+    character(len=*), intent(in) :: what
+    if (condition) return
+    failures = failures + 1
+    write (*, '(a)') 'FAILED: '//what//' (last error: '//moorsim_last_error()//')'
+  end subroutine
+
+end program moorsim_fortran_test

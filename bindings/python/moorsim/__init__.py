@@ -1,0 +1,73 @@
+"""moorsim: mooring-line analysis - quasi-static catenary networks and lumped-mass dynamics.
+
+A Python interface to the moorsim C++ library (pybind11 bindings of the C++ API)::
+
+    import numpy as np
+    import moorsim
+
+    system = moorsim.System.from_file("OC3Hywind_MAP.dat", depth=320.0)
+    res = system.statics(offset=[10, 0, 0, 0, 0, 0])     # surge 10 m
+    res.fairlead_tension                                # N, one value per line
+    system.stiffness()                                  # 6x6 about the vessel reference point
+
+    lines = moorsim.System.from_file("lines.txt")       # a MoorDyn deck
+    t = np.arange(0.0, 10.0, 0.01)
+    positions = np.array([lines.coupled_positions([5 * np.sin(2 * np.pi * s / 20), 0, 0, 0, 0, 0])
+                          .ravel() for s in t])
+    out = lines.simulate(t, positions)
+    out.channels["FAIRTEN1"]                             # N at every time
+
+Units are SI (m, kg, s, N); offsets give angles in degrees. See docs/api-python.md.
+
+Contents:
+    System, StaticsResult, EquilibriumResult: decks, quasi-static solutions, stiffness and the
+        lumped-mass equilibrium.
+    SimulationOutput, Simulation: lumped-mass runs over a whole motion or step by step.
+    Module, ModuleOutputs, Linearization: the module interface (init, update_states,
+        calc_output, linearize, checkpoints) for a glue code that owns the time loop.
+    finite_difference_velocities: the velocities simulate() derives from positions.
+    Error, InputError, SolverError: the exceptions (moorsim.errors).
+    moorsim.plot: matplotlib drawings of lines and tension time series (imported on demand).
+"""
+
+from . import errors
+from .errors import Error, InputError, SolverError
+from ._moorsim import (
+    EquilibriumResult,
+    Linearization,
+    Module,
+    ModuleOutputs,
+    Simulation,
+    SimulationOutput,
+    StaticsResult,
+    System,
+    __version__,
+    finite_difference_velocities,
+)
+
+__all__ = [
+    "Error",
+    "EquilibriumResult",
+    "InputError",
+    "Linearization",
+    "Module",
+    "ModuleOutputs",
+    "Simulation",
+    "SimulationOutput",
+    "SolverError",
+    "StaticsResult",
+    "System",
+    "__version__",
+    "errors",
+    "finite_difference_velocities",
+    "plot",
+]
+
+
+def __getattr__(name):
+    # moorsim.plot imports matplotlib, so it is loaded only when first used.
+    if name == "plot":
+        import importlib
+
+        return importlib.import_module(".plot", __name__)
+    raise AttributeError(f"module 'moorsim' has no attribute {name!r}")

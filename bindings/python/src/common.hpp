@@ -1,0 +1,91 @@
+// moorsim Python bindings: pieces shared by the translation units of the _moorsim extension.
+//
+// Arrays handed to Python follow one rule: data that lives contiguously in a C++ object owned by a
+// Python object is returned as a read-only NumPy view of it, with that Python object as the view's
+// base (no copy; the owner stays alive as long as the view does). Anything that has to be gathered
+// or computed is returned as a fresh, writeable array.
+#pragma once
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "moorsim/dynamics.hpp"
+#include "moorsim/io.hpp"
+#include "moorsim/statics.hpp"
+
+namespace moorsim::python {
+
+namespace py = pybind11;
+
+// std::vector<Eigen::Vector3d> is viewed as an (n, 3) array: its elements must be 3 packed doubles.
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
+
+/// An (n, 3) row-major matrix: one row per line, point or node.
+using RowMatrixX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+/// A read-only view of doubles at `data` with the given shape and strides (in elements), kept alive
+/// by `owner`.
+py::array view(const double* data, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
+               py::handle owner);
+/// A read-only (n,) view of a vector.
+py::array view(const Eigen::VectorXd& v, py::handle owner);
+/// A read-only (n,) view of a std::vector.
+py::array view(const std::vector<double>& v, py::handle owner);
+/// A read-only (n, 3) view of packed 3-vectors.
+py::array view(const std::vector<Eigen::Vector3d>& v, py::handle owner);
+/// A read-only (n, 3) view of a row-major matrix.
+py::array view(const RowMatrixX3d& m, py::handle owner);
+/// A read-only (6,) view.
+py::array view(const Vector6d& v, py::handle owner);
+
+/// A new (n, 3) array holding the vectors (a copy).
+py::array copy_rows(const std::vector<Eigen::Vector3d>& v);
+/// A new (6, 6) array holding the matrix (a copy).
+py::array copy_matrix(const Matrix6d& m);
+
+/// The six numbers of an `offset` argument (None: zeros). Throws InputError unless it holds 6
+/// finite numbers.
+Vector6d offset_from(const py::object& offset);
+/// The vessel pose of an offset (surge, sway, heave in m; roll, pitch, yaw in degrees).
+Pose pose_from_offset(const Vector6d& offset);
+/// `count` 3-vectors from an array of shape (count, 3) or (3 count,). Throws InputError naming
+/// `what` otherwise, or when a value is not finite.
+std::vector<Eigen::Vector3d> points_from(const py::handle& array, std::size_t count,
+                                         const char* what);
+
+/// A deck read into memory, shared by every object made from it.
+struct SystemData {
+  Deck deck;
+  std::string source;  ///< the file it was read from, or the name given to from_string()
+};
+using SystemPtr = std::shared_ptr<const SystemData>;
+
+/// The deck's output channels, or FAIRTEN<id> and ANCHTEN<id> of every line when it asks for none
+/// (the channels `moorsim simulate` writes).
+std::vector<OutputChannel> channels_of(const Deck& deck);
+/// The name under which a channel appears in results: upper case, the point prefixes Con / Connect
+/// / Point written P (Con4Fx -> P4FX), as in MoorDyn's .MD.out header.
+std::string channel_key(const std::string& name);
+
+/// World positions of the coupled (vessel) points at the vessel offset, in System::points order.
+std::vector<Eigen::Vector3d> coupled_positions(const System& system, const Vector6d& offset);
+
+/// System.simulate() (simulation.cpp): see its docstring.
+py::object simulate(const std::shared_ptr<SystemData>& system, const py::object& times,
+                    const py::object& positions, const py::object& velocities, bool relax);
+
+/// The registration functions of each part of the module.
+void bind_errors(py::module_& m);
+void bind_system(py::module_& m);
+void bind_simulation(py::module_& m);
+void bind_module_interface(py::module_& m);
+
+}  // namespace moorsim::python

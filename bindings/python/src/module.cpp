@@ -1,0 +1,521 @@
+// moorsim Python bindings: the module interface (moorsim/module.hpp) - init, update_states,
+// calc_output, the state derivative, linearization and checkpoints over one instance's explicit
+// p, u, x, z, other and y, held by a moorsim.Module object.
+#include "moorsim/module.hpp"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common.hpp"
+
+namespace moorsim::python {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using CArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+CArray doubles(const py::handle& h, const char* what) {
+  auto a = CArray::ensure(h);
+  if (!a) throw InputError(fmt::format("{}: expected an array of numbers", what));
+  return a;
+}
+
+// The outputs y of one calc_output() call (a copy owned by Python).
+struct ModuleOutputs {
+  module::Outputs y;
+  std::vector<std::string> channel_names;
+};
+
+// A linearization result.
+struct PyLinearization {
+  module::Linearization lin;
+};
+
+py::array matrix_view(const Eigen::MatrixXd& m, py::handle owner) {
+  static const double kNone = 0.0;
+  return view(m.size() == 0 ? &kNone : m.data(), {m.rows(), m.cols()}, {1, m.rows()}, owner);
+}
+
+class Module {
+ public:
+  Module(std::shared_ptr<SystemData> system, const py::object& positions,
+         const py::object& velocities, double time, double coupling_step, bool relax,
+         const std::optional<std::vector<std::string>>& channels)
+      : system_(std::move(system)) {
+    module::InitInput in;
+    in.model = std::make_shared<const DynamicModel>(system_->deck.system, system_->deck.dynamics);
+    const std::size_t nc = in.model->coupled_points().size();
+    if (!positions.is_none() || !velocities.is_none()) {
+      in.coupled.positions = positions.is_none()
+                                 ? coupled_positions(system_->deck.system, Vector6d::Zero())
+                                 : points_from(positions, nc, "positions");
+      in.coupled.velocities = velocities.is_none() ? std::vector<Vec3>(nc, Vec3::Zero())
+                                                   : points_from(velocities, nc, "velocities");
+    }
+    in.time = time;
+    in.options.coupling_step = coupling_step;
+    in.options.relax = relax;
+    const std::vector<OutputChannel> all = channels_of(system_->deck);
+    if (!channels) {
+      in.channels = all;
+    } else {
+      for (const std::string& name : *channels) {
+        const std::string key = channel_key(name);
+        bool found = false;
+        for (const OutputChannel& c : all) {
+          if (channel_key(c.name) == key) {
+            in.channels.push_back(c);
+            found = true;
+            break;
+          }
+        }
+        if (!found) {
+          throw InputError(
+              fmt::format("channels: '{}' is not one of the system's output channels "
+                          "(System.output_channels)",
+                          name));
+        }
+      }
+    }
+    for (const OutputChannel& c : in.channels)
+      names_.push_back(channel_key(c.name));
+    py::gil_scoped_release release;
+    module::init(in, p_, u_, x_, z_, other_, y_, init_);
+  }
+
+  // Inputs u from positions and velocities of shape (coupled, 3) or (3 coupled,), and optional
+  // node loads (a list per line of (N+1, 3) arrays).
+  module::Inputs inputs(const py::object& positions, const py::object& velocities,
+                        const py::object& node_loads) const {
+    check_alive();
+    const std::size_t nc = p_.model->coupled_points().size();
+    module::Inputs u;
+    u.coupled.positions = points_from(positions, nc, "positions");
+    u.coupled.velocities = velocities.is_none() ? std::vector<Vec3>(nc, Vec3::Zero())
+                                                : points_from(velocities, nc, "velocities");
+    if (!node_loads.is_none()) {
+      const auto& lines = p_.model->lines();
+      const py::sequence seq = node_loads.cast<py::sequence>();
+      if (seq.size() != lines.size()) {
+        throw InputError(fmt::format("node_loads: expected one array per line ({}), got {}",
+                                     lines.size(), seq.size()));
+      }
+      for (std::size_t l = 0; l < lines.size(); ++l) {
+        const std::string what = fmt::format("node_loads[{}]", l);
+        u.node_loads.push_back(
+            points_from(seq[l], static_cast<std::size_t>(lines[l].segments) + 1, what.c_str()));
+      }
+    }
+    return u;
+  }
+
+  void update_states(double t, const py::object& input_times, const py::object& positions,
+                     const py::object& velocities, const py::object& node_loads, int n) {
+    check_alive();
+    const CArray times = doubles(input_times, "input_times");
+    if (times.ndim() != 1 || times.shape(0) < 1)
+      throw InputError("input_times: expected a 1-D array of at least one time");
+    const auto k = static_cast<std::size_t>(times.shape(0));
+    const py::sequence pos = positions.cast<py::sequence>();
+    if (pos.size() != k) {
+      throw InputError(
+          fmt::format("positions: expected one entry per input time ({}), got {}", k, pos.size()));
+    }
+    py::sequence vel, loads;
+    if (!velocities.is_none()) {
+      vel = velocities.cast<py::sequence>();
+      if (vel.size() != k) {
+        throw InputError(fmt::format("velocities: expected one entry per input time ({}), got {}",
+                                     k, vel.size()));
+      }
+    }
+    if (!node_loads.is_none()) {
+      loads = node_loads.cast<py::sequence>();
+      if (loads.size() != k) {
+        throw InputError(fmt::format("node_loads: expected one entry per input time ({}), got {}",
+                                     k, loads.size()));
+      }
+    }
+    std::vector<module::Inputs> u;
+    for (std::size_t i = 0; i < k; ++i) {
+      u.push_back(inputs(pos[i], velocities.is_none() ? py::object(py::none()) : vel[i],
+                         node_loads.is_none() ? py::object(py::none()) : loads[i]));
+    }
+    const std::vector<double> tv(times.data(), times.data() + k);
+    py::gil_scoped_release release;
+    module::update_states(t, n, u, tv, p_, x_, z_, other_);
+    u_ = module::interpolate_inputs(u, tv, t + p_.options.coupling_step);
+  }
+
+  ModuleOutputs calc_output(double t, const py::object& positions, const py::object& velocities,
+                            const py::object& node_loads) {
+    check_alive();
+    const module::Inputs u = inputs(positions, velocities, node_loads);
+    module::calc_output(t, u, p_, x_, z_, other_, y_);
+    return ModuleOutputs{y_, names_};
+  }
+
+  py::array state_derivative(double t, const py::object& positions, const py::object& velocities,
+                             const py::object& node_loads) {
+    check_alive();
+    const module::Inputs u = inputs(positions, velocities, node_loads);
+    module::ContinuousStates dxdt;
+    module::calc_continuous_state_derivative(t, u, p_, x_, z_, other_, dxdt);
+    return py::array_t<double>(dxdt.x.size(), dxdt.x.data());
+  }
+
+  PyLinearization linearize(double t, const py::object& positions, const py::object& velocities,
+                            const py::object& node_loads, double relative_step) {
+    check_alive();
+    const module::Inputs u = inputs(positions, velocities, node_loads);
+    module::LinearizationOptions options;
+    options.relative_step = relative_step;
+    options.validate();
+    PyLinearization r;
+    py::gil_scoped_release release;
+    r.lin = module::linearize(t, u, p_, x_, z_, other_, options);
+    return r;
+  }
+
+  py::bytes save_checkpoint(double t) const {
+    check_alive();
+    const std::vector<std::uint8_t> b = module::save_checkpoint(t, u_, p_, x_, z_);
+    return py::bytes(reinterpret_cast<const char*>(b.data()), b.size());
+  }
+
+  double restore_checkpoint(const py::bytes& data) {
+    check_alive();
+    const std::string s = data;
+    const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(s.data()),
+                                              s.size());
+    return module::restore_checkpoint(bytes, p_, u_, x_, z_, other_);
+  }
+
+  void save_checkpoint_file(const std::filesystem::path& path, double t) const {
+    check_alive();
+    module::save_checkpoint_file(path.string(), t, u_, p_, x_, z_);
+  }
+
+  double restore_checkpoint_file(const std::filesystem::path& path) {
+    check_alive();
+    return module::restore_checkpoint_file(path.string(), p_, u_, x_, z_, other_);
+  }
+
+  void end() { module::end(p_, u_, x_, z_, other_, y_); }
+
+  py::array states() const {
+    check_alive();
+    return py::array_t<double>(x_.x.size(), x_.x.data());
+  }
+
+  void set_states(const py::object& value) {
+    check_alive();
+    const CArray a = doubles(value, "states");
+    if (a.ndim() != 1 || a.shape(0) != p_.model->state_size()) {
+      throw InputError(
+          fmt::format("states: expected a 1-D array of {} values", p_.model->state_size()));
+    }
+    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+    if (!x.allFinite()) throw InputError("states: expected finite values");
+    x_.x = std::move(x);
+  }
+
+  void check_alive() const {
+    if (!p_.model) throw Error("the module instance has been ended (Module.end())");
+  }
+
+  const SystemPtr& system() const { return system_; }
+  const module::Parameters& parameters() const { return p_; }
+  const module::Inputs& current_inputs() const { return u_; }
+  const module::InitOutput& init_output() const { return init_; }
+  const std::vector<std::string>& channel_names() const { return names_; }
+
+ private:
+  SystemPtr system_;
+  module::Parameters p_;
+  module::Inputs u_;
+  module::ContinuousStates x_;
+  module::ConstraintStates z_;
+  module::OtherStates other_;
+  module::Outputs y_;
+  module::InitOutput init_;
+  std::vector<std::string> names_;
+};
+
+template <class T>
+py::list line_views(const std::vector<std::vector<T>>& per_line, py::handle owner) {
+  py::list out;
+  for (const auto& v : per_line)
+    out.append(view(v, owner));
+  return out;
+}
+
+}  // namespace
+
+void bind_module_interface(py::module_& m) {
+  using namespace pybind11::literals;
+
+  py::class_<ModuleOutputs>(m, "ModuleOutputs", R"doc(
+The outputs y of Module.calc_output() (paper eq. 33). Arrays are read-only views of this
+object's own copy of the outputs (no further copy); they do not change with later calls.
+)doc")
+      .def_property_readonly(
+          "coupled_forces",
+          [](py::object self) {
+            return view(self.cast<const ModuleOutputs&>().y.coupled_forces, self);
+          },
+          "Net force of the mooring on each coupled point, N: shape (num_coupled, 3).")
+      .def_property_readonly(
+          "coupled_moments",
+          [](py::object self) {
+            return view(self.cast<const ModuleOutputs&>().y.coupled_moments, self);
+          },
+          "Moment about each coupled point, N m: shape (num_coupled, 3) (zero: lines carry no "
+          "bending moment).")
+      .def_property_readonly(
+          "node_positions",
+          [](py::object self) {
+            return line_views(self.cast<const ModuleOutputs&>().y.node_positions, self);
+          },
+          "Per line, the node positions: a list of (N+1, 3) arrays, m (node 0 = end A).")
+      .def_property_readonly(
+          "node_velocities",
+          [](py::object self) {
+            return line_views(self.cast<const ModuleOutputs&>().y.node_velocities, self);
+          },
+          "Per line, the node velocities: a list of (N+1, 3) arrays, m/s.")
+      .def_property_readonly(
+          "channel_values",
+          [](py::object self) { return view(self.cast<const ModuleOutputs&>().y.channels, self); },
+          "Values of the channels, in the order of channel_names.")
+      .def_property_readonly(
+          "channel_names", [](const ModuleOutputs& o) { return o.channel_names; },
+          "Names of the channels.")
+      .def_property_readonly(
+          "channels",
+          [](const ModuleOutputs& o) {
+            py::dict d;
+            for (std::size_t c = 0; c < o.channel_names.size(); ++c)
+              d[py::str(o.channel_names[c])] = o.y.channels[c];
+            return d;
+          },
+          "A dict channel name -> value.");
+
+  py::class_<PyLinearization>(m, "Linearization", R"doc(
+The module linearized about an operating point (Module.linearize()):
+
+    d(dx/dt) = dXdx dx + dXdu du,   dy = dYdx dx + dYdu du.
+
+Layouts: x is Module.states; u is per coupled point its position (3), then per coupled point its
+velocity (3), then (when node loads were given) per line per node its load (3); y is per coupled
+point the force (3), then the moment (3), per line per node its position (3), its velocity (3),
+then the channels. x_names, u_names and y_names describe every entry. Arrays are read-only views.
+)doc")
+      .def_property_readonly(
+          "dXdx",
+          [](py::object self) {
+            return matrix_view(self.cast<const PyLinearization&>().lin.dXdx, self);
+          },
+          "d(state derivative)/d(states).")
+      .def_property_readonly(
+          "dXdu",
+          [](py::object self) {
+            return matrix_view(self.cast<const PyLinearization&>().lin.dXdu, self);
+          },
+          "d(state derivative)/d(inputs).")
+      .def_property_readonly(
+          "dYdx",
+          [](py::object self) {
+            return matrix_view(self.cast<const PyLinearization&>().lin.dYdx, self);
+          },
+          "d(outputs)/d(states).")
+      .def_property_readonly(
+          "dYdu",
+          [](py::object self) {
+            return matrix_view(self.cast<const PyLinearization&>().lin.dYdu, self);
+          },
+          "d(outputs)/d(inputs).")
+      .def_property_readonly(
+          "x_op",
+          [](py::object self) { return view(self.cast<const PyLinearization&>().lin.x_op, self); },
+          "The operating-point states.")
+      .def_property_readonly(
+          "xdot_op",
+          [](py::object self) {
+            return view(self.cast<const PyLinearization&>().lin.xdot_op, self);
+          },
+          "The state derivative at the operating point.")
+      .def_property_readonly(
+          "u_op",
+          [](py::object self) { return view(self.cast<const PyLinearization&>().lin.u_op, self); },
+          "The operating-point inputs (flat).")
+      .def_property_readonly(
+          "y_op",
+          [](py::object self) { return view(self.cast<const PyLinearization&>().lin.y_op, self); },
+          "The operating-point outputs (flat).")
+      .def_property_readonly(
+          "x_names", [](const PyLinearization& l) { return l.lin.x_names; },
+          "Description of every state, e.g. \"line 1 node 3 position x (m)\".")
+      .def_property_readonly(
+          "u_names", [](const PyLinearization& l) { return l.lin.u_names; },
+          "Description of every input.")
+      .def_property_readonly(
+          "y_names", [](const PyLinearization& l) { return l.lin.y_names; },
+          "Description of every output.");
+
+  py::class_<Module>(m, "Module", R"doc(
+One instance of the module interface of the lumped-mass model (moorsim/module.hpp, the FAST
+framework's loose coupling, paper Section 4), for a glue code that owns the time loop.
+
+Module(system, positions=None, velocities=None, *, time=0.0, coupling_step=0.01, relax=True,
+       channels=None)
+
+Construction is init(): the parameters p, the initial inputs u (the coupled points at
+`positions` with `velocities`, shape (num_coupled, 3) or (3 num_coupled,), world frame; None:
+the deck positions, i.e. the vessel at zero offset, at rest), the initial states x (catenary
+start, then the deck's dynamic relaxation with the points held at rest when relax is true and
+the deck asks for it) and the outputs at `time`. `channels` picks output channels from
+System.output_channels by name (None: all of them).
+
+Then, with t the glue code's clock:
+  - update_states(t, input_times, positions, velocities) advances the states from t to
+    t + coupling_step, with the inputs given at input_times (typically [t, t + dt])
+    interpolated or extrapolated linearly;
+  - calc_output(t, positions, velocities) gives the outputs at (t, u, x) without changing x, so
+    it may be called again with other trial inputs;
+  - state_derivative(), linearize(), save_checkpoint() / restore_checkpoint(), end().
+
+Raises:
+    moorsim.InputError: bad arguments (shapes, non-finite values, unknown channels, a
+        checkpoint for another model).
+    moorsim.SolverError: update_states() made the state non-finite (the states are then left
+        as they were before the step).
+)doc")
+      .def(py::init<std::shared_ptr<SystemData>, const py::object&, const py::object&, double,
+                    double, bool, const std::optional<std::vector<std::string>>&>(),
+           "system"_a, "positions"_a = py::none(), "velocities"_a = py::none(), py::kw_only(),
+           "time"_a = 0.0, "coupling_step"_a = 0.01, "relax"_a = true, "channels"_a = py::none(),
+           "init(): builds the instance (see the class docstring for the arguments).")
+      .def("update_states", &Module::update_states, "t"_a, "input_times"_a, "positions"_a,
+           "velocities"_a = py::none(), py::kw_only(), "node_loads"_a = py::none(), "n"_a = 0,
+           R"doc(
+UpdateStates: advances the continuous states from t to t + coupling_step.
+
+Args:
+    t: the time at the start of the step, s.
+    input_times: the k >= 1 distinct times the inputs are given at, s (e.g. [t, t + dt]).
+    positions: k arrays (or one (k, num_coupled, 3) array) of coupled-point positions, m.
+    velocities: the same for velocities, m/s; None: zero.
+    node_loads: None, or k lists (one array of shape (N+1, 3) per line, N) of external loads
+        on the line nodes, held over the step at the mean of their values at its two ends.
+    n: the step number (informational).
+
+The coupled points move linearly from the inputs at t to those at t + dt over the step. The
+inputs at t + dt become Module.inputs.
+)doc")
+      .def("calc_output", &Module::calc_output, "t"_a, "positions"_a, "velocities"_a = py::none(),
+           py::kw_only(), "node_loads"_a = py::none(), R"doc(
+CalcOutput: the outputs at (t, u, x); the states are not modified.
+
+Args:
+    t: time, s.
+    positions, velocities: the inputs u at t, shape (num_coupled, 3) or (3 num_coupled,);
+        velocities None: zero.
+    node_loads: None or one (N+1, 3) array per line, N.
+
+Returns:
+    ModuleOutputs
+)doc")
+      .def("state_derivative", &Module::state_derivative, "t"_a, "positions"_a,
+           "velocities"_a = py::none(), py::kw_only(), "node_loads"_a = py::none(),
+           "CalcContStateDeriv: dx/dt at (t, u, x) as a new array (the layout of states).")
+      .def("linearize", &Module::linearize, "t"_a, "positions"_a, "velocities"_a = py::none(),
+           py::kw_only(), "node_loads"_a = py::none(), "relative_step"_a = 1e-6, R"doc(
+Linearizes the module at (t, u, x) by central differences (each entry v of x and u perturbed
+by +-relative_step * max(1, |v|)). The states are not modified.
+
+Returns:
+    Linearization
+)doc")
+      .def("save_checkpoint", &Module::save_checkpoint, "t"_a, R"doc(
+The complete state of the run at time t (the current inputs, states x and z, the format
+version, the model identity and the coupling step) as bytes ending in a checksum.
+)doc")
+      .def("restore_checkpoint", &Module::restore_checkpoint, "data"_a, R"doc(
+Restores bytes from save_checkpoint() (of a module with the same model) and returns their time
+t. Continuing from it with the same inputs is bit-identical to the uninterrupted run.
+
+Raises:
+    moorsim.InputError: corrupt data, another format version or another model.
+)doc")
+      .def("save_checkpoint_file", &Module::save_checkpoint_file, "path"_a, "t"_a,
+           "save_checkpoint() into a file.")
+      .def("restore_checkpoint_file", &Module::restore_checkpoint_file, "path"_a,
+           "restore_checkpoint() from a file; returns t.")
+      .def_static(
+          "checkpoint_info",
+          [](const py::bytes& data) {
+            using namespace pybind11::literals;
+            const std::string s = data;
+            const module::CheckpointInfo i =
+                module::read_checkpoint_info(std::span<const std::uint8_t>(
+                    reinterpret_cast<const std::uint8_t*>(s.data()), s.size()));
+            return py::dict("version"_a = i.version, "model_identity"_a = i.model_identity,
+                            "time"_a = i.time, "coupling_step"_a = i.coupling_step,
+                            "state_size"_a = i.state_size, "coupled_points"_a = i.coupled_points);
+          },
+          "data"_a,
+          "The header of a checkpoint (a dict: version, model_identity, time, coupling_step, "
+          "state_size, coupled_points) after verifying its format and checksum.")
+      .def("end", &Module::end,
+           "End: releases everything the instance holds; later calls raise moorsim.Error.")
+      .def_property("states", &Module::states, &Module::set_states,
+                    "The continuous states x (per line the interior node positions then "
+                    "velocities, then per free point its position and velocity), m and m/s. "
+                    "Reading gives a copy; assigning an array of the same size replaces them.")
+      .def_property_readonly(
+          "inputs",
+          [](const Module& s) {
+            s.check_alive();
+            const auto& u = s.current_inputs();
+            return py::make_tuple(copy_rows(u.coupled.positions), copy_rows(u.coupled.velocities));
+          },
+          "The current inputs u as (positions, velocities), each (num_coupled, 3) (copies): those "
+          "of init() or of the end of the last update_states().")
+      .def_property_readonly(
+          "coupling_step",
+          [](const Module& s) {
+            s.check_alive();
+            return s.parameters().options.coupling_step;
+          },
+          "The coupling step dt, s.")
+      .def_property_readonly(
+          "model_identity",
+          [](const Module& s) {
+            s.check_alive();
+            return s.parameters().model_identity;
+          },
+          "The 64-bit hash of everything in the model that affects its motion.")
+      .def_property_readonly(
+          "channel_names", [](const Module& s) { return s.channel_names(); },
+          "Names of the output channels, in the order of ModuleOutputs.channel_values.")
+      .def_property_readonly(
+          "relaxation",
+          [](const Module& s) {
+            using namespace pybind11::literals;
+            const InitialConditionSummary& i = s.init_output().initial;
+            return py::dict("relaxed"_a = i.relaxed, "converged"_a = i.converged,
+                            "simulated_time"_a = i.simulated_time,
+                            "lines_straight"_a = i.lines_straight, "message"_a = i.message);
+          },
+          "Summary of init()'s initial condition: relaxed, converged, simulated_time (s), "
+          "lines_straight, message.")
+      .def_property_readonly(
+          "system", [](const Module& s) { return std::const_pointer_cast<SystemData>(s.system()); },
+          "The System simulated.");
+}
+
+}  // namespace moorsim::python

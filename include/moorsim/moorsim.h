@@ -1,0 +1,286 @@
+/* moorsim: the C API (library libmoorsim_c; reference: docs/api-c.md).
+ *
+ * Conventions
+ * - Opaque handles: a moorsim_system holds one mooring model read from a deck, its quasi-static
+ *   solution and one dynamic (lumped-mass) instance. Handles are independent: many may live in one
+ *   process, and distinct handles may be used from distinct threads at the same time; one handle
+ *   must not be used by two threads at once.
+ * - Every function returns a status code (MOORSIM_OK = 0 on success), except moorsim_version,
+ *   moorsim_last_error and moorsim_status_string, which cannot fail. On failure
+ *   moorsim_last_error() gives the message (per thread); outputs are then left unchanged, and so is
+ *   the handle's state. Nothing throws, aborts, exits or prints across this boundary.
+ * - Pointer arguments are required unless documented as optional; a NULL one gives
+ *   MOORSIM_ERROR_NULL. Indices are 0-based (lines, points, coupled points and channels in deck
+ *   order); an index out of range gives MOORSIM_ERROR_INDEX. Line nodes are numbered 0 (end A, the
+ *   anchor end) to N (end B, the fairlead end) for a line of N segments. A non-finite number in
+ *   any input gives MOORSIM_ERROR_INPUT.
+ * - Units and frames are SI and the world frame of the library (z up, still water at z = 0,
+ *   seabed at z = -depth); angles in rad. Vectors are passed as consecutive doubles (x, y, z).
+ *   "Coupled points" are the deck's vessel points (MoorDyn's Vessel/Coupled), in deck order;
+ *   arrays over them hold 3 doubles per point.
+ */
+#ifndef MOORSIM_MOORSIM_H
+#define MOORSIM_MOORSIM_H
+
+#include <stddef.h>
+
+#if defined(_WIN32)
+#if defined(MOORSIM_C_BUILDING)
+#define MOORSIM_C_API __declspec(dllexport)
+#else
+#define MOORSIM_C_API __declspec(dllimport)
+#endif
+#else
+#define MOORSIM_C_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Status codes --------------------------------------------------------------------------- */
+
+/* The one list of status codes: X(name, value, description). It generates the constants below and
+ * the table behind moorsim_status_string(). */
+#define MOORSIM_STATUS_LIST(X)                                                                   \
+  X(MOORSIM_OK, 0, "success")                                                                    \
+  X(MOORSIM_ERROR_INPUT, 1, "invalid input (a value, a deck, a file or a call out of order)")    \
+  X(MOORSIM_ERROR_SOLVER, 2, "a solver failed (no convergence, or the state became non-finite)") \
+  X(MOORSIM_ERROR_NULL, 3, "a required pointer argument is NULL")                                \
+  X(MOORSIM_ERROR_INDEX, 4, "an index is out of range")                                          \
+  X(MOORSIM_ERROR_INTERNAL, 5, "an internal error (a bug, or out of memory)")
+
+#define MOORSIM_STATUS_ENUM_ENTRY(name, value, description) name = value,
+/** Status codes returned by every function. */
+enum moorsim_status { MOORSIM_STATUS_LIST(MOORSIM_STATUS_ENUM_ENTRY) };
+#undef MOORSIM_STATUS_ENUM_ENTRY
+
+/** Point kinds (moorsim_system_point_kind). */
+enum moorsim_point_kind {
+  MOORSIM_POINT_FIXED = 0,  /* fixed in the world (anchor) */
+  MOORSIM_POINT_VESSEL = 1, /* coupled: moves with the vessel, prescribed by the caller */
+  MOORSIM_POINT_FREE = 2    /* solved for (connection, clump weight, buoy) */
+};
+
+/** The four Jacobians of a linearization (moorsim_module_jacobian). */
+enum moorsim_jacobian { MOORSIM_DXDX = 0, MOORSIM_DXDU = 1, MOORSIM_DYDX = 2, MOORSIM_DYDU = 3 };
+
+/** The operating-point vectors of a linearization (moorsim_module_operating_point). */
+enum moorsim_operating_point {
+  MOORSIM_OP_X = 0,    /* continuous states x */
+  MOORSIM_OP_XDOT = 1, /* their derivative X(x, u) */
+  MOORSIM_OP_U = 2,    /* inputs u */
+  MOORSIM_OP_Y = 3     /* outputs y */
+};
+
+/** An opaque mooring system. */
+typedef struct moorsim_system moorsim_system;
+
+/* ---- Library ------------------------------------------------------------------------------- */
+
+/** The library version, "major.minor.patch". */
+MOORSIM_C_API const char* moorsim_version(void);
+
+/** The message of the last call made on this thread: empty after a success, otherwise what failed
+ * ("moorsim_dynamics_step: coupled point 4: non-finite position or velocity ..."). Valid until the
+ * next moorsim call on this thread. Never NULL. */
+MOORSIM_C_API const char* moorsim_last_error(void);
+
+/** A description of a status code ("unknown status" for other values). Never NULL. */
+MOORSIM_C_API const char* moorsim_status_string(int status);
+
+/* ---- Systems ------------------------------------------------------------------------------- */
+
+/** Reads a deck (MAP or MoorDyn, recognised from its content) into a new handle, stored in *out.
+ * `depth`: the water depth in m (> 0), or NaN to take the deck's (MAP decks carry none).
+ * Deck errors (MOORSIM_ERROR_INPUT) read "file:line: message". */
+MOORSIM_C_API int moorsim_system_create_from_file(const char* path, double depth,
+                                                  moorsim_system** out);
+
+/** The same from deck text. `name` (optional, NULL: "<string>") stands for the file in messages;
+ * its folder is where a MoorDyn deck's tension-strain files are looked for. */
+MOORSIM_C_API int moorsim_system_create_from_string(const char* text, const char* name,
+                                                    double depth, moorsim_system** out);
+
+/** Releases a handle. */
+MOORSIM_C_API int moorsim_system_destroy(moorsim_system* system);
+
+/** Counts of lines, points (of every kind) and coupled points. */
+MOORSIM_C_API int moorsim_system_line_count(const moorsim_system* system, int* count);
+MOORSIM_C_API int moorsim_system_point_count(const moorsim_system* system, int* count);
+MOORSIM_C_API int moorsim_system_coupled_point_count(const moorsim_system* system, int* count);
+
+/** The point index of coupled point `coupled`. */
+MOORSIM_C_API int moorsim_system_coupled_point(const moorsim_system* system, int coupled,
+                                               int* point);
+
+/** A line's deck identifier and segment count N (it has N+1 nodes). */
+MOORSIM_C_API int moorsim_system_line_id(const moorsim_system* system, int line, int* id);
+MOORSIM_C_API int moorsim_system_line_segment_count(const moorsim_system* system, int line,
+                                                    int* segments);
+
+/** A point's deck identifier, kind (enum moorsim_point_kind) and deck position in m (world frame
+ * for fixed and free points, vessel frame for vessel points). */
+MOORSIM_C_API int moorsim_system_point_id(const moorsim_system* system, int point, int* id);
+MOORSIM_C_API int moorsim_system_point_kind(const moorsim_system* system, int point, int* kind);
+MOORSIM_C_API int moorsim_system_point_position(const moorsim_system* system, int point,
+                                                double position[3]);
+
+/** The water depth, m. */
+MOORSIM_C_API int moorsim_system_depth(const moorsim_system* system, double* depth);
+
+/* ---- Quasi-static analysis ------------------------------------------------------------------ */
+
+/** Solves the multisegmented quasi-static network for the vessel offset (surge, sway, heave in m;
+ * roll, pitch, yaw in rad, R = Rz(yaw) Ry(pitch) Rx(roll)), warm-started from the last solution.
+ * MOORSIM_ERROR_SOLVER when it does not converge (the message says why). */
+MOORSIM_C_API int moorsim_statics_solve(moorsim_system* system, const double offset[6]);
+
+/** Tension at a line's fairlead (end B) and anchor (end A), N, of the last successful solve. */
+MOORSIM_C_API int moorsim_statics_fairlead_tension(const moorsim_system* system, int line,
+                                                   double* tension);
+MOORSIM_C_API int moorsim_statics_anchor_tension(const moorsim_system* system, int line,
+                                                 double* tension);
+
+/** World position of a point, m, in the last successful solve. */
+MOORSIM_C_API int moorsim_statics_point_position(const moorsim_system* system, int point,
+                                                 double position[3]);
+
+/** The load the lines apply to the vessel, (Fx, Fy, Fz) in N and (Mx, My, Mz) in N m about the
+ * vessel reference point where it is. */
+MOORSIM_C_API int moorsim_statics_vessel_load(const moorsim_system* system, double load[6]);
+
+/** The 6x6 mooring stiffness about the vessel reference point, row-major: stiffness[6 i + j] =
+ * -d(load_i)/d(offset_j) (small rotations about the world axes; free points re-equilibrated). */
+MOORSIM_C_API int moorsim_statics_stiffness(const moorsim_system* system, double stiffness[36]);
+
+/* ---- Dynamic analysis ----------------------------------------------------------------------- */
+
+/** Initialises the lumped-mass model at time t0 with coupling step dt_coupling (s, > 0; a step may
+ * use another): the lines on their catenary shapes, then dynamic relaxation with the coupled points
+ * held when the deck's options ask for it (MoorDyn's TmaxIC, CdScaleIC, threshIC). `positions`
+ * (optional, NULL: the deck positions) and `velocities` (optional, NULL: zero) hold 3 doubles per
+ * coupled point. Replaces any earlier dynamic state of the handle. */
+MOORSIM_C_API int moorsim_dynamics_init(moorsim_system* system, double t0, double dt_coupling,
+                                        const double* positions, const double* velocities);
+
+/** Relaxation summary of the last init: whether it ran, converged, and the simulated time in s. */
+MOORSIM_C_API int moorsim_dynamics_relaxation(const moorsim_system* system, int* relaxed,
+                                              int* converged, double* simulated_time);
+
+/** Advances from t to t + dt with the coupled points moving linearly from their last given
+ * kinematics to `positions` and `velocities` (3 doubles per coupled point, at t + dt; NULL allowed
+ * only without coupled points), and writes the forces of the mooring on the coupled points at
+ * t + dt (3 per point; `forces` optional). t must be the handle's time (moorsim_dynamics_time,
+ * within 1e-6 dt). MOORSIM_ERROR_SOLVER (the state unchanged) when the state becomes non-finite
+ * (the message names the line, the node and the largest stable step). */
+MOORSIM_C_API int moorsim_dynamics_step(moorsim_system* system, double t, double dt,
+                                        const double* positions, const double* velocities,
+                                        double* forces);
+
+/** The handle's time, s, and the number of continuous states. */
+MOORSIM_C_API int moorsim_dynamics_time(const moorsim_system* system, double* t);
+MOORSIM_C_API int moorsim_dynamics_state_size(const moorsim_system* system, int* size);
+
+/** The forces of the mooring on the coupled points at the handle's time (3 per point), N. */
+MOORSIM_C_API int moorsim_dynamics_coupled_forces(const moorsim_system* system, double* forces);
+
+/** Node kinematics at the handle's time: position in m, velocity in m/s. */
+MOORSIM_C_API int moorsim_dynamics_node_position(const moorsim_system* system, int line, int node,
+                                                 double position[3]);
+MOORSIM_C_API int moorsim_dynamics_node_velocity(const moorsim_system* system, int line, int node,
+                                                 double velocity[3]);
+
+/** Tension at a node, N, with MoorDyn's conventions: at an end node the magnitude of its net force,
+ * at an interior node the magnitude of the mean of the two segments' (tension + damping) vectors.
+ * The fairlead tension is node N's (MoorDyn's FAIRTEN), the anchor tension node 0's. */
+MOORSIM_C_API int moorsim_dynamics_node_tension(const moorsim_system* system, int line, int node,
+                                                double* tension);
+MOORSIM_C_API int moorsim_dynamics_fairlead_tension(const moorsim_system* system, int line,
+                                                    double* tension);
+MOORSIM_C_API int moorsim_dynamics_anchor_tension(const moorsim_system* system, int line,
+                                                  double* tension);
+
+/** Net force on a point (the attached line ends plus its own loads), N, and its world position, m.
+ */
+MOORSIM_C_API int moorsim_dynamics_point_force(const moorsim_system* system, int point,
+                                               double force[3]);
+MOORSIM_C_API int moorsim_dynamics_point_position(const moorsim_system* system, int point,
+                                                  double position[3]);
+
+/** External loads on a line's N+1 nodes (3 doubles per node, N; e.g. from a hydrodynamics code),
+ * applied from now on in every step and output until changed; NULL removes them. */
+MOORSIM_C_API int moorsim_dynamics_set_node_loads(moorsim_system* system, int line,
+                                                  const double* loads);
+
+/* ---- Output channels ------------------------------------------------------------------------ */
+
+/** The deck's output channels (MoorDyn OUTPUTS), or FAIRTEN<id> and ANCHTEN<id> of every line when
+ * it lists none. */
+MOORSIM_C_API int moorsim_channel_count(const moorsim_system* system, int* count);
+
+/** Copies a channel's name, NUL-terminated, into `buffer` of `capacity` bytes (MOORSIM_ERROR_INPUT
+ * when it does not fit). */
+MOORSIM_C_API int moorsim_channel_name(const moorsim_system* system, int channel, char* buffer,
+                                       size_t capacity);
+
+/** A channel's value at the handle's time (after moorsim_dynamics_init). */
+MOORSIM_C_API int moorsim_channel_value(const moorsim_system* system, int channel, double* value);
+
+/* ---- Module interface (paper Section 4; docs/coupling.md) ------------------------------------ */
+
+/** UpdateStates: advances the handle's states from t (its time) to t + dt_coupling (of init) with
+ * the coupled-point kinematics given at `count` >= 1 distinct times (`times`; `positions` and
+ * `velocities` hold count x 3 doubles per coupled point, input after input), interpolated or
+ * extrapolated linearly to t and t + dt_coupling. The handle's inputs become those at the new
+ * time. Save a checkpoint first to be able to redo the step (predictor-corrector). */
+MOORSIM_C_API int moorsim_module_update_states(moorsim_system* system, double t, int count,
+                                               const double* times, const double* positions,
+                                               const double* velocities);
+
+/** CalcOutput with trial inputs: the forces (3 per coupled point, N) and optionally the moments (3
+ * per coupled point, N m; zero for points; NULL allowed) at time t for the handle's states and the
+ * given kinematics. Changes nothing in the handle: call it as often as needed. */
+MOORSIM_C_API int moorsim_module_calc_output(moorsim_system* system, double t,
+                                             const double* positions, const double* velocities,
+                                             double* forces, double* moments);
+
+/** Linearizes about the handle's state and inputs by central differences (docs/api-cpp.md gives
+ * the layouts of x, u and y and the step) and stores the result in the handle; writes the sizes. */
+MOORSIM_C_API int moorsim_module_linearize(moorsim_system* system, int* nx, int* nu, int* ny);
+
+/** Copies a Jacobian of the last linearization (enum moorsim_jacobian), row-major, into `matrix`
+ * of `capacity` doubles (rows x cols needed). */
+MOORSIM_C_API int moorsim_module_jacobian(const moorsim_system* system, int which, double* matrix,
+                                          size_t capacity);
+
+/** Copies an operating-point vector of the last linearization (enum moorsim_operating_point). */
+MOORSIM_C_API int moorsim_module_operating_point(const moorsim_system* system, int which,
+                                                 double* values, size_t capacity);
+
+/** End: releases the dynamic state (moorsim_dynamics_init starts again). */
+MOORSIM_C_API int moorsim_module_end(moorsim_system* system);
+
+/* ---- Checkpoints ---------------------------------------------------------------------------- */
+
+/** Saves the complete dynamic state (time, inputs, states; format version, model identity and a
+ * checksum) into `buffer` of `capacity` bytes and writes its size to *size. With buffer NULL only
+ * the size is written; a capacity too small gives MOORSIM_ERROR_INPUT with *size set. */
+MOORSIM_C_API int moorsim_checkpoint_save(const moorsim_system* system, unsigned char* buffer,
+                                          size_t capacity, size_t* size);
+
+/** Restores a checkpoint saved from a handle of the same deck (MOORSIM_ERROR_INPUT for another
+ * model, a corrupt buffer or another format version). The handle need not have been initialised;
+ * a run continued from it is bit-identical to the uninterrupted run. */
+MOORSIM_C_API int moorsim_checkpoint_restore(moorsim_system* system, const unsigned char* buffer,
+                                             size_t size);
+
+/** The same through a file. */
+MOORSIM_C_API int moorsim_checkpoint_save_file(const moorsim_system* system, const char* path);
+MOORSIM_C_API int moorsim_checkpoint_restore_file(moorsim_system* system, const char* path);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MOORSIM_MOORSIM_H */

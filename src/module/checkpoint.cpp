@@ -1,0 +1,258 @@
+// Checkpoints of a module instance: (t, u, x, z) with the format version, the model identity and
+// the coupling step, as little-endian bytes ending in a 64-bit FNV-1a checksum.
+//
+// Layout (u64/f64 little-endian):
+//   "MOORSIMC" | u32 version | u64 model identity | f64 time | f64 coupling step
+//   | u64 nx | nx f64 (x) | u64 nz (0: no constraint states yet)
+//   | u64 nc | nc x 3 f64 positions | nc x 3 f64 velocities
+//   | u8 has node loads | [u64 lines | per line: u64 nodes, nodes x 3 f64]
+//   | u64 checksum of everything before it
+#include <fmt/format.h>
+
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+#include "module/module_detail.hpp"
+#include "moorsim/error.hpp"
+#include "moorsim/module.hpp"
+
+namespace moorsim::module {
+namespace {
+
+constexpr char kMagic[8] = {'M', 'O', 'O', 'R', 'S', 'I', 'M', 'C'};
+
+std::uint64_t fnv1a(std::span<const std::uint8_t> bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const std::uint8_t b : bytes) {
+    h ^= b;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+class Writer {
+ public:
+  void u8(std::uint8_t v) { out_.push_back(v); }
+  void u32(std::uint32_t v) { le(v, 4); }
+  void u64(std::uint64_t v) { le(v, 8); }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void vec3(const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k)
+      f64(v[k]);
+  }
+  std::vector<std::uint8_t>& bytes() { return out_; }
+
+ private:
+  void le(std::uint64_t v, int count) {
+    for (int k = 0; k < count; ++k)
+      out_.push_back(static_cast<std::uint8_t>((v >> (8 * k)) & 0xffu));
+  }
+  std::vector<std::uint8_t> out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
+  std::uint8_t u8() {
+    need(1);
+    return bytes_[pos_++];
+  }
+  std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
+  std::uint64_t u64() { return le(8); }
+  double f64() { return std::bit_cast<double>(u64()); }
+  Eigen::Vector3d vec3() {
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k)
+      v[k] = f64();
+    return v;
+  }
+  // A count of items of `item_bytes` each that must fit in the rest of the data.
+  std::size_t count(std::size_t item_bytes, const char* what) {
+    const std::uint64_t n = u64();
+    if (item_bytes > 0 && n > (bytes_.size() - pos_) / item_bytes) {
+      throw InputError(fmt::format("checkpoint is corrupt: {} count {} exceeds its size", what, n));
+    }
+    return static_cast<std::size_t>(n);
+  }
+  std::size_t position() const { return pos_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (bytes_.size() - pos_ < n) throw InputError("checkpoint is truncated");
+  }
+  std::uint64_t le(int count) {
+    need(static_cast<std::size_t>(count));
+    std::uint64_t v = 0;
+    for (int k = 0; k < count; ++k)
+      v |= static_cast<std::uint64_t>(bytes_[pos_++]) << (8 * k);
+    return v;
+  }
+  std::span<const std::uint8_t> bytes_;
+  std::size_t pos_ = 0;
+};
+
+// Verifies the magic, the checksum and the version, and reads the header.
+CheckpointInfo read_header(Reader& r, std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < sizeof(kMagic) + 8 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+    throw InputError("not a moorsim checkpoint (wrong magic bytes)");
+  Reader tail(bytes.subspan(bytes.size() - 8));
+  const std::uint64_t stored = tail.u64();
+  if (stored != fnv1a(bytes.first(bytes.size() - 8)))
+    throw InputError("checkpoint is corrupt: checksum mismatch");
+  for (std::size_t k = 0; k < sizeof(kMagic); ++k)
+    r.u8();
+  CheckpointInfo info;
+  info.version = r.u32();
+  if (info.version != kCheckpointVersion) {
+    throw InputError(fmt::format("checkpoint format version {} is not supported (this is {})",
+                                 info.version, kCheckpointVersion));
+  }
+  info.model_identity = r.u64();
+  info.time = r.f64();
+  info.coupling_step = r.f64();
+  return info;
+}
+
+struct Contents {
+  CheckpointInfo info;
+  Inputs u;
+  ContinuousStates x;
+};
+
+Contents read_all(std::span<const std::uint8_t> bytes) {
+  Reader r(bytes);
+  Contents c;
+  c.info = read_header(r, bytes);
+  const std::size_t nx = r.count(8, "state");
+  c.x.x.resize(static_cast<Eigen::Index>(nx));
+  for (std::size_t k = 0; k < nx; ++k)
+    c.x.x[static_cast<Eigen::Index>(k)] = r.f64();
+  c.info.state_size = nx;
+  const std::uint64_t nz = r.u64();
+  if (nz != 0) throw InputError(fmt::format("checkpoint has {} constraint states, expected 0", nz));
+  const std::size_t nc = r.count(48, "coupled point");
+  c.info.coupled_points = nc;
+  c.u.coupled.positions.resize(nc);
+  c.u.coupled.velocities.resize(nc);
+  for (auto& v : c.u.coupled.positions)
+    v = r.vec3();
+  for (auto& v : c.u.coupled.velocities)
+    v = r.vec3();
+  const std::uint8_t loads = r.u8();
+  if (loads > 1) throw InputError("checkpoint is corrupt: bad node-load flag");
+  if (loads == 1) {
+    const std::size_t nl = r.count(8, "line");
+    c.u.node_loads.resize(nl);
+    for (auto& line : c.u.node_loads) {
+      line.resize(r.count(24, "node"));
+      for (auto& f : line)
+        f = r.vec3();
+    }
+  }
+  if (r.position() + 8 != bytes.size())
+    throw InputError("checkpoint is corrupt: unexpected bytes after the data");
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Parameters& p,
+                                          const ContinuousStates& x, const ConstraintStates& z) {
+  (void)z;
+  detail::check_parameters(p);
+  if (!std::isfinite(t)) throw InputError(fmt::format("save_checkpoint: non-finite time {}", t));
+  detail::check_states(p, x);
+  detail::check_inputs(p, u, "save_checkpoint: inputs");
+  Writer w;
+  for (const char c : kMagic)
+    w.u8(static_cast<std::uint8_t>(c));
+  w.u32(kCheckpointVersion);
+  w.u64(p.model_identity);
+  w.f64(t);
+  w.f64(p.options.coupling_step);
+  w.u64(static_cast<std::uint64_t>(x.x.size()));
+  for (Eigen::Index k = 0; k < x.x.size(); ++k)
+    w.f64(x.x[k]);
+  w.u64(0);  // constraint states (eq. 34): none yet
+  w.u64(u.coupled.positions.size());
+  for (const auto& v : u.coupled.positions)
+    w.vec3(v);
+  for (const auto& v : u.coupled.velocities)
+    w.vec3(v);
+  w.u8(u.node_loads.empty() ? 0 : 1);
+  if (!u.node_loads.empty()) {
+    w.u64(u.node_loads.size());
+    for (const auto& line : u.node_loads) {
+      w.u64(line.size());
+      for (const auto& f : line)
+        w.vec3(f);
+    }
+  }
+  w.u64(fnv1a(w.bytes()));
+  return std::move(w.bytes());
+}
+
+CheckpointInfo read_checkpoint_info(std::span<const std::uint8_t> bytes) {
+  return read_all(bytes).info;
+}
+
+double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters& p, Inputs& u,
+                          ContinuousStates& x, ConstraintStates& z, OtherStates& other) {
+  detail::check_parameters(p);
+  Contents c = read_all(bytes);
+  if (c.info.model_identity != p.model_identity) {
+    throw InputError(fmt::format(
+        "checkpoint was written for another model (identity {:016x}, this model is {:016x})",
+        c.info.model_identity, p.model_identity));
+  }
+  if (!std::isfinite(c.info.time)) throw InputError("checkpoint is corrupt: non-finite time");
+  detail::check_states(p, c.x);
+  detail::check_inputs(p, c.u, "checkpoint inputs");
+  DynamicState& w = detail::prepare_work(p, c.u, other);
+  w.time = c.info.time;
+  w.x = c.x.x;
+  w.coupled = c.u.coupled;
+  p.model->evaluate(w);
+  u = std::move(c.u);
+  x = std::move(c.x);
+  z = ConstraintStates{};
+  return c.info.time;
+}
+
+void save_checkpoint_file(const std::string& path, double t, const Inputs& u, const Parameters& p,
+                          const ContinuousStates& x, const ConstraintStates& z) {
+  const std::vector<std::uint8_t> bytes = save_checkpoint(t, u, p, x, z);
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (!f) {
+    throw InputError(SourceLocation{path, 0},
+                     fmt::format("cannot open the checkpoint file for writing: {}",
+                                 std::generic_category().message(errno)));
+  }
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  f.close();
+  if (!f) throw InputError(SourceLocation{path, 0}, "writing the checkpoint file failed");
+}
+
+double restore_checkpoint_file(const std::string& path, const Parameters& p, Inputs& u,
+                               ContinuousStates& x, ConstraintStates& z, OtherStates& other) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    throw InputError(SourceLocation{path, 0}, fmt::format("cannot open the checkpoint file: {}",
+                                                          std::generic_category().message(errno)));
+  }
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                        std::istreambuf_iterator<char>());
+  if (f.bad()) throw InputError(SourceLocation{path, 0}, "reading the checkpoint file failed");
+  try {
+    return restore_checkpoint(bytes, p, u, x, z, other);
+  } catch (const InputError& e) {
+    throw InputError(SourceLocation{path, 0}, e.message());
+  }
+}
+
+}  // namespace moorsim::module

@@ -1,0 +1,410 @@
+// The module interface of the lumped-mass model (paper Section 4): init, update_states,
+// calc_output, the state derivative and end over explicit p, u, x, z, other and y.
+#include "moorsim/module.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numeric>
+
+#include "module/module_detail.hpp"
+#include "moorsim/error.hpp"
+
+namespace moorsim::module {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// 64-bit FNV-1a over little-endian bytes.
+class Hasher {
+ public:
+  void bytes(std::uint64_t v, int count) {
+    for (int k = 0; k < count; ++k) {
+      hash_ ^= (v >> (8 * k)) & 0xffu;
+      hash_ *= 0x100000001b3ull;
+    }
+  }
+  void add(std::uint64_t v) { bytes(v, 8); }
+  void add(int v) { add(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
+  void add(bool v) { bytes(v ? 1u : 0u, 1); }
+  void add(double v) { add(std::bit_cast<std::uint64_t>(v)); }
+  void add(const Vec3& v) {
+    for (int k = 0; k < 3; ++k)
+      add(v[k]);
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ull;
+};
+
+bool finite(const Vec3& v) {
+  return v.allFinite();
+}
+
+// Channels refer to lines, nodes and points the model has (the checks of channel_value, without a
+// state).
+void check_channels(const DynamicModel& model, const std::vector<OutputChannel>& channels) {
+  const System& s = model.system();
+  for (const OutputChannel& c : channels) {
+    if (c.object == ChannelObject::Point) {
+      if (s.point_index(c.id) < 0)
+        throw InputError(c.source, fmt::format("channel {}: no point {}", c.name, c.id));
+      continue;
+    }
+    std::size_t l = 0;
+    while (l < s.lines.size() && s.lines[l].id != c.id)
+      ++l;
+    if (l == s.lines.size())
+      throw InputError(c.source, fmt::format("channel {}: no line {}", c.name, c.id));
+    const int n = model.lines()[l].segments;
+    if (c.node > n || c.node < -1) {
+      throw InputError(c.source,
+                       fmt::format("channel {}: line {} has nodes 0 to {}", c.name, c.id, n));
+    }
+  }
+}
+
+}  // namespace
+
+void ModuleOptions::validate() const {
+  if (!(coupling_step > 0.0) || !std::isfinite(coupling_step)) {
+    throw InputError(
+        fmt::format("module coupling step must be positive and finite, got {}", coupling_step));
+  }
+}
+
+std::uint64_t model_identity(const DynamicModel& model) {
+  Hasher h;
+  const System& s = model.system();
+  const Environment& e = s.environment;
+  h.add(e.gravity);
+  h.add(e.water_density);
+  h.add(e.depth);
+  h.add(e.seabed_stiffness);
+  h.add(e.seabed_damping);
+  h.add(e.seabed_gradient.x());
+  h.add(e.seabed_gradient.y());
+  h.add(static_cast<std::uint64_t>(e.current.size()));
+  for (const auto& [z, v] : e.current) {
+    h.add(z);
+    h.add(v);
+  }
+  h.add(static_cast<std::uint64_t>(s.line_types.size()));
+  for (const LineType& t : s.line_types) {
+    for (const double v : {t.diameter, t.mass_per_length, t.axial_stiffness, t.seabed_friction,
+                           t.internal_damping, t.added_mass_normal, t.added_mass_axial,
+                           t.drag_normal, t.drag_axial, t.bending_stiffness}) {
+      h.add(v);
+    }
+    h.add(static_cast<std::uint64_t>(t.tension_curve.size()));
+    for (const TensionStrainPoint& p : t.tension_curve) {
+      h.add(p.strain);
+      h.add(p.tension);
+    }
+  }
+  h.add(static_cast<std::uint64_t>(s.points.size()));
+  for (const Point& p : s.points) {
+    h.add(p.id);
+    h.add(static_cast<int>(p.kind));
+    h.add(p.position);
+    h.add(p.mass);
+    h.add(p.volume);
+    h.add(p.external_force);
+    h.add(p.drag_area);
+    h.add(p.added_mass);
+  }
+  h.add(static_cast<std::uint64_t>(s.lines.size()));
+  for (const Line& l : s.lines) {
+    h.add(l.id);
+    h.add(l.type);
+    h.add(l.unstretched_length);
+    h.add(l.anchor);
+    h.add(l.fairlead);
+    h.add(l.segments);
+    h.add(l.omit_contact);
+    h.add(l.linear_spring);
+  }
+  const DynamicsOptions& o = model.options();
+  h.add(o.time_step);
+  h.add(static_cast<int>(o.scheme));
+  h.add(static_cast<int>(o.initial_condition));
+  h.add(o.ic_check_interval);
+  h.add(o.ic_max_time);
+  h.add(o.ic_drag_scale);
+  h.add(o.ic_threshold);
+  h.add(o.moordyn_straight_start);
+  return h.value();
+}
+
+Parameters make_parameters(std::shared_ptr<const DynamicModel> model, const ModuleOptions& options,
+                           std::vector<OutputChannel> channels) {
+  if (!model) throw InputError("module parameters need a model (got a null pointer)");
+  options.validate();
+  check_channels(*model, channels);
+  Parameters p;
+  p.model_identity = model_identity(*model);
+  p.model = std::move(model);
+  p.options = options;
+  p.channels = std::move(channels);
+  return p;
+}
+
+namespace detail {
+
+void check_parameters(const Parameters& p) {
+  if (!p.model) throw InputError("module parameters have no model: call init() first");
+  p.options.validate();
+  if (p.model_identity == 0)
+    throw InputError("module parameters have no model identity: make them with make_parameters()");
+}
+
+void check_states(const Parameters& p, const ContinuousStates& x) {
+  if (x.x.size() != p.model->state_size()) {
+    throw InputError(fmt::format("continuous states of size {} given, the model has {}", x.x.size(),
+                                 p.model->state_size()));
+  }
+  if (!x.x.allFinite()) throw InputError("continuous states are not finite");
+}
+
+void check_inputs(const Parameters& p, const Inputs& u, const std::string& what) {
+  const DynamicModel& m = *p.model;
+  const std::size_t nc = m.coupled_points().size();
+  if (u.coupled.positions.size() != nc || u.coupled.velocities.size() != nc) {
+    throw InputError(
+        fmt::format("{}: kinematics for {} positions and {} velocities given, the "
+                    "system has {} coupled points",
+                    what, u.coupled.positions.size(), u.coupled.velocities.size(), nc));
+  }
+  for (std::size_t k = 0; k < nc; ++k) {
+    if (!finite(u.coupled.positions[k]) || !finite(u.coupled.velocities[k])) {
+      throw InputError(
+          fmt::format("{}: coupled point {}: non-finite position or velocity", what,
+                      m.system().points[static_cast<std::size_t>(m.coupled_points()[k])].id));
+    }
+  }
+  if (u.node_loads.empty()) return;
+  if (u.node_loads.size() != m.lines().size()) {
+    throw InputError(fmt::format("{}: node loads for {} lines given, the system has {}", what,
+                                 u.node_loads.size(), m.lines().size()));
+  }
+  for (std::size_t l = 0; l < m.lines().size(); ++l) {
+    const int id = m.system().lines[l].id;
+    const auto nodes = static_cast<std::size_t>(m.lines()[l].segments) + 1;
+    if (u.node_loads[l].size() != nodes) {
+      throw InputError(fmt::format("{}: line {}: loads for {} nodes given, it has {}", what, id,
+                                   u.node_loads[l].size(), nodes));
+    }
+    for (std::size_t k = 0; k < nodes; ++k) {
+      if (!finite(u.node_loads[l][k]))
+        throw InputError(fmt::format("{}: line {} node {}: non-finite load", what, id, k));
+    }
+  }
+}
+
+DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& other) {
+  if (other.model_identity != p.model_identity || other.work.x.size() != p.model->state_size() ||
+      other.work.node_positions.size() != p.model->lines().size()) {
+    other.work = p.model->make_state(u.coupled);
+    other.model_identity = p.model_identity;
+  }
+  other.work.external_node_forces = u.node_loads;
+  return other.work;
+}
+
+void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y) {
+  const DynamicModel& m = *p.model;
+  const auto& coupled = m.coupled_points();
+  y.coupled_forces.resize(coupled.size());
+  y.coupled_moments.resize(coupled.size());
+  for (std::size_t k = 0; k < coupled.size(); ++k) {
+    y.coupled_forces[k] = w.point_forces[static_cast<std::size_t>(coupled[k])];
+    y.coupled_moments[k].setZero();
+  }
+  y.node_positions = w.node_positions;
+  y.node_velocities = w.node_velocities;
+  y.channels.resize(p.channels.size());
+  for (std::size_t c = 0; c < p.channels.size(); ++c)
+    y.channels[c] = m.channel_value(w, p.channels[c]);
+}
+
+}  // namespace detail
+
+void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, ConstraintStates& z,
+          OtherStates& other, Outputs& y, InitOutput& out) {
+  if (!in.model) throw InputError("init: InitInput::model is a null pointer");
+  if (!std::isfinite(in.time)) throw InputError(fmt::format("init: non-finite time {}", in.time));
+  Parameters params = make_parameters(in.model, in.options, in.channels);
+  const DynamicModel& m = *params.model;
+  Inputs u0;
+  u0.coupled = in.coupled.positions.empty() && in.coupled.velocities.empty()
+                   ? m.vessel_kinematics(Pose{})
+                   : in.coupled;
+  detail::check_inputs(params, u0, "init: initial input");
+
+  // Catenary start with the coupled points held at rest, then the relaxation the options ask for.
+  CoupledKinematics rest = u0.coupled;
+  for (Vec3& v : rest.velocities)
+    v.setZero();
+  OtherStates o;
+  InitOutput result;
+  o.work = m.make_state(rest, &result.initial);
+  o.model_identity = params.model_identity;
+  const DynamicsOptions& opt = m.options();
+  if (params.options.relax && opt.initial_condition == InitialCondition::DynamicRelaxation &&
+      opt.ic_max_time > 0.0) {
+    const int straight = result.initial.lines_straight;
+    result.initial = m.relax(o.work);
+    result.initial.lines_straight = straight;
+  }
+  ContinuousStates x0{o.work.x};
+  Outputs y0;
+  calc_output(in.time, u0, params, x0, z, o, y0);
+  for (const OutputChannel& c : params.channels) {
+    result.channel_names.push_back(c.name);
+    result.channel_units.push_back(c.unit);
+  }
+  p = std::move(params);
+  u = std::move(u0);
+  x = std::move(x0);
+  z = ConstraintStates{};
+  other = std::move(o);
+  y = std::move(y0);
+  out = std::move(result);
+}
+
+Inputs interpolate_inputs(std::span<const Inputs> inputs, std::span<const double> times, double t) {
+  if (inputs.empty()) throw InputError("no inputs given");
+  if (inputs.size() != times.size()) {
+    throw InputError(
+        fmt::format("{} inputs given with {} input times", inputs.size(), times.size()));
+  }
+  if (!std::isfinite(t)) throw InputError(fmt::format("non-finite time {}", t));
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (!std::isfinite(times[k]))
+      throw InputError(fmt::format("input time {} is not finite ({})", k, times[k]));
+    for (std::size_t j = 0; j < k; ++j) {
+      if (times[j] == times[k])
+        throw InputError(fmt::format("input times {} and {} are equal ({})", j, k, times[k]));
+    }
+  }
+  const Inputs& first = inputs[0];
+  for (std::size_t k = 1; k < inputs.size(); ++k) {
+    const Inputs& in = inputs[k];
+    bool same = in.coupled.positions.size() == first.coupled.positions.size() &&
+                in.coupled.velocities.size() == first.coupled.velocities.size() &&
+                in.node_loads.size() == first.node_loads.size();
+    for (std::size_t l = 0; same && l < in.node_loads.size(); ++l)
+      same = in.node_loads[l].size() == first.node_loads[l].size();
+    if (!same) {
+      throw InputError(
+          fmt::format("input {} (t = {}) differs in shape from input 0 (coupled points or node "
+                      "loads)",
+                      k, times[k]));
+    }
+  }
+  if (first.coupled.positions.size() != first.coupled.velocities.size()) {
+    throw InputError(fmt::format("input 0: {} positions but {} velocities",
+                                 first.coupled.positions.size(), first.coupled.velocities.size()));
+  }
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (times[k] == t) return inputs[k];
+  }
+  if (inputs.size() == 1) return inputs[0];
+  // The two given times around t, or the two nearest the end t lies beyond.
+  std::vector<std::size_t> order(times.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+  std::size_t lo = 0;
+  while (lo + 2 < order.size() && times[order[lo + 1]] < t)
+    ++lo;
+  const Inputs& a = inputs[order[lo]];
+  const Inputs& b = inputs[order[lo + 1]];
+  const double f = (t - times[order[lo]]) / (times[order[lo + 1]] - times[order[lo]]);
+  Inputs r = a;
+  for (std::size_t k = 0; k < a.coupled.positions.size(); ++k) {
+    r.coupled.positions[k] =
+        a.coupled.positions[k] + f * (b.coupled.positions[k] - a.coupled.positions[k]);
+    r.coupled.velocities[k] =
+        a.coupled.velocities[k] + f * (b.coupled.velocities[k] - a.coupled.velocities[k]);
+  }
+  for (std::size_t l = 0; l < a.node_loads.size(); ++l) {
+    for (std::size_t k = 0; k < a.node_loads[l].size(); ++k)
+      r.node_loads[l][k] = a.node_loads[l][k] + f * (b.node_loads[l][k] - a.node_loads[l][k]);
+  }
+  return r;
+}
+
+void update_states(double t, int n, std::span<const Inputs> inputs,
+                   std::span<const double> input_times, const Parameters& p, ContinuousStates& x,
+                   ConstraintStates& z, OtherStates& other) {
+  (void)n;
+  (void)z;
+  detail::check_parameters(p);
+  if (!std::isfinite(t)) throw InputError(fmt::format("update_states: non-finite time {}", t));
+  detail::check_states(p, x);
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    detail::check_inputs(p, inputs[k],
+                         fmt::format("input {} (t = {})", k,
+                                     k < input_times.size() ? input_times[k] : std::nan("")));
+  }
+  const double dt = p.options.coupling_step;
+  const double t_next = t + dt;
+  const Inputs u0 = interpolate_inputs(inputs, input_times, t);
+  const Inputs u1 = interpolate_inputs(inputs, input_times, t_next);
+  DynamicState& w = detail::prepare_work(p, u0, other);
+  // The node loads are held over the step at the mean of their values at its two ends.
+  for (std::size_t l = 0; l < w.external_node_forces.size(); ++l) {
+    for (std::size_t k = 0; k < w.external_node_forces[l].size(); ++k)
+      w.external_node_forces[l][k] = 0.5 * (u0.node_loads[l][k] + u1.node_loads[l][k]);
+  }
+  w.time = t;
+  w.x = x.x;
+  w.coupled = u0.coupled;
+  p.model->step(w, u1.coupled, dt);
+  x.x = w.x;  // only once the step succeeded
+}
+
+void calc_output(double t, const Inputs& u, const Parameters& p, const ContinuousStates& x,
+                 const ConstraintStates& z, OtherStates& other, Outputs& y) {
+  (void)z;
+  detail::check_parameters(p);
+  if (!std::isfinite(t)) throw InputError(fmt::format("calc_output: non-finite time {}", t));
+  detail::check_states(p, x);
+  detail::check_inputs(p, u, fmt::format("input at t = {}", t));
+  DynamicState& w = detail::prepare_work(p, u, other);
+  w.time = t;
+  w.x = x.x;
+  w.coupled = u.coupled;
+  p.model->evaluate(w);
+  detail::fill_outputs(p, w, y);
+}
+
+void calc_continuous_state_derivative(double t, const Inputs& u, const Parameters& p,
+                                      const ContinuousStates& x, const ConstraintStates& z,
+                                      OtherStates& other, ContinuousStates& dxdt) {
+  (void)z;
+  detail::check_parameters(p);
+  if (!std::isfinite(t))
+    throw InputError(fmt::format("calc_continuous_state_derivative: non-finite time {}", t));
+  detail::check_states(p, x);
+  detail::check_inputs(p, u, fmt::format("input at t = {}", t));
+  DynamicState& w = detail::prepare_work(p, u, other);
+  w.time = t;
+  p.model->state_derivative(t, x.x, u.coupled, dxdt.x, w);
+}
+
+void end(Parameters& p, Inputs& u, ContinuousStates& x, ConstraintStates& z, OtherStates& other,
+         Outputs& y) {
+  p = Parameters{};
+  u = Inputs{};
+  x = ContinuousStates{};
+  z = ConstraintStates{};
+  other = OtherStates{};
+  y = Outputs{};
+}
+
+}  // namespace moorsim::module

@@ -1,0 +1,25 @@
+// Internals shared by the module sources (not installed).
+#pragma once
+
+#include "moorsim/module.hpp"
+
+namespace moorsim::module::detail {
+
+/// Throws InputError unless p has a model, valid options and an identity.
+void check_parameters(const Parameters& p);
+
+/// Throws InputError unless x has the model's size and is finite.
+void check_states(const Parameters& p, const ContinuousStates& x);
+
+/// Throws InputError unless u matches the model (coupled points, node-load shape) and is finite.
+/// `what` names the input in messages ("input at t = 2.5").
+void check_inputs(const Parameters& p, const Inputs& u, const std::string& what);
+
+/// other.work, rebuilt (make_state at u's kinematics) when it was not made for p's model, with u's
+/// node loads set. u must have been checked.
+DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& other);
+
+/// y from an evaluated work state.
+void fill_outputs(const Parameters& p, const DynamicState& work, Outputs& y);
+
+}  // namespace moorsim::module::detail

@@ -1,0 +1,569 @@
+// The module interface: explicit states (trial outputs change nothing, copies step identically),
+// checkpoints, independent instances, linearization (a taut line's transverse frequencies, eq. 1).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <regex>
+
+#include "moorsim/module.hpp"
+#include "support/systems.hpp"
+
+namespace moorsim::module {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+constexpr double kFrequencyRtol = 0.01;  // the criterion: 1% of eq. 1 at N = 50
+constexpr double kDt = 0.01;             // coupling step, s
+
+// OC3 with the hydrodynamic coefficients of ../shared/validation/oc3-hywind/lines.txt.
+System oc3_dynamic(int segments) {
+  System s = moorsim::testing::oc3();
+  LineType& t = s.line_types[0];
+  t.internal_damping = -0.8;
+  t.drag_normal = 1.6;
+  t.added_mass_normal = 1.0;
+  t.drag_axial = 0.1;
+  t.seabed_friction = 0.0;
+  for (Line& l : s.lines)
+    l.segments = segments;
+  return s;
+}
+
+std::shared_ptr<const DynamicModel> oc3_model(int segments = 10) {
+  DynamicsOptions o;
+  o.time_step = 0.002;
+  o.ic_max_time = 0.0;
+  return std::make_shared<const DynamicModel>(oc3_dynamic(segments), o);
+}
+
+// Surge x = amplitude sin(2 pi t / period) of every coupled point.
+Inputs surge(const DynamicModel& m, double t, double amplitude = 5.0, double period = 20.0) {
+  const double w = 2.0 * std::numbers::pi / period;
+  Pose pose;
+  pose.translation.x() = amplitude * std::sin(w * t);
+  Inputs u;
+  u.coupled = m.vessel_kinematics(pose);
+  for (Vec3& v : u.coupled.velocities)
+    v = Vec3(amplitude * w * std::cos(w * t), 0.0, 0.0);
+  return u;
+}
+
+bool bitwise_equal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+bool bitwise_equal(const Outputs& a, const Outputs& b) {
+  return bitwise_equal(pack_outputs(a), pack_outputs(b));
+}
+
+// One module instance with its values, as a glue code holds them.
+struct Instance {
+  Parameters p;
+  Inputs u;
+  ContinuousStates x;
+  ConstraintStates z;
+  OtherStates other;
+  Outputs y;
+  InitOutput info;
+  double t = 0.0;
+  int n = 0;
+
+  explicit Instance(std::shared_ptr<const DynamicModel> model, double amplitude = 5.0)
+      : amplitude_(amplitude) {
+    InitInput in;
+    in.model = std::move(model);
+    in.coupled = surge(*in.model, 0.0, amplitude_).coupled;
+    in.options.coupling_step = kDt;
+    OutputChannel fair;
+    fair.name = "FAIRTEN1";
+    fair.object = ChannelObject::LineNode;
+    fair.id = 1;
+    fair.node = -1;
+    in.channels = {fair};
+    init(in, p, u, x, z, other, y, info);
+  }
+  // One coupling step under the surge motion, with the inputs at t_n and t_{n+1}.
+  void step() {
+    const Inputs next = surge(*p.model, t + kDt, amplitude_);
+    const Inputs inputs[2] = {u, next};
+    const double times[2] = {t, t + kDt};
+    update_states(t, n, inputs, times, p, x, z, other);
+    t = (n + 1) * kDt;
+    ++n;
+    u = next;
+    calc_output(t, u, p, x, z, other, y);
+  }
+
+ private:
+  double amplitude_;
+};
+
+TEST(Module, InitGivesOutputsAtTheInitialState) {
+  const Instance a(oc3_model());
+  ASSERT_EQ(a.y.coupled_forces.size(), 3u);
+  ASSERT_EQ(a.y.channels.size(), 1u);
+  EXPECT_EQ(a.info.channel_names, std::vector<std::string>{"FAIRTEN1"});
+  // The fairlead tension of line 1 is the magnitude of the net force on its end node.
+  EXPECT_GT(a.y.channels[0], 5e5);
+  for (const Vec3& m : a.y.coupled_moments)
+    EXPECT_EQ(m.norm(), 0.0);
+  EXPECT_EQ(a.y.node_positions.size(), 3u);
+  EXPECT_EQ(a.y.node_positions[0].size(), 11u);
+  EXPECT_EQ(a.x.x.size(), a.p.model->state_size());
+}
+
+TEST(Module, TrialCalcOutputLeavesTheStateUnchanged) {
+  Instance a(oc3_model()), b(oc3_model());
+  for (int k = 0; k < 20; ++k) {
+    a.step();
+    b.step();
+  }
+  const Eigen::VectorXd x_before = a.x.x;
+  const Outputs y_before = a.y;
+  // A glue code tries other inputs at the same time.
+  for (const double offset : {-3.0, 0.5, 12.0}) {
+    Inputs trial = a.u;
+    for (Vec3& r : trial.coupled.positions)
+      r.x() += offset;
+    for (Vec3& v : trial.coupled.velocities)
+      v.y() += offset;
+    Outputs y;
+    calc_output(a.t, trial, a.p, a.x, a.z, a.other, y);
+    EXPECT_FALSE(bitwise_equal(y, y_before)) << "a trial input must change the outputs";
+  }
+  EXPECT_TRUE(bitwise_equal(a.x.x, x_before));
+  Outputs again;
+  calc_output(a.t, a.u, a.p, a.x, a.z, a.other, again);
+  EXPECT_TRUE(bitwise_equal(again, y_before));
+  // ... and the next steps do not notice the trials either.
+  for (int k = 0; k < 10; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_TRUE(bitwise_equal(a.x.x, b.x.x));
+  EXPECT_TRUE(bitwise_equal(a.y, b.y));
+}
+
+TEST(Module, UpdateStatesFromACopiedStateIsBitIdentical) {
+  Instance a(oc3_model());
+  for (int k = 0; k < 20; ++k)
+    a.step();
+  // Predict from a copy with extrapolated inputs, then correct: the copy with fresh (empty) other
+  // states steps exactly as the original.
+  const Inputs next = surge(*a.p.model, a.t + kDt);
+  const Inputs inputs[2] = {a.u, next};
+  const double times[2] = {a.t, a.t + kDt};
+  ContinuousStates copy = a.x;
+  OtherStates fresh;
+  ConstraintStates z;
+  update_states(a.t, a.n, inputs, times, a.p, copy, z, fresh);
+  ContinuousStates original = a.x;
+  update_states(a.t, a.n, inputs, times, a.p, original, a.z, a.other);
+  EXPECT_TRUE(bitwise_equal(copy.x, original.x));
+  EXPECT_FALSE(bitwise_equal(copy.x, a.x.x)) << "the step must move the state";
+
+  // A predictor with other inputs, discarded, leaves the corrector's result as a direct step.
+  ContinuousStates predicted = a.x;
+  const Inputs guess[2] = {a.u, surge(*a.p.model, a.t + kDt, 6.0)};
+  update_states(a.t, a.n, guess, times, a.p, predicted, a.z, a.other);
+  ContinuousStates corrected = a.x;
+  update_states(a.t, a.n, inputs, times, a.p, corrected, a.z, a.other);
+  EXPECT_TRUE(bitwise_equal(corrected.x, original.x));
+}
+
+TEST(Module, UpdateStatesIsDynamicModelStep) {
+  const auto model = oc3_model();
+  Instance a(model);
+  DynamicState s = model->make_state(a.u.coupled);
+  s.x = a.x.x;
+  for (int k = 0; k < 10; ++k) {
+    a.step();
+    model->step(s, a.u.coupled, kDt);
+  }
+  EXPECT_TRUE(bitwise_equal(a.x.x, s.x));
+}
+
+TEST(Module, ExtrapolatedInputsStep) {
+  // Inputs at t_{n-1} and t_n, extrapolated to t_{n+1}: the step sees the linear extrapolation.
+  const auto model = oc3_model();
+  Instance a(model), b(model);
+  for (int k = 0; k < 5; ++k) {
+    a.step();
+    b.step();
+  }
+  const Inputs before = surge(*model, a.t - kDt);
+  const Inputs history[2] = {before, a.u};
+  const double history_times[2] = {a.t - kDt, a.t};
+  update_states(a.t, a.n, history, history_times, a.p, a.x, a.z, a.other);
+  Inputs extrapolated = a.u;
+  for (std::size_t k = 0; k < extrapolated.coupled.positions.size(); ++k) {
+    extrapolated.coupled.positions[k] += a.u.coupled.positions[k] - before.coupled.positions[k];
+    extrapolated.coupled.velocities[k] += a.u.coupled.velocities[k] - before.coupled.velocities[k];
+  }
+  const Inputs explicit_inputs[2] = {b.u, extrapolated};
+  const double times[2] = {b.t, b.t + kDt};
+  update_states(b.t, b.n, explicit_inputs, times, b.p, b.x, b.z, b.other);
+  EXPECT_LE((a.x.x - b.x.x).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+TEST(Module, InterpolateInputs) {
+  const auto model = oc3_model();
+  const Inputs u0 = surge(*model, 1.0), u1 = surge(*model, 2.0), u2 = surge(*model, 3.0);
+  const Inputs three[3] = {u2, u0, u1};  // any order
+  const double times[3] = {3.0, 1.0, 2.0};
+  EXPECT_EQ(interpolate_inputs(three, times, 2.0).coupled.positions[0], u1.coupled.positions[0]);
+  const Vec3 mid = interpolate_inputs(three, times, 1.25).coupled.positions[0];
+  EXPECT_NEAR((mid - (0.75 * u0.coupled.positions[0] + 0.25 * u1.coupled.positions[0])).norm(), 0.0,
+              1e-12);
+  const Vec3 beyond = interpolate_inputs(three, times, 3.5).coupled.positions[0];
+  EXPECT_NEAR((beyond - (u2.coupled.positions[0] +
+                         0.5 * (u2.coupled.positions[0] - u1.coupled.positions[0])))
+                  .norm(),
+              0.0, 1e-12);
+  const Vec3 before = interpolate_inputs(three, times, 0.0).coupled.positions[0];
+  EXPECT_NEAR((before - (2.0 * u0.coupled.positions[0] - u1.coupled.positions[0])).norm(), 0.0,
+              1e-12);
+  const Inputs one[1] = {u0};
+  const double t_one[1] = {1.0};
+  EXPECT_EQ(interpolate_inputs(one, t_one, 7.0).coupled.positions[2], u0.coupled.positions[2]);
+  const double equal[3] = {1.0, 1.0, 2.0};
+  EXPECT_THROW(interpolate_inputs(three, equal, 1.5), InputError);
+  const double nan_time[3] = {1.0, std::nan(""), 2.0};
+  EXPECT_THROW(interpolate_inputs(three, nan_time, 1.5), InputError);
+  EXPECT_THROW(interpolate_inputs(std::span<const Inputs>(three, 2), times, 1.5), InputError);
+}
+
+TEST(Module, CheckpointRestoreContinueIsBitwise) {
+  Instance straight(oc3_model());
+  for (int k = 0; k < 60; ++k)
+    straight.step();
+
+  Instance first(oc3_model());
+  for (int k = 0; k < 30; ++k)
+    first.step();
+  const std::vector<std::uint8_t> bytes =
+      save_checkpoint(first.t, first.u, first.p, first.x, first.z);
+  const CheckpointInfo info = read_checkpoint_info(bytes);
+  EXPECT_EQ(info.version, kCheckpointVersion);
+  EXPECT_EQ(info.time, first.t);
+  EXPECT_EQ(info.coupling_step, kDt);
+  EXPECT_EQ(info.model_identity, first.p.model_identity);
+
+  // A new instance of an equal (separately built) model, never initialised, continues the run.
+  const auto model = oc3_model();
+  Parameters p = make_parameters(model, first.p.options, first.p.channels);
+  Inputs u;
+  ContinuousStates x;
+  ConstraintStates z;
+  OtherStates other;
+  const double t = restore_checkpoint(bytes, p, u, x, z, other);
+  EXPECT_EQ(t, first.t);
+  Outputs y;
+  calc_output(t, u, p, x, z, other, y);
+  EXPECT_TRUE(bitwise_equal(y, first.y));
+  double time = t;
+  for (int n = 30; n < 60; ++n) {
+    const Inputs next = surge(*model, time + kDt);
+    const Inputs inputs[2] = {u, next};
+    const double times[2] = {time, time + kDt};
+    update_states(time, n, inputs, times, p, x, z, other);
+    time = (n + 1) * kDt;
+    u = next;
+  }
+  calc_output(time, u, p, x, z, other, y);
+  EXPECT_TRUE(bitwise_equal(x.x, straight.x.x));
+  EXPECT_TRUE(bitwise_equal(y, straight.y));
+
+  // Through a file.
+  const auto path = std::filesystem::temp_directory_path() / "moorsim_module_test.ckpt";
+  save_checkpoint_file(path.string(), first.t, first.u, first.p, first.x, first.z);
+  ContinuousStates xf;
+  EXPECT_EQ(restore_checkpoint_file(path.string(), p, u, xf, z, other), first.t);
+  EXPECT_TRUE(bitwise_equal(xf.x, first.x.x));
+  std::filesystem::remove(path);
+}
+
+// Runs `f` and returns the InputError message it throws ("" if none).
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Module, CheckpointRejectsCorruptAndForeignData) {
+  Instance a(oc3_model());
+  a.step();
+  std::vector<std::uint8_t> bytes = save_checkpoint(a.t, a.u, a.p, a.x, a.z);
+  Inputs u = a.u;
+  ContinuousStates x = a.x;
+  ConstraintStates z;
+  OtherStates other;
+  const auto restore = [&](const std::vector<std::uint8_t>& b, const Parameters& p) {
+    return input_error([&] { restore_checkpoint(b, p, u, x, z, other); });
+  };
+  std::vector<std::uint8_t> flipped = bytes;
+  flipped[40] ^= 0x01;
+  EXPECT_TRUE(std::regex_search(restore(flipped, a.p), std::regex("checksum")));
+  EXPECT_TRUE(std::regex_search(restore({bytes.begin(), bytes.begin() + 30}, a.p),
+                                std::regex("checksum|truncated|magic")));
+  EXPECT_TRUE(std::regex_search(restore({}, a.p), std::regex("magic")));
+  std::vector<std::uint8_t> garbage(bytes.size(), 0x55);
+  EXPECT_TRUE(std::regex_search(restore(garbage, a.p), std::regex("magic")));
+  // A model with another segment count (or any other number) is a different model.
+  const Parameters other_model = make_parameters(oc3_model(12), a.p.options);
+  EXPECT_TRUE(std::regex_search(restore(bytes, other_model), std::regex("another model")));
+  EXPECT_TRUE(bitwise_equal(x.x, a.x.x)) << "a failed restore leaves the states unchanged";
+  EXPECT_TRUE(std::regex_search(
+      input_error([&] { restore_checkpoint_file("/nonexistent/dir/x.ckpt", a.p, u, x, z, other); }),
+      std::regex("/nonexistent/dir/x.ckpt")));
+}
+
+TEST(Module, TwoInstancesInterleavedMatchEachAlone) {
+  // Different systems and motions, stepped alone and then interleaved.
+  const auto run_alone = [](int segments, double amplitude, int steps) {
+    Instance i(oc3_model(segments), amplitude);
+    for (int k = 0; k < steps; ++k)
+      i.step();
+    return std::pair{i.x.x, pack_outputs(i.y)};
+  };
+  const auto [xa, ya] = run_alone(10, 5.0, 40);
+  const auto [xb, yb] = run_alone(8, 2.0, 40);
+  Instance a(oc3_model(10), 5.0), b(oc3_model(8), 2.0);
+  for (int k = 0; k < 40; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_TRUE(bitwise_equal(a.x.x, xa));
+  EXPECT_TRUE(bitwise_equal(pack_outputs(a.y), ya));
+  EXPECT_TRUE(bitwise_equal(b.x.x, xb));
+  EXPECT_TRUE(bitwise_equal(pack_outputs(b.y), yb));
+  // Two instances sharing one (immutable) model do not interfere either.
+  const auto shared = oc3_model(10);
+  Instance c(shared, 5.0), d(shared, 2.0);
+  for (int k = 0; k < 40; ++k) {
+    c.step();
+    d.step();
+  }
+  EXPECT_TRUE(bitwise_equal(c.x.x, xa));
+}
+
+TEST(Module, NodeLoadsActOnNodesAndCoupledPoints) {
+  DynamicsOptions o;
+  o.time_step = 0.002;
+  o.ic_max_time = 0.0;
+  System s = oc3_dynamic(10);
+  s.environment.water_density = 0.0;  // no added mass: the nodal mass is m l0
+  const auto model = std::make_shared<const DynamicModel>(s, o);
+  Instance a(model);
+  Inputs loaded = a.u;
+  loaded.node_loads.assign(3, std::vector<Vec3>(11, Vec3::Zero()));
+  const Vec3 load(1000.0, -2000.0, 500.0);
+  loaded.node_loads[0][10] = load;  // line 1, end B: on the coupled point
+  loaded.node_loads[1][4] = load;   // line 2, interior node 4
+  Outputs y;
+  calc_output(a.t, loaded, a.p, a.x, a.z, a.other, y);
+  EXPECT_LE((y.coupled_forces[0] - a.y.coupled_forces[0] - load).norm(), 1e-6);
+  EXPECT_LE((y.coupled_forces[1] - a.y.coupled_forces[1]).norm(), 1e-9);
+  ContinuousStates with, without;
+  calc_continuous_state_derivative(a.t, loaded, a.p, a.x, a.z, a.other, with);
+  calc_continuous_state_derivative(a.t, a.u, a.p, a.x, a.z, a.other, without);
+  const auto& line = model->lines()[1];
+  const Eigen::Index acc = line.offset + 3 * (line.segments - 1) + 3 * (4 - 1);
+  const double node_mass = line.mass_per_length * line.segment_length;
+  EXPECT_LE((with.x.segment<3>(acc) - without.x.segment<3>(acc) - load / node_mass).norm(),
+            1e-9 * load.norm() / node_mass);
+  // Loads of the wrong shape or non-finite are refused.
+  Inputs bad = loaded;
+  bad.node_loads[2].pop_back();
+  EXPECT_THROW(calc_output(a.t, bad, a.p, a.x, a.z, a.other, y), InputError);
+  bad = loaded;
+  bad.node_loads[0][3].x() = std::nan("");
+  EXPECT_THROW(calc_output(a.t, bad, a.p, a.x, a.z, a.other, y), InputError);
+  // Steps take them (held at the mean of the step's ends) and checkpoints keep them.
+  const Inputs inputs[2] = {loaded, loaded};
+  const double times[2] = {a.t, a.t + kDt};
+  ContinuousStates x = a.x;
+  update_states(a.t, 0, inputs, times, a.p, x, a.z, a.other);
+  const auto bytes = save_checkpoint(a.t, loaded, a.p, a.x, a.z);
+  Inputs u;
+  ContinuousStates xr;
+  ConstraintStates z;
+  OtherStates other;
+  restore_checkpoint(bytes, a.p, u, xr, z, other);
+  ASSERT_EQ(u.node_loads.size(), 3u);
+  EXPECT_EQ(u.node_loads[1][4], load);
+}
+
+TEST(Module, RejectsInvalidArguments) {
+  const auto model = oc3_model();
+  Instance a(model);
+  InitInput in;
+  Parameters p;
+  Inputs u;
+  ContinuousStates x;
+  ConstraintStates z;
+  OtherStates other;
+  Outputs y;
+  InitOutput out;
+  EXPECT_TRUE(std::regex_search(input_error([&] { init(in, p, u, x, z, other, y, out); }),
+                                std::regex("null")));
+  in.model = model;
+  in.options.coupling_step = -1.0;
+  EXPECT_TRUE(std::regex_search(input_error([&] { init(in, p, u, x, z, other, y, out); }),
+                                std::regex("coupling step")));
+  // Functions on parameters that were never initialised.
+  EXPECT_TRUE(std::regex_search(input_error([&] { calc_output(0.0, a.u, p, a.x, z, other, y); }),
+                                std::regex("init")));
+  // Wrong sizes and non-finite values.
+  ContinuousStates short_x{a.x.x.head(5)};
+  EXPECT_TRUE(std::regex_search(
+      input_error([&] { calc_output(0.0, a.u, a.p, short_x, z, other, y); }), std::regex("size")));
+  ContinuousStates nan_x = a.x;
+  nan_x.x[3] = std::nan("");
+  EXPECT_THROW(calc_output(0.0, a.u, a.p, nan_x, z, other, y), InputError);
+  Inputs nan_u = a.u;
+  nan_u.coupled.velocities[1].z() = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(
+      std::regex_search(input_error([&] { calc_output(0.0, nan_u, a.p, a.x, z, other, y); }),
+                        std::regex("coupled point 4: non-finite")));
+  const Inputs inputs[1] = {nan_u};
+  const double times[1] = {0.0};
+  ContinuousStates kept = a.x;
+  EXPECT_THROW(update_states(0.0, 0, inputs, times, a.p, kept, z, other), InputError);
+  EXPECT_TRUE(bitwise_equal(kept.x, a.x.x));
+  EXPECT_THROW(calc_output(std::nan(""), a.u, a.p, a.x, z, other, y), InputError);
+  OutputChannel c;
+  c.name = "L9N0T";
+  c.object = ChannelObject::LineNode;
+  c.id = 9;
+  EXPECT_TRUE(std::regex_search(input_error([&] { make_parameters(model, {}, {c}); }),
+                                std::regex("L9N0T: no line 9")));
+  LinearizationOptions lo;
+  lo.relative_step = 0.0;
+  EXPECT_THROW(linearize(0.0, a.u, a.p, a.x, a.z, a.other, lo), InputError);
+}
+
+// A horizontal line between two fixed points in vacuum without gravity (gravity 1e-12 m/s^2, no
+// water), as tests/validation/lumped_mass_validation_test.cpp.
+struct TautLine {
+  double length = 100.0;  // unstretched, m
+  double span = 101.0;    // distance between the fixed ends, m
+  double ea = 1.0e7;      // N
+  double mass = 10.0;     // kg/m
+  int segments = 50;
+};
+
+System taut_system(const TautLine& t) {
+  System s;
+  s.environment.depth = 1000.0;
+  s.environment.gravity = 1e-12;
+  s.environment.water_density = 0.0;
+  LineType type;
+  type.name = "taut";
+  type.diameter = 0.05;
+  type.mass_per_length = t.mass;
+  type.axial_stiffness = t.ea;
+  s.line_types.push_back(type);
+  Point a, b;
+  a.id = 1;
+  a.position = {0.0, 0.0, -100.0};
+  b.id = 2;
+  b.position = {t.span, 0.0, -100.0};
+  s.points = {a, b};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = t.length;
+  l.segments = t.segments;
+  s.lines.push_back(l);
+  return s;
+}
+
+TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {
+  const TautLine t;
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  InitInput in;
+  in.model = std::make_shared<const DynamicModel>(taut_system(t), o);
+  in.options.relax = false;
+  Parameters p;
+  Inputs u;
+  ContinuousStates x;
+  ConstraintStates z;
+  OtherStates other;
+  Outputs y;
+  InitOutput out;
+  init(in, p, u, x, z, other, y, out);
+  // The straight equilibrium (the catenary start of a weightless line is straight up to round-off).
+  for (int i = 1; i < t.segments; ++i)
+    x.x.segment<3>(3 * (i - 1)) = Vec3(t.span * i / t.segments, 0.0, -100.0);
+  const Linearization lin = linearize(0.0, u, p, x, z, other);
+  ASSERT_EQ(lin.dXdx.rows(), 6 * (t.segments - 1));
+  EXPECT_LE(lin.xdot_op.lpNorm<Eigen::Infinity>(), 1e-6);
+  EXPECT_EQ(lin.dXdu.cols(), 0);  // two fixed points: no inputs
+
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(lin.dXdx, false);
+  ASSERT_EQ(eig.info(), Eigen::Success);
+  std::vector<double> f;
+  for (Eigen::Index k = 0; k < eig.eigenvalues().size(); ++k) {
+    const std::complex<double> l = eig.eigenvalues()[k];
+    EXPECT_LE(std::abs(l.real()), 1e-5 * std::abs(l)) << "undamped: purely imaginary eigenvalues";
+    if (l.imag() > 0.0) f.push_back(l.imag() / (2.0 * std::numbers::pi));
+  }
+  std::sort(f.begin(), f.end());
+  ASSERT_GE(f.size(), 4u);
+  // eq. 1 with the stretched length between the ends and the mass per stretched length; every
+  // transverse mode appears twice (in y and in z).
+  const double tension = t.ea * (t.span / t.length - 1.0);
+  const double mu = t.mass * t.length / t.span;
+  for (int mode = 1; mode <= 2; ++mode) {
+    const double expected = mode / (2.0 * t.span) * std::sqrt(tension / mu);
+    for (int k = 0; k < 2; ++k) {
+      const double got = f[static_cast<std::size_t>(2 * (mode - 1) + k)];
+      std::printf("taut line N=%d: transverse mode %d from dX/dx %.6f Hz, eq. 1 %.6f Hz (%.3f%%)\n",
+                  t.segments, mode, got, expected, 100.0 * (got / expected - 1.0));
+      EXPECT_NEAR(got, expected, kFrequencyRtol * expected);
+    }
+  }
+  // The position rows of dX/dx are [0 I]: d(position rate)/d(velocity) = I.
+  const Eigen::Index nq = 3 * (t.segments - 1);
+  EXPECT_LE((lin.dXdx.block(0, nq, nq, nq) - Eigen::MatrixXd::Identity(nq, nq)).norm(), 1e-9);
+  EXPECT_LE(lin.dXdx.block(0, 0, nq, nq).norm(), 1e-9);
+  EXPECT_EQ(lin.x_names[0], "line 1 node 1 position x (m)");
+  EXPECT_EQ(lin.x_names[static_cast<std::size_t>(nq)], "line 1 node 1 velocity x (m/s)");
+}
+
+TEST(Module, LinearizationOfTheCoupledSystem) {
+  Instance a(oc3_model(6));
+  const Linearization lin = linearize(a.t, a.u, a.p, a.x, a.z, a.other);
+  const auto nx = a.x.x.size();
+  EXPECT_EQ(lin.dXdx.rows(), nx);
+  EXPECT_EQ(lin.dXdu.cols(), 18);  // 3 coupled points x (position, velocity)
+  EXPECT_EQ(lin.dYdu.rows(), lin.y_op.size());
+  EXPECT_EQ(lin.u_names.size(), 18u);
+  EXPECT_EQ(lin.u_names[0], "point 2 position x (m)");
+  EXPECT_EQ(lin.y_names.size(), static_cast<std::size_t>(lin.y_op.size()));
+  EXPECT_TRUE(bitwise_equal(lin.y_op, pack_outputs(a.y)));
+  // The surge stiffness of the fairlead force on its own point: pulling the fairlead out along the
+  // line increases the force pulling it back (dFx/dx < 0 for line 1, which runs along +x).
+  EXPECT_LT(lin.dYdu(0, 0), 0.0);
+  // The node positions in y are x's positions: dY/dx has identity entries there.
+  const auto row = static_cast<Eigen::Index>(18 + 3);  // line 1 node 1 position x
+  EXPECT_NEAR(lin.dYdx(row, 0), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace moorsim::module

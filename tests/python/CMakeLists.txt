@@ -1,0 +1,26 @@
+# Tests of the Python package (label "python"): the pytest suite, and the Python examples run as
+# tests. Added from bindings/python/CMakeLists.txt, which sets MOORSIM_PYTHON_PACKAGE_DIR. The
+# extension cannot load into an interpreter without the sanitizer runtime, hence "nosan".
+set(_moorsim_python_env
+    "PYTHONPATH=${MOORSIM_PYTHON_PACKAGE_DIR};MOORSIM_PYTHON_PACKAGE_DIR=${MOORSIM_PYTHON_PACKAGE_DIR};MOORSIM_SHARED_DIR=${MOORSIM_SHARED_DIR};MOORSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+
+add_test(NAME python_tests
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
+                 --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-tmp)
+set_tests_properties(python_tests PROPERTIES LABELS "python;nosan" ENVIRONMENT "${_moorsim_python_env}")
+
+# examples/python/oc3.py: the OC3 surge run printed with %.17g (compared with the C, C++ and Fortran
+# examples' output elsewhere).
+add_test(NAME example_python_oc3
+         COMMAND ${MOORSIM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/oc3.py
+                 ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt)
+set_tests_properties(example_python_oc3 PROPERTIES LABELS "python;example;nosan"
+                     ENVIRONMENT "${_moorsim_python_env}")
+
+# examples/python/oc4_notebook.py: OC4 statics, line plots and a 60 s surge response as PNG files.
+set(_oc4_out "${CMAKE_CURRENT_BINARY_DIR}/oc4_notebook")
+add_test(NAME example_python_oc4_notebook
+         COMMAND ${MOORSIM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/oc4_notebook.py
+                 ${_oc4_out})
+set_tests_properties(example_python_oc4_notebook PROPERTIES LABELS "python;example;nosan"
+                     ENVIRONMENT "${_moorsim_python_env}")

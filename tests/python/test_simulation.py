@@ -1,0 +1,215 @@
+"""The lumped-mass model in time: System.simulate(), Simulation step by step, the module interface,
+and the OC3 example.
+"""
+
+import math
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import moorsim
+from conftest import OC3_MOORDYN_DECK, SOURCE_DIR
+
+DT = 0.01
+
+
+def surge_motion(system, times, amplitude=5.0, period=20.0):
+    """Positions (n, 3 num_coupled) of the coupled points under x = A sin(2 pi t / T)."""
+    return np.array(
+        [system.coupled_positions([amplitude * math.sin(2 * math.pi * t / period), 0, 0, 0, 0, 0]).ravel()
+         for t in times]
+    )
+
+
+@pytest.fixture(scope="module")
+def two_seconds(oc3_lines):
+    times = np.arange(0.0, 2.0 + DT / 2, DT)
+    positions = surge_motion(oc3_lines, times)
+    return times, positions, oc3_lines.simulate(times, positions)
+
+
+def test_simulate_shapes_and_values(oc3_lines, two_seconds):
+    times, _, out = two_seconds
+    n = len(times)
+    assert n == 201
+    np.testing.assert_array_equal(out.time, times)
+    assert out.names == oc3_lines.output_channels == [
+        "FAIRTEN1", "ANCHTEN1", "FAIRTEN2", "ANCHTEN2", "FAIRTEN3", "ANCHTEN3"]
+    assert out.units == ["(N)"] * 6
+    assert set(out.channels) == set(out.names)
+    for name, series in out.channels.items():
+        assert series.shape == (n,), name
+        assert np.all(np.isfinite(series)), name
+        assert np.all(series > 0), name
+    assert out.values.shape == (n, 6)
+    assert out.relaxation["relaxed"] and out.relaxation["converged"]
+    assert out.mooring_time_step == pytest.approx(0.002)
+    # A surge toward +x, where line 1's anchor lies, slackens line 1 and stretches lines 2 and 3.
+    assert out["FAIRTEN1"][-1] < out["FAIRTEN1"][0]
+    assert out["fairten2"][-1] > out["FAIRTEN2"][0]
+    assert "FairTen3" in out and "FAIRTEN9" not in out
+    with pytest.raises(KeyError):
+        out["FAIRTEN9"]
+
+
+def test_finite_difference_velocities_match_numpy_gradient(two_seconds):
+    times, positions, _ = two_seconds
+    uneven = np.concatenate([times[:50], times[50:] + 0.003 * np.sin(times[50:])])
+    for t in (times, uneven):
+        v = moorsim.finite_difference_velocities(t, positions)
+        np.testing.assert_allclose(v, np.gradient(positions, t, axis=0), rtol=1e-12, atol=1e-12)
+    v3 = moorsim.finite_difference_velocities(times, positions.reshape(len(times), 3, 3))
+    assert v3.shape == (len(times), 3, 3)
+
+
+def test_step_by_step_equals_simulate(oc3_lines, two_seconds):
+    times, positions, out = two_seconds
+    velocities = moorsim.finite_difference_velocities(times, positions)
+    sim = moorsim.Simulation(oc3_lines, positions[0], velocities[0])
+    assert sim.relaxation == out.relaxation
+    rows = [sim.channels()]
+    for k in range(1, len(times)):
+        forces = sim.step(times[k] - times[k - 1], positions[k], velocities[k])
+        assert forces.shape == (3, 3)
+        rows.append(sim.channels())
+    for name in out.names:
+        np.testing.assert_array_equal([r[name] for r in rows], out[name], err_msg=name)
+    np.testing.assert_array_equal(sim.fairlead_tensions(), out.values[-1, [0, 2, 4]])
+    assert sim.time == pytest.approx(times[-1])
+    # Explicit velocities equal to the default finite differences give the same run.
+    again = oc3_lines.simulate(times, positions.reshape(len(times), 3, 3), velocities)
+    np.testing.assert_array_equal(again.values, out.values)
+
+
+def test_simulation_state_access(oc3_lines):
+    sim = moorsim.Simulation(oc3_lines, relax=False)
+    assert not sim.relaxation["relaxed"]
+    assert sim.node_positions(0).shape == (21, 3)
+    assert sim.segment_tensions(1).shape == (20,)
+    assert sim.point_positions.shape == (6, 3)
+    np.testing.assert_array_equal(sim.coupled_positions, oc3_lines.coupled_positions())
+    np.testing.assert_array_equal(sim.node_positions(0)[-1], oc3_lines.coupled_positions()[0])
+    np.testing.assert_allclose(
+        np.linalg.norm(sim.coupled_forces(), axis=1), sim.fairlead_tensions(), rtol=1e-12)
+    assert sim.state_vector.shape == (3 * 2 * 3 * 19,)
+    step, term = sim.stable_time_step()
+    assert step > 0.002 and "line" in term
+    assert sim.mooring_time_step(0.01) == pytest.approx(0.002)
+    with pytest.raises(IndexError):
+        sim.node_positions(3)
+
+
+def test_module_interface_matches_simulation(oc3_lines):
+    r0 = oc3_lines.coupled_positions()
+    w = 2 * math.pi / 20
+
+    def u(t):
+        p, v = r0.copy(), np.zeros_like(r0)
+        p[:, 0] += 5 * math.sin(w * t)
+        v[:, 0] = 5 * w * math.cos(w * t)
+        return p, v
+
+    module = moorsim.Module(oc3_lines, *u(0.0), coupling_step=DT)
+    sim = moorsim.Simulation(oc3_lines, *u(0.0))
+    assert module.relaxation == sim.relaxation
+    np.testing.assert_array_equal(module.states, sim.state_vector)
+    for k in range(1, 101):
+        t = (k - 1) * DT
+        module.update_states(t, [t, t + DT], [u(t)[0], u(k * DT)[0]], [u(t)[1], u(k * DT)[1]])
+        sim.step(DT, *u(k * DT))
+    np.testing.assert_array_equal(module.states, sim.state_vector)
+    y = module.calc_output(1.0, *u(1.0))
+    np.testing.assert_array_equal(y.coupled_forces, sim.coupled_forces())
+    np.testing.assert_array_equal(y.channel_values[[0, 2, 4]], sim.fairlead_tensions())
+    assert y.channel_names == oc3_lines.output_channels
+    assert len(y.node_positions) == 3 and y.node_positions[2].shape == (21, 3)
+    np.testing.assert_array_equal(module.inputs[0], u(1.0)[0])
+
+
+def test_module_calc_output_leaves_states_alone(oc3_lines):
+    module = moorsim.Module(oc3_lines, relax=False, channels=["FairTen1"])
+    before = module.states
+    r0 = oc3_lines.coupled_positions()
+    first = module.calc_output(0.0, r0)
+    module.calc_output(0.0, r0 + [3.0, 0.0, 0.0])
+    np.testing.assert_array_equal(module.states, before)
+    np.testing.assert_array_equal(module.calc_output(0.0, r0).channel_values, first.channel_values)
+    assert first.channels == {"FAIRTEN1": first.channel_values[0]}
+    dxdt = module.state_derivative(0.0, r0)
+    assert dxdt.shape == before.shape and np.all(np.isfinite(dxdt))
+    with pytest.raises(moorsim.InputError, match="FAIRTEN7"):
+        moorsim.Module(oc3_lines, relax=False, channels=["FAIRTEN7"])
+
+
+def test_module_checkpoint_round_trip(oc3_lines, tmp_path):
+    r0 = oc3_lines.coupled_positions()
+    module = moorsim.Module(oc3_lines, coupling_step=DT)
+
+    def run(start, steps):
+        for k in range(start, start + steps):
+            t = k * DT
+            p0 = r0 + [0.1 * t, 0, 0]
+            p1 = r0 + [0.1 * (t + DT), 0, 0]
+            module.update_states(t, [t, t + DT], [p0, p1], [[[0.1, 0, 0]] * 3] * 2)
+        return module.states
+
+    run(0, 20)
+    saved = module.save_checkpoint(20 * DT)
+    info = moorsim.Module.checkpoint_info(saved)
+    assert info["time"] == pytest.approx(0.2) and info["state_size"] == module.states.size
+    assert info["model_identity"] == module.model_identity
+    module.save_checkpoint_file(tmp_path / "run.chk", 20 * DT)
+    first = run(20, 20)
+    assert module.restore_checkpoint(saved) == pytest.approx(0.2)
+    np.testing.assert_array_equal(run(20, 20), first)
+    assert module.restore_checkpoint_file(tmp_path / "run.chk") == pytest.approx(0.2)
+    np.testing.assert_array_equal(run(20, 20), first)
+    with pytest.raises(moorsim.InputError):
+        module.restore_checkpoint(saved[:-1] + bytes([saved[-1] ^ 1]))
+    module.end()
+    with pytest.raises(moorsim.Error, match="ended"):
+        module.states
+
+
+def test_module_linearization(oc3_lines):
+    module = moorsim.Module(oc3_lines, relax=False)
+    r0 = oc3_lines.coupled_positions()
+    lin = module.linearize(0.0, r0)
+    nx, nu = module.states.size, 18
+    ny = 18 + 2 * 3 * 21 * 3 + len(module.channel_names)
+    assert lin.dXdx.shape == (nx, nx) and lin.dXdu.shape == (nx, nu)
+    assert lin.dYdx.shape == (ny, nx) and lin.dYdu.shape == (ny, nu)
+    assert len(lin.x_names) == nx and len(lin.u_names) == nu and len(lin.y_names) == ny
+    assert np.all(np.isfinite(lin.dXdx))
+
+
+def test_oc3_example_prints_the_module_run(oc3_lines):
+    """examples/python/oc3.py prints FAIRTEN<id> %.17g at t = 10 s; the same run through Simulation
+    gives the same numbers (to 1e-12 relative, the tolerance between the languages' examples)."""
+    script = SOURCE_DIR / "examples" / "python" / "oc3.py"
+    proc = subprocess.run([sys.executable, str(script), str(OC3_MOORDYN_DECK)],
+                          capture_output=True, text=True, timeout=600, check=True)
+    printed = {}
+    for line in proc.stdout.splitlines():
+        name, value = line.split()
+        assert re.fullmatch(r"FAIRTEN\d+", name)
+        printed[name] = float(value)
+        assert float(value) == float("%.17g" % float(value))
+    assert list(printed) == ["FAIRTEN1", "FAIRTEN2", "FAIRTEN3"]
+
+    r0 = oc3_lines.coupled_positions()
+    w = 2 * math.pi / 20
+
+    def u(t):
+        p, v = r0.copy(), np.zeros_like(r0)
+        p[:, 0] += 5 * math.sin(w * t)
+        v[:, 0] = 5 * w * math.cos(w * t)
+        return p, v
+
+    sim = moorsim.Simulation(oc3_lines, *u(0.0))
+    for k in range(1, 1001):
+        sim.step(DT, *u(k * DT))
+    np.testing.assert_allclose(list(printed.values()), sim.fairlead_tensions(), rtol=1e-12, atol=0)
