@@ -38,7 +38,9 @@ install(FILES moorsim.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/moorsim/fortran)
 
 if(MOORSIM_BUILD_TESTS)
   add_executable(moorsim_fortran_test moorsim_fortran_test.f90)
-  target_compile_options(moorsim_fortran_test PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize})
+  # The test compares reals exactly on purpose (bit-identical continuation, exact zeros).
+  target_compile_options(moorsim_fortran_test PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize}
+                         $<$<Fortran_COMPILER_ID:GNU>:-Wno-compare-reals>)
   target_link_options(moorsim_fortran_test PRIVATE ${_moorsim_sanitize})
   target_link_libraries(moorsim_fortran_test PRIVATE moorsim_fortran)
   add_test(NAME fortran_binding_test

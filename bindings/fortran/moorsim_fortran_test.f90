@@ -1,7 +1,8 @@
 !> Tests of the Fortran binding: strings, optional arguments (NULL in C), checkpoints, and error
 !> statuses for a null handle, a bad index and non-finite input. Argument: the OC3 MoorDyn deck.
 program moorsim_fortran_test
-  use, intrinsic :: iso_c_binding, only: c_int, c_double, c_ptr, c_null_ptr, c_size_t, c_int8_t
+  use, intrinsic :: iso_c_binding, only: c_int, c_double, c_ptr, c_null_ptr, c_size_t, c_int8_t, &
+                                         c_int64_t
   use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_quiet_nan
   use moorsim
   implicit none
@@ -11,7 +12,7 @@ program moorsim_fortran_test
   character(len=32) :: name
   character(len=4) :: short_name
   integer(c_int) :: n, relaxed, converged
-  integer(c_size_t) :: size
+  integer(c_size_t) :: nbytes = 0
   integer(c_int8_t), allocatable :: bytes(:)
   real(c_double) :: nan, t, tension, tension_again, simulated, positions(9), velocities(9), &
                     forces(9), moments(9), load(6), offset(6) = 0.0_c_double
@@ -54,22 +55,22 @@ program moorsim_fortran_test
   call expect(moorsim_dynamics_step(h, 0.0_c_double, 0.01_c_double, positions, velocities) &
               == MOORSIM_OK, 'step without forces')
   call expect(moorsim_module_calc_output(h, 0.01_c_double, positions, velocities, forces, moments) &
-              == MOORSIM_OK .and. moments(1) == 0.0_c_double, 'calc_output')
+              == MOORSIM_OK .and. abs(moments(1)) <= 0.0_c_double, 'calc_output')
   ! Checkpoint: the size first (buffer left out), then save, step, restore.
-  call expect(moorsim_checkpoint_save(h, capacity=0_c_size_t, size=size) == MOORSIM_OK &
-              .and. size > 0, 'checkpoint size')
-  allocate (bytes(size))
-  call expect(moorsim_checkpoint_save(h, bytes, size, size) == MOORSIM_OK, 'checkpoint save')
+  call expect(moorsim_checkpoint_save(h, capacity=0_c_size_t, size=nbytes) == MOORSIM_OK &
+              .and. nbytes > 0, 'checkpoint size')
+  allocate (bytes(nbytes))
+  call expect(moorsim_checkpoint_save(h, bytes, nbytes, nbytes) == MOORSIM_OK, 'checkpoint save')
   call expect(moorsim_dynamics_step(h, 0.01_c_double, 0.01_c_double, positions, velocities, &
                                     forces) == MOORSIM_OK, 'step')
   call expect(moorsim_dynamics_fairlead_tension(h, 0, tension) == MOORSIM_OK, 'tension')
-  call expect(moorsim_checkpoint_restore(h, bytes, size) == MOORSIM_OK, 'restore')
+  call expect(moorsim_checkpoint_restore(h, bytes, nbytes) == MOORSIM_OK, 'restore')
   call expect(moorsim_dynamics_time(h, t) == MOORSIM_OK .and. abs(t - 0.01_c_double) < 1e-12_c_double, &
               'restored time')
   call expect(moorsim_dynamics_step(h, 0.01_c_double, 0.01_c_double, positions, velocities, &
                                     forces) == MOORSIM_OK, 'step again')
   call expect(moorsim_dynamics_fairlead_tension(h, 0, tension_again) == MOORSIM_OK &
-              .and. tension_again == tension, 'bit-identical continuation')
+              .and. same_bits(tension_again, tension), 'bit-identical continuation')
   ! Non-finite input and a bad node index.
   positions(2) = nan
   call expect(moorsim_dynamics_step(h, 0.02_c_double, 0.01_c_double, positions, velocities) &
@@ -85,6 +86,12 @@ program moorsim_fortran_test
   write (*, '(a)') 'all Fortran binding checks passed'
 
 contains
+
+  ! Bitwise equality of two doubles.
+  logical function same_bits(a, b)
+    real(c_double), intent(in) :: a, b
+    same_bits = transfer(a, 0_c_int64_t) == transfer(b, 0_c_int64_t)
+  end function
 
   subroutine expect(condition, what)
     logical, intent(in) :: condition

@@ -61,8 +61,16 @@ struct Parameters {
 /// Continuous states x (paper eq. 35): per line the interior node positions r_2..N then velocities,
 /// 3 (N-1) each, then per free point its position and velocity (DynamicState::x's layout), in m and
 /// m/s.
+///
+/// With seabed friction (Environment::friction_axial or friction_transverse > 0) the state also
+/// carries the friction anchors: per line N+1 points where the grounded nodes stick (m, world
+/// frame), updated once per mooring step (a discrete state in FAST's terms, with no differential
+/// equation; carried here so that a copy of the states is the complete state). Empty: every node
+/// sticks where it is (the start of DynamicModel::make_state); without friction they stay empty.
+/// Linearization holds them fixed.
 struct ContinuousStates {
   Eigen::VectorXd x;
+  std::vector<std::vector<Eigen::Vector3d>> friction_anchors;
 };
 
 /// Constraint states z (paper eq. 34): the coefficients A, B, C, D of the cubic splines through the
@@ -125,9 +133,9 @@ struct InitOutput {
   std::vector<std::string> channel_names, channel_units;
 };
 
-/// Hash (64-bit FNV-1a over the values' bytes) of the model's environment, line types, points,
-/// lines and dynamics options - everything that affects the motion, not names of sources or output
-/// flags. Two models with equal identities give the same trajectories.
+/// Hash (64-bit FNV-1a over the values' bytes) of the model's environment (seabed grid and friction
+/// included), line types, points, lines and dynamics options - everything that affects the motion,
+/// not names, sources or output flags. Two models with equal identities give the same trajectories.
 std::uint64_t model_identity(const DynamicModel& model);
 
 /// Builds the parameters of an instance without initial states (for restore_checkpoint into a new
@@ -212,7 +220,7 @@ Inputs unpack_inputs(const Parameters& p, const Eigen::VectorXd& flat, bool with
 Eigen::VectorXd pack_outputs(const Outputs& y);
 
 /// The checkpoint format version written by save_checkpoint().
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 /// What a checkpoint's header says.
 struct CheckpointInfo {
@@ -225,8 +233,9 @@ struct CheckpointInfo {
 };
 
 /// Saves the complete state of a run at time t: the inputs u at t (the start of the next
-/// update_states), x and z, with the format version, the model identity and the coupling step, as
-/// little-endian bytes ending in a checksum. Throws InputError when the sizes do not match p.
+/// update_states), x (with its friction anchors) and z, with the format version, the model identity
+/// and the coupling step, as little-endian bytes ending in a checksum. Throws InputError when the
+/// sizes do not match p.
 std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Parameters& p,
                                           const ContinuousStates& x, const ConstraintStates& z);
 

@@ -3,7 +3,8 @@
 //
 // Layout (u64/f64 little-endian):
 //   "MOORSIMC" | u32 version | u64 model identity | f64 time | f64 coupling step
-//   | u64 nx | nx f64 (x) | u64 nz (0: no constraint states yet)
+//   | u64 nx | nx f64 (x) | u64 lines with friction anchors (0: none)
+//   | per line: u64 nodes, nodes x 3 f64 | u64 nz (0: no constraint states yet)
 //   | u64 nc | nc x 3 f64 positions | nc x 3 f64 velocities
 //   | u8 has node loads | [u64 lines | per line: u64 nodes, nodes x 3 f64]
 //   | u64 checksum of everything before it
@@ -133,6 +134,12 @@ Contents read_all(std::span<const std::uint8_t> bytes) {
   for (std::size_t k = 0; k < nx; ++k)
     c.x.x[static_cast<Eigen::Index>(k)] = r.f64();
   c.info.state_size = nx;
+  c.x.friction_anchors.resize(r.count(8, "friction anchor line"));
+  for (auto& line : c.x.friction_anchors) {
+    line.resize(r.count(24, "friction anchor"));
+    for (auto& a : line)
+      a = r.vec3();
+  }
   const std::uint64_t nz = r.u64();
   if (nz != 0) throw InputError(fmt::format("checkpoint has {} constraint states, expected 0", nz));
   const std::size_t nc = r.count(48, "coupled point");
@@ -178,6 +185,12 @@ std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Param
   w.u64(static_cast<std::uint64_t>(x.x.size()));
   for (Eigen::Index k = 0; k < x.x.size(); ++k)
     w.f64(x.x[k]);
+  w.u64(x.friction_anchors.size());
+  for (const auto& line : x.friction_anchors) {
+    w.u64(line.size());
+    for (const auto& a : line)
+      w.vec3(a);
+  }
   w.u64(0);  // constraint states (eq. 34): none yet
   w.u64(u.coupled.positions.size());
   for (const auto& v : u.coupled.positions)
@@ -214,9 +227,7 @@ double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters&
   detail::check_states(p, c.x);
   detail::check_inputs(p, c.u, "checkpoint inputs");
   DynamicState& w = detail::prepare_work(p, c.u, other);
-  w.time = c.info.time;
-  w.x = c.x.x;
-  w.coupled = c.u.coupled;
+  detail::load_states(p, c.info.time, c.x, c.u, w);
   p.model->evaluate(w);
   u = std::move(c.u);
   x = std::move(c.x);

@@ -215,7 +215,13 @@ Linearization linearize(double t, const Inputs& u, const Parameters& p, const Co
   lin.y_names = output_names(p);
 
   // X and Y at (xv, uv).
-  ContinuousStates xs;
+  // The friction anchors (if any) are held at the operating point's.
+  ContinuousStates xs = x;
+  if (detail::has_friction(m) && xs.friction_anchors.empty()) {
+    DynamicState& w = detail::prepare_work(p, u, other);
+    detail::load_states(p, t, x, u, w);
+    xs.friction_anchors = w.friction_anchors_;
+  }
   Outputs ys;
   ContinuousStates dx;
   const auto state_rate = [&](const Eigen::VectorXd& xv, const Inputs& ui) -> Eigen::VectorXd {

@@ -87,6 +87,17 @@ std::uint64_t model_identity(const DynamicModel& model) {
   h.add(e.seabed_damping);
   h.add(e.seabed_gradient.x());
   h.add(e.seabed_gradient.y());
+  h.add(e.friction_transverse);
+  h.add(e.friction_axial);
+  h.add(e.friction_static_ratio);
+  h.add(e.seabed_grid != nullptr);
+  if (e.seabed_grid) {
+    for (const std::vector<double>* v : {&e.seabed_grid->x, &e.seabed_grid->y, &e.seabed_grid->z}) {
+      h.add(static_cast<std::uint64_t>(v->size()));
+      for (const double value : *v)
+        h.add(value);
+    }
+  }
   h.add(static_cast<std::uint64_t>(e.current.size()));
   for (const auto& [z, v] : e.current) {
     h.add(z);
@@ -161,12 +172,51 @@ void check_parameters(const Parameters& p) {
     throw InputError("module parameters have no model identity: make them with make_parameters()");
 }
 
+bool has_friction(const DynamicModel& m) {
+  const Environment& e = m.system().environment;
+  return e.friction_transverse > 0.0 || e.friction_axial > 0.0;
+}
+
 void check_states(const Parameters& p, const ContinuousStates& x) {
-  if (x.x.size() != p.model->state_size()) {
+  const DynamicModel& m = *p.model;
+  if (x.x.size() != m.state_size()) {
     throw InputError(fmt::format("continuous states of size {} given, the model has {}", x.x.size(),
-                                 p.model->state_size()));
+                                 m.state_size()));
   }
   if (!x.x.allFinite()) throw InputError("continuous states are not finite");
+  const auto& anchors = x.friction_anchors;
+  if (anchors.empty()) return;
+  if (anchors.size() != m.lines().size()) {
+    throw InputError(fmt::format("friction anchors for {} lines given, the system has {}",
+                                 anchors.size(), m.lines().size()));
+  }
+  for (std::size_t l = 0; l < anchors.size(); ++l) {
+    const auto nodes = static_cast<std::size_t>(m.lines()[l].segments) + 1;
+    if (anchors[l].size() != nodes) {
+      throw InputError(fmt::format("line {}: friction anchors for {} nodes given, it has {}",
+                                   m.system().lines[l].id, anchors[l].size(), nodes));
+    }
+    for (const Vec3& a : anchors[l]) {
+      if (!a.allFinite())
+        throw InputError(
+            fmt::format("line {}: non-finite friction anchor", m.system().lines[l].id));
+    }
+  }
+}
+
+void load_states(const Parameters& p, double t, const ContinuousStates& x, const Inputs& u,
+                 DynamicState& w) {
+  w.time = t;
+  w.x = x.x;
+  w.coupled = u.coupled;
+  if (!has_friction(*p.model)) return;
+  if (!x.friction_anchors.empty()) {
+    w.friction_anchors_ = x.friction_anchors;
+    return;
+  }
+  // No anchors given: every node sticks where it is (make_state's start).
+  p.model->evaluate(w);
+  w.friction_anchors_ = w.node_positions;
 }
 
 void check_inputs(const Parameters& p, const Inputs& u, const std::string& what) {
@@ -259,7 +309,9 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
     result.initial = m.relax(o.work);
     result.initial.lines_straight = straight;
   }
-  ContinuousStates x0{o.work.x};
+  ContinuousStates x0;
+  x0.x = o.work.x;
+  if (detail::has_friction(m)) x0.friction_anchors = o.work.friction_anchors_;
   Outputs y0;
   calc_output(in.time, u0, params, x0, z, o, y0);
   for (const OutputChannel& c : params.channels) {
@@ -361,11 +413,11 @@ void update_states(double t, int n, std::span<const Inputs> inputs,
     for (std::size_t k = 0; k < w.external_node_forces[l].size(); ++k)
       w.external_node_forces[l][k] = 0.5 * (u0.node_loads[l][k] + u1.node_loads[l][k]);
   }
-  w.time = t;
-  w.x = x.x;
-  w.coupled = u0.coupled;
+  detail::load_states(p, t, x, u0, w);
   p.model->step(w, u1.coupled, dt);
-  x.x = w.x;  // only once the step succeeded
+  // Only once the step succeeded.
+  x.x = w.x;
+  if (detail::has_friction(*p.model)) x.friction_anchors = w.friction_anchors_;
 }
 
 void calc_output(double t, const Inputs& u, const Parameters& p, const ContinuousStates& x,
@@ -376,9 +428,7 @@ void calc_output(double t, const Inputs& u, const Parameters& p, const Continuou
   detail::check_states(p, x);
   detail::check_inputs(p, u, fmt::format("input at t = {}", t));
   DynamicState& w = detail::prepare_work(p, u, other);
-  w.time = t;
-  w.x = x.x;
-  w.coupled = u.coupled;
+  detail::load_states(p, t, x, u, w);
   p.model->evaluate(w);
   detail::fill_outputs(p, w, y);
 }
@@ -393,7 +443,7 @@ void calc_continuous_state_derivative(double t, const Inputs& u, const Parameter
   detail::check_states(p, x);
   detail::check_inputs(p, u, fmt::format("input at t = {}", t));
   DynamicState& w = detail::prepare_work(p, u, other);
-  w.time = t;
+  detail::load_states(p, t, x, u, w);
   p.model->state_derivative(t, x.x, u.coupled, dxdt.x, w);
 }
 

@@ -8,8 +8,17 @@ namespace moorsim::module::detail {
 /// Throws InputError unless p has a model, valid options and an identity.
 void check_parameters(const Parameters& p);
 
-/// Throws InputError unless x has the model's size and is finite.
+/// True when the model has seabed friction (and so friction anchors in its states).
+bool has_friction(const DynamicModel& m);
+
+/// Throws InputError unless x has the model's size, friction anchors of the model's shape (or
+/// none), and is finite.
 void check_states(const Parameters& p, const ContinuousStates& x);
+
+/// Sets the work state's time, x, coupled kinematics and friction anchors (x's, or the nodes'
+/// positions when x has none).
+void load_states(const Parameters& p, double t, const ContinuousStates& x, const Inputs& u,
+                 DynamicState& w);
 
 /// Throws InputError unless u matches the model (coupled points, node-load shape) and is finite.
 /// `what` names the input in messages ("input at t = 2.5").

@@ -359,6 +359,55 @@ TEST(Module, TwoInstancesInterleavedMatchEachAlone) {
   EXPECT_TRUE(bitwise_equal(c.x.x, xa));
 }
 
+TEST(Module, FrictionAnchorsAreCarriedInTheStates) {
+  // With seabed friction the grounded nodes' anchors are history: they travel with x, so a copy of
+  // the states steps identically and a checkpoint continues bit for bit.
+  DynamicsOptions o;
+  o.time_step = 0.002;
+  o.ic_max_time = 0.0;
+  System s = oc3_dynamic(10);
+  s.environment.friction_transverse = 1.0;
+  s.environment.friction_axial = 0.5;
+  s.environment.friction_static_ratio = 1.5;
+  const auto model = std::make_shared<const DynamicModel>(s, o);
+  Instance a(model, 5.0);
+  ASSERT_EQ(a.x.friction_anchors.size(), 3u);
+  ASSERT_EQ(a.x.friction_anchors[0].size(), 11u);
+  const auto anchors0 = a.x.friction_anchors;
+  for (int k = 0; k < 30; ++k)
+    a.step();
+  bool moved = false;
+  for (std::size_t l = 0; l < 3; ++l) {
+    for (std::size_t i = 0; i < 11; ++i)
+      moved = moved || anchors0[l][i] != a.x.friction_anchors[l][i];
+  }
+  EXPECT_TRUE(moved) << "the surge must make grounded nodes slide";
+  const auto bytes = save_checkpoint(a.t, a.u, a.p, a.x, a.z);
+  Instance copy = a;
+  copy.other = OtherStates{};  // nothing carried over in the scratch space
+  Parameters p = make_parameters(model, a.p.options, a.p.channels);
+  Inputs u;
+  ContinuousStates x;
+  ConstraintStates z;
+  OtherStates other;
+  restore_checkpoint(bytes, p, u, x, z, other);
+  EXPECT_EQ(x.friction_anchors, a.x.friction_anchors);
+  for (int k = 0; k < 30; ++k) {
+    a.step();
+    copy.step();
+  }
+  EXPECT_TRUE(bitwise_equal(copy.x.x, a.x.x));
+  EXPECT_TRUE(bitwise_equal(copy.y, a.y));
+  // The linearization holds the anchors: it sees the friction springs of the grounded nodes.
+  const Linearization lin = linearize(a.t, a.u, a.p, a.x, a.z, a.other);
+  EXPECT_TRUE(lin.dXdx.allFinite());
+  // Anchors of the wrong shape are refused.
+  ContinuousStates bad = a.x;
+  bad.friction_anchors[1].pop_back();
+  Outputs y;
+  EXPECT_THROW(calc_output(a.t, a.u, a.p, bad, a.z, a.other, y), InputError);
+}
+
 TEST(Module, NodeLoadsActOnNodesAndCoupledPoints) {
   DynamicsOptions o;
   o.time_step = 0.002;
@@ -427,7 +476,8 @@ TEST(Module, RejectsInvalidArguments) {
   EXPECT_TRUE(std::regex_search(input_error([&] { calc_output(0.0, a.u, p, a.x, z, other, y); }),
                                 std::regex("init")));
   // Wrong sizes and non-finite values.
-  ContinuousStates short_x{a.x.x.head(5)};
+  ContinuousStates short_x;
+  short_x.x = a.x.x.head(5);
   EXPECT_TRUE(std::regex_search(
       input_error([&] { calc_output(0.0, a.u, a.p, short_x, z, other, y); }), std::regex("size")));
   ContinuousStates nan_x = a.x;
