@@ -232,6 +232,9 @@ std::string detect_deck_format(std::string_view text) {
   bool moordyn_sections = false;
   bool moordyn_title = false;
   bool after_node_properties = false;
+  bool after_line_dictionary = false;
+  bool map_columns =
+      false;  // MAP's own line-dictionary columns (CB, CIntDamp): MoorDyn never has them
   int number = 0;
   std::size_t start = 0;
   while (start < text.size()) {
@@ -242,6 +245,10 @@ std::string detect_deck_format(std::string_view text) {
     ++number;
     if (line.empty()) continue;
     if (number <= 5 && icontains(line, "moordyn")) moordyn_title = true;
+    if (after_line_dictionary) {
+      after_line_dictionary = false;
+      if (icontains(line, "CIntDamp")) map_columns = true;
+    }
     if (after_node_properties) {
       // MoorDyn v1 shares MAP's section names; its node table has drag columns (CdA, CA) that MAP's
       // has not.
@@ -259,8 +266,12 @@ std::string detect_deck_format(std::string_view text) {
       map_sections = true;
     }
     if (icontains(line, "NODE PROPERTIES")) after_node_properties = true;
+    if (icontains(line, "LINE DICTIONARY")) after_line_dictionary = true;
   }
-  if (moordyn_title || moordyn_sections) return "moordyn";
+  if (moordyn_title) return "moordyn";
+  if (map_columns)
+    return "map";  // a MAP deck, even with a stray MoorDyn-like section (the reader names it)
+  if (moordyn_sections) return "moordyn";
   if (map_sections) return "map";
   return "";
 }

@@ -16,3 +16,8 @@ set_tests_properties(cli_dynamics PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_
 add_test(NAME cli_equilibrium
          COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_equilibrium.py -p no:cacheprovider)
 set_tests_properties(cli_equilibrium PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
+
+# The malformed-input corpus of tests/data through the tool: exit 2 and file:line for every file.
+add_test(NAME cli_corpus
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_corpus.py -p no:cacheprovider)
+set_tests_properties(cli_corpus PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
