@@ -17,13 +17,11 @@ if(MOORSIM_BUILD_TESTS)
     list(APPEND _example_tests example_fortran)
     list(APPEND _example_runs --run "$<TARGET_FILE:moorsim_example_fortran>")
   endif()
-  # The Python example needs the built package (bindings/python sets MOORSIM_PYTHON_PACKAGE_DIR); it
-  # cannot load a sanitizer build of the extension into a plain interpreter.
+  # The Python example (run on its own as example_python_oc3 by tests/python) needs the built package
+  # (bindings/python sets MOORSIM_PYTHON_PACKAGE_DIR); it cannot load a sanitizer build of the
+  # extension into a plain interpreter.
   set(_example_env "PYTHONDONTWRITEBYTECODE=1")
   if(TARGET moorsim_python AND NOT MOORSIM_SANITIZE)
-    add_test(NAME example_python
-             COMMAND ${MOORSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/oc3.py ${_oc3_deck})
-    list(APPEND _example_tests example_python)
     list(APPEND _example_runs --run "${MOORSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/oc3.py")
     list(APPEND _example_env "PYTHONPATH=${MOORSIM_PYTHON_PACKAGE_DIR}")
   endif()

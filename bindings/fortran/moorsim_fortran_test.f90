@@ -78,6 +78,7 @@ program moorsim_fortran_test
   call expect(index(moorsim_last_error(), 'not finite') > 0, 'NaN message')
   call expect(moorsim_dynamics_node_tension(h, 0, 21, tension) == MOORSIM_ERROR_INDEX, 'bad node')
   call expect(moorsim_system_destroy(h) == MOORSIM_OK, 'destroy')
+  deallocate (bytes)
 
   if (failures > 0) then
     write (*, '(i0,a)') failures, ' check(s) failed'

@@ -57,6 +57,7 @@ program oc3
     write (*, '(a,i0,1x,es24.16e3)') 'FAIRTEN', id, tension
   end do
   call check(moorsim_system_destroy(system), 'releasing the system')
+  deallocate (r0, positions, velocities, forces)
 
 contains
 

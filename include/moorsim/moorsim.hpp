@@ -2,10 +2,14 @@
 #pragma once
 
 #include "moorsim/catenary.hpp"
+#include "moorsim/driver.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/dynamics_options.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/io.hpp"
+#include "moorsim/module.hpp"
 #include "moorsim/model.hpp"
+#include "moorsim/output.hpp"
+#include "moorsim/simulation.hpp"
 #include "moorsim/statics.hpp"
 #include "moorsim/version.hpp"
