@@ -146,6 +146,23 @@ struct Point {
   void validate() const;
 };
 
+/// How a line end carries bending moment (lumped-mass model with bending stiffness EI > 0 only;
+/// docs/theory.md, "Bending stiffness").
+enum class EndCondition {
+  Pinned,   ///< no moment: the line turns freely about the point
+  Clamped,  ///< the line's tangent at the end is held along `LineEnd::direction`
+};
+
+/// The bending end condition of one end of a line.
+struct LineEnd {
+  EndCondition condition = EndCondition::Pinned;
+  /// Clamped: the line's unit tangent at this end, pointing from end A toward end B (normalised
+  /// when read), in the frame of the point: the world frame for fixed and free points, the vessel
+  /// frame for vessel points (it turns with the vessel).
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  SourceLocation source;
+};
+
 /// A line between two points. End A is the `anchor` end, end B the `fairlead` end (the names say
 /// which end is which in the deck, not where they are: an anchor may sit above its fairlead).
 struct Line {
@@ -163,6 +180,7 @@ struct Line {
   /// MoorDyn's LineOutputs: one letter per quantity written for every node, e.g. "pt" ("" for
   /// none).
   std::string node_outputs;
+  LineEnd end_a, end_b;  ///< bending end conditions (pinned unless clamped)
   SourceLocation source;
 
   void validate() const;

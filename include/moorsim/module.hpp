@@ -73,11 +73,21 @@ struct ContinuousStates {
   std::vector<std::vector<Eigen::Vector3d>> friction_anchors;
 };
 
-/// Constraint states z (paper eq. 34): the coefficients A, B, C, D of the cubic splines through the
-/// nodes that give the curvature for bending stiffness (eq. 20-24), found by a root solve Z_R = 0
-/// (eq. 30). Bending is not implemented yet, so z is empty and the continuous equations reduce to
-/// an ODE (eq. 29, 36); the type keeps the FAST signatures stable for when it is.
-struct ConstraintStates {};
+/// One element of a line's cubic spline (paper eq. 22): q(s) = a + b s + c s^2 + d s^3 for s from 0
+/// at node i to the chord length |r_{i+1} - r_i| at node i+1 (world frame, m and m/m^k).
+struct SplineElement {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero(),
+                  c = Eigen::Vector3d::Zero(), d = Eigen::Vector3d::Zero();
+};
+
+/// Constraint states z (paper eq. 34): the coefficients A, B, C, D of the cubic spline through the
+/// nodes of every line with bending stiffness (eq. 20-24; per line N elements, empty for a line
+/// without bending). The constraint Z_R = 0 (eq. 30) is the spline's tridiagonal system, linear in
+/// z for given x, so moorsim solves it exactly (directly, not iteratively) at every evaluation;
+/// update_states returns z at t + dt and calc_output reads x only (z follows from it).
+struct ConstraintStates {
+  std::vector<std::vector<SplineElement>> splines;
+};
 
 /// Other states: values derived from p, x, z and u (the last evaluation's node forces, tensions,
 /// accelerations) and the integrator's work arrays. Scratch space: the functions overwrite it, and
@@ -106,9 +116,13 @@ struct Outputs {
   /// buoyancy, drag and external force (moorsim/dynamics.hpp's convention) - the force the mooring
   /// applies to the vessel there.
   std::vector<Eigen::Vector3d> coupled_forces;
-  /// Per coupled point: the moment about the point, N m. Zero: lines end at points and carry no
-  /// bending moment (eq. 33's m_bx, m_by need bending, not implemented).
+  /// Per coupled point: the moment about the point, N m (world frame): the bending moments of the
+  /// line ends clamped there (zero for pinned ends and lines without bending stiffness).
   std::vector<Eigen::Vector3d> coupled_moments;
+  /// Per line: the bending moment at the line root (end A, node 0), N m, world frame (eq. 33's
+  /// m_bx, m_by: the vector is perpendicular to the first element, so its two components in that
+  /// element's frame are m_bx and m_by). Zero for a pinned root or a line without bending.
+  std::vector<Eigen::Vector3d> root_moments;
   /// Per line, the N+1 node positions r_1..N+1 (m) and velocities (m/s), world frame.
   std::vector<std::vector<Eigen::Vector3d>> node_positions;
   std::vector<std::vector<Eigen::Vector3d>> node_velocities;

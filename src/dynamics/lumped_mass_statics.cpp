@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "bending.hpp"
 #include "moorsim/dynamics.hpp"
 
 namespace moorsim {
@@ -84,11 +85,53 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       x.segment<3>(unknown_x[b]) = u.segment<3>(3 * static_cast<Eigen::Index>(b));
   };
 
+  // Bending (eq. 20-24): the forces of a line with EI > 0 depend on all its nodes through the
+  // spline; their Jacobian is taken by central differences, line by line (dense per line).
+  bool has_bending = false;
+  for (const LineData& d : lines_)
+    has_bending = has_bending || d.bending_stiffness > 0.0;
+  std::vector<Vec3> bend_r, bend_f, bend_fp, bend_m, bend_second, bend_slope;
+  std::vector<double> bend_chord, bend_sweep;
+  const auto line_ends = [&](const LineData& d) {
+    detail::SplineEnds ends;
+    const auto dir = [&](const LineEnd& e, int p) -> Vec3 {
+      const int c = coupled_index_[static_cast<std::size_t>(p)];
+      if (c >= 0 && static_cast<std::size_t>(c) < state.coupled.orientations.size())
+        return state.coupled.orientations[static_cast<std::size_t>(c)] * e.direction;
+      return e.direction;
+    };
+    ends.clamped_a = d.end_a.condition == EndCondition::Clamped;
+    ends.clamped_b = d.end_b.condition == EndCondition::Clamped;
+    if (ends.clamped_a) ends.tangent_a = dir(d.end_a, d.anchor);
+    if (ends.clamped_b) ends.tangent_b = dir(d.end_b, d.fairlead);
+    return ends;
+  };
+  const auto bending_of = [&](const LineData& d, const detail::SplineEnds& ends,
+                              std::vector<Vec3>& into) {
+    const auto m = static_cast<std::size_t>(d.segments) + 1;
+    for (auto* v : {&bend_m, &bend_second, &bend_slope})
+      v->resize(m);
+    bend_chord.resize(m);
+    bend_sweep.resize(m);
+    into.assign(m, Vec3::Zero());
+    detail::SplineWork work{bend_second, bend_slope, bend_chord, bend_sweep};
+    detail::add_bending_forces(d.bending_stiffness, bend_r, ends, work, into, bend_m);
+  };
+
+  // Newton's right-hand-side correction for slack segments of lines with bending (below).
+  Eigen::VectorXd slack_push =
+      Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(unknown_x.size()));
+  bool pushed = false;
+
   // Residual (net static force on every unknown node) and, optionally, its Jacobian.
   std::vector<Triplet> triplets;
   const auto residual = [&](const Eigen::VectorXd& u, Eigen::VectorXd& f,
                             Eigen::SparseMatrix<double>* jac) {
     f.setZero(n);
+    if (jac != nullptr) {
+      slack_push.setZero(n);
+      pushed = false;
+    }
     triplets.clear();
     const auto position = [&](std::size_t l, int i, const std::vector<int>& nu) -> Vec3 {
       const int b = nu[static_cast<std::size_t>(i)];
@@ -125,7 +168,21 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         // The exact tangent d(T q)/d r_b = (dT/dl) q q^T + (T / l)(I - q q^T) (zero for a slack
         // segment; the damping mu of the Newton step keeps the matrix regular).
         const Mat3 qq = q * q.transpose();
-        const Mat3 k = (slope / l0) * qq + (t / length) * (Mat3::Identity() - qq);
+        // A slack segment of a line with bending stiffness gets its taut axial stiffness in the
+        // Newton matrix: the bending forces then cannot fold it (the step restores its length;
+        // the line search on the residual judges the step). Near zero strain the exact tangent is
+        // kept, where the bending forces alone balance a segment without tension.
+        const bool folded = slope == 0.0 && d.bending_stiffness > 0.0 && length < l0 * (1.0 - 1e-6);
+        const double axial = folded ? tension_and_slope(d, 1e-9).second : slope;
+        if (folded && jac != nullptr) {
+          // The step is that of the taut branch T = EA strain (negative here): it restores the
+          // segment's length instead of leaving it folded.
+          const Vec3 push = axial * (length / l0 - 1.0) * q;
+          if (ba >= 0) slack_push.segment<3>(3 * ba) += push;
+          if (bb >= 0) slack_push.segment<3>(3 * bb) -= push;
+          pushed = true;
+        }
+        const Mat3 k = (axial / l0) * qq + (t / length) * (Mat3::Identity() - qq);
         add_block(ba, bb, k);
         add_block(bb, ba, k);
         add_block(ba, ba, -k);
@@ -143,6 +200,43 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
           const Vec3 normal = env.seabed_normal_at(rb_node.x(), rb_node.y());
           f.segment<3>(3 * b) += contact_k * share * pen * normal;
           add_block(b, b, -contact_k * share * normal * normal.transpose());
+        }
+      }
+      if (d.bending_stiffness > 0.0) {
+        const detail::SplineEnds ends = line_ends(d);
+        bend_r.resize(static_cast<std::size_t>(d.segments) + 1);
+        for (int i = 0; i <= d.segments; ++i)
+          bend_r[static_cast<std::size_t>(i)] = position(l, i, nu);
+        bending_of(d, ends, bend_f);
+        for (int i = 0; i <= d.segments; ++i) {
+          const int b = nu[static_cast<std::size_t>(i)];
+          if (b >= 0) f.segment<3>(3 * b) += bend_f[static_cast<std::size_t>(i)];
+        }
+        if (jac != nullptr) {
+          const double delta = 1e-6 * d.segment_length;
+          for (int j = 0; j <= d.segments; ++j) {
+            const int bj = nu[static_cast<std::size_t>(j)];
+            if (bj < 0) continue;
+            for (int c = 0; c < 3; ++c) {
+              Vec3& rj = bend_r[static_cast<std::size_t>(j)];
+              const double saved = rj[c];
+              rj[c] = saved + delta;
+              bending_of(d, ends, bend_fp);
+              rj[c] = saved - delta;
+              bending_of(d, ends, bend_f);
+              rj[c] = saved;
+              for (int i = 0; i <= d.segments; ++i) {
+                const int bi = nu[static_cast<std::size_t>(i)];
+                if (bi < 0) continue;
+                const Vec3 col =
+                    (bend_fp[static_cast<std::size_t>(i)] - bend_f[static_cast<std::size_t>(i)]) /
+                    (2.0 * delta);
+                for (int r = 0; r < 3; ++r) {
+                  if (col[r] != 0.0) triplets.emplace_back(3 * bi + r, 3 * bj + c, col[r]);
+                }
+              }
+            }
+          }
         }
       }
     }
@@ -309,13 +403,26 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       if (rnorm <= std::max(opt.force_tolerance, floor)) return true;
       if (iterations >= opt.max_iterations) return false;
       ++iterations;
-      const double e0 = energy(u, beta);
+      // The merit the line search lowers: the potential energy for a cable system; with bending
+      // (whose spline forces have no simple potential) half the squared force residual.
+      const auto merit = [&](const Eigen::VectorXd& uu) {
+        if (!has_bending) return energy(uu, beta);
+        residual(uu, ftrial, nullptr);
+        ftrial -= beta * f0;
+        return 0.5 * ftrial.squaredNorm();
+      };
+      const double e0 = merit(u);
       bool accepted = false;
       for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
         system_matrix = -jac + mu * identity;
         lu.compute(system_matrix);
-        if (lu.info() == Eigen::Success) step = lu.solve(f);
-        const double slope = step.dot(f);
+        if (lu.info() == Eigen::Success)
+          step = pushed ? Eigen::VectorXd(lu.solve(f + slack_push)) : Eigen::VectorXd(lu.solve(f));
+        // Rate of decrease of the merit along the step (a step with the slack correction is
+        // judged by the merit values alone).
+        const double slope = pushed        ? f.squaredNorm() * 1e-12
+                             : has_bending ? -f.dot(jac * step)
+                                           : step.dot(f);
         if (lu.info() != Eigen::Success || !step.allFinite() || !(slope > 0.0)) {
           mu = std::max(4.0 * mu, 1e-8 * stiffness_scale);
           continue;
@@ -331,7 +438,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         }
         for (int ls = 0; ls < 30; ++ls) {
           trial = u + alpha * step;
-          const double e1 = energy(trial, beta);
+          const double e1 = merit(trial);
           // Near the solution the energy change falls below its round-off: then the force residual
           // decides.
           bool better = std::isfinite(e1) && e1 <= e0 - 1e-4 * alpha * slope;

@@ -126,6 +126,14 @@ void Line::validate() const {
         source,
         fmt::format("{}: number of segments must be between 1 and 100000, got {}", item, segments));
   }
+  for (const LineEnd* e : {&end_a, &end_b}) {
+    if (e->condition != EndCondition::Clamped) continue;
+    const double n = e->direction.norm();
+    if (!e->direction.allFinite() || !(n > 1e-12)) {
+      throw InputError(e->source.line > 0 ? e->source : source,
+                       fmt::format("{}: a clamped end needs a finite, non-zero direction", item));
+    }
+  }
 }
 
 void System::validate() const {

@@ -231,7 +231,7 @@ double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters&
   p.model->evaluate(w);
   u = std::move(c.u);
   x = std::move(c.x);
-  z = ConstraintStates{};
+  z = detail::constraint_states(p, w);
   return c.info.time;
 }
 

@@ -273,11 +273,47 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y) {
     y.coupled_forces[k] = w.point_forces[static_cast<std::size_t>(coupled[k])];
     y.coupled_moments[k].setZero();
   }
+  // A clamped end passes its bending moment to the point: at end A the line's internal moment m_0
+  // acts on the point, at end B the opposite of m_N.
+  const auto& lines = m.lines();
+  y.root_moments.resize(lines.size());
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    const auto& mom = w.node_moments[l];
+    y.root_moments[l] = mom.front();
+    for (std::size_t k = 0; k < coupled.size(); ++k) {
+      const int pt = coupled[k];
+      if (lines[l].end_a.condition == EndCondition::Clamped && lines[l].anchor == pt)
+        y.coupled_moments[k] += mom.front();
+      if (lines[l].end_b.condition == EndCondition::Clamped && lines[l].fairlead == pt)
+        y.coupled_moments[k] -= mom.back();
+    }
+  }
   y.node_positions = w.node_positions;
   y.node_velocities = w.node_velocities;
   y.channels.resize(p.channels.size());
   for (std::size_t c = 0; c < p.channels.size(); ++c)
     y.channels[c] = m.channel_value(w, p.channels[c]);
+}
+
+ConstraintStates constraint_states(const Parameters& p, const DynamicState& w) {
+  ConstraintStates z;
+  const auto& lines = p.model->lines();
+  z.splines.resize(lines.size());
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    if (w.spline_second_[l].empty()) continue;
+    const auto& r = w.node_positions[l];
+    const auto& m2 = w.spline_second_[l];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) {
+      SplineElement e;
+      const double h = w.spline_chord_[l][i];
+      e.a = r[i];
+      e.b = w.spline_slope_[l][i];
+      e.c = 0.5 * m2[i];
+      e.d = (m2[i + 1] - m2[i]) / (6.0 * h);
+      z.splines[l].push_back(e);
+    }
+  }
+  return z;
 }
 
 }  // namespace detail
@@ -303,10 +339,9 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   o.work = m.make_state(rest, &result.initial);
   o.model_identity = params.model_identity;
   const DynamicsOptions& opt = m.options();
-  if (params.options.relax && opt.initial_condition == InitialCondition::DynamicRelaxation &&
-      opt.ic_max_time > 0.0) {
+  if (params.options.relax && opt.initial_condition != InitialCondition::Catenary) {
     const int straight = result.initial.lines_straight;
-    result.initial = m.relax(o.work);
+    result.initial = m.initialize(o.work);
     result.initial.lines_straight = straight;
   }
   ContinuousStates x0;
@@ -321,7 +356,7 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   p = std::move(params);
   u = std::move(u0);
   x = std::move(x0);
-  z = ConstraintStates{};
+  z = detail::constraint_states(p, o.work);
   other = std::move(o);
   y = std::move(y0);
   out = std::move(result);
@@ -417,6 +452,7 @@ void update_states(double t, int n, std::span<const Inputs> inputs,
   p.model->step(w, u1.coupled, dt);
   // Only once the step succeeded.
   x.x = w.x;
+  z = detail::constraint_states(p, w);
   if (detail::has_friction(*p.model)) x.friction_anchors = w.friction_anchors_;
 }
 

@@ -30,5 +30,7 @@ DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& ot
 
 /// y from an evaluated work state.
 void fill_outputs(const Parameters& p, const DynamicState& work, Outputs& y);
+/// The constraint states z of the last evaluation of `work` (the splines of the bending lines).
+ConstraintStates constraint_states(const Parameters& p, const DynamicState& work);
 
 }  // namespace moorsim::module::detail
