@@ -2,7 +2,7 @@
 find_package(CLI11 REQUIRED)
 
 add_executable(moorsim_cli main.cpp statics_command.cpp equilibrium_command.cpp run_command.cpp simulate_command.cpp
-                           report.cpp json.cpp)
+                           modes_command.cpp report.cpp json.cpp)
 set_target_properties(moorsim_cli PROPERTIES OUTPUT_NAME moorsim RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(moorsim_cli PRIVATE moorsim::moorsim moorsim_options CLI11::CLI11 fmt::fmt)
 

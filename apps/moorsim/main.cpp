@@ -9,6 +9,7 @@
 
 #include "equilibrium_command.hpp"
 #include "exit_status.hpp"
+#include "modes_command.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/version.hpp"
 #include "run_command.hpp"
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
   CLI::App* run = add_run_command(app, run_args);
   SimulateArguments simulate_args;
   CLI::App* simulate = add_simulate_command(app, simulate_args);
+  ModesArguments modes_args;
+  CLI::App* modes = add_modes_command(app, modes_args);
 
   try {
     app.parse(argc, argv);
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
     print_error(error.what());
     // Point at the help of the subcommand being parsed, if any.
     std::string help = "Run 'moorsim --help'";
-    for (const CLI::App* sub : {statics, equilibrium, run, simulate}) {
+    for (const CLI::App* sub : {statics, equilibrium, run, simulate, modes}) {
       if (sub->parsed()) help += fmt::format(" or 'moorsim {} --help'", sub->get_name());
     }
     fmt::print(stderr, "{} for usage.\n", help);
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
     if (equilibrium->parsed()) return run_equilibrium_command(equilibrium_args);
     if (run->parsed()) return run_run_command(run_args);
     if (simulate->parsed()) return run_simulate_command(simulate_args);
+    if (modes->parsed()) return run_modes_command(modes_args);
     print_error("no subcommand given");
     return kExitBadInput;
   } catch (const moorsim::SolverError& error) {

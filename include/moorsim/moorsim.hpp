@@ -8,6 +8,7 @@
 #include "moorsim/error.hpp"
 #include "moorsim/io.hpp"
 #include "moorsim/model.hpp"
+#include "moorsim/modes.hpp"
 #include "moorsim/module.hpp"
 #include "moorsim/output.hpp"
 #include "moorsim/simulation.hpp"

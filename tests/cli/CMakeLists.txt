@@ -21,3 +21,8 @@ set_tests_properties(cli_equilibrium PROPERTIES LABELS cli ENVIRONMENT "${_moors
 add_test(NAME cli_corpus
          COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_corpus.py -p no:cacheprovider)
 set_tests_properties(cli_corpus PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
+
+# `moorsim modes` (modal analysis of the linearized lumped-mass model; a few seconds).
+add_test(NAME cli_modes
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_modes.py -p no:cacheprovider)
+set_tests_properties(cli_modes PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")

@@ -1,0 +1,514 @@
+#include "modes_command.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "exit_status.hpp"
+#include "json.hpp"
+#include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+#include "moorsim/io.hpp"
+#include "moorsim/modes.hpp"
+#include "moorsim/output.hpp"
+#include "moorsim/statics.hpp"
+#include "run_command.hpp"
+
+namespace moorsim::cli {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+constexpr int kTextDigits = 6;  // significant digits of frequencies and periods in the tables
+constexpr int kStiffnessDigits = 12;
+constexpr std::array<const char*, 6> kDofNames = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::string number_text(double x, int digits = kTextDigits) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0.0) return "0";
+  return fmt::format("{:.{}g}", x, digits);
+}
+
+std::string_view trimmed(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
+  return text;
+}
+
+// A plain text table: header, rule, rows; right-aligned cells except the columns marked left.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> headers, std::vector<bool> left_aligned = {})
+      : headers_(std::move(headers)), left_(std::move(left_aligned)) {
+    left_.resize(headers_.size(), false);
+  }
+  void add_row(std::vector<std::string> cells) {
+    cells.resize(headers_.size());
+    rows_.push_back(std::move(cells));
+  }
+  std::string str() const {
+    std::vector<std::size_t> widths(headers_.size());
+    for (std::size_t j = 0; j < headers_.size(); ++j) {
+      widths[j] = headers_[j].size();
+      for (const auto& row : rows_)
+        widths[j] = std::max(widths[j], row[j].size());
+    }
+    std::string out;
+    const auto append_row = [&](const std::vector<std::string>& cells) {
+      std::string line = " ";
+      for (std::size_t j = 0; j < cells.size(); ++j) {
+        line += "  ";
+        line += left_[j] ? fmt::format("{:<{}}", cells[j], widths[j])
+                         : fmt::format("{:>{}}", cells[j], widths[j]);
+      }
+      while (!line.empty() && line.back() == ' ')
+        line.pop_back();
+      out += line;
+      out += '\n';
+    };
+    append_row(headers_);
+    std::vector<std::string> rule;
+    for (const std::size_t w : widths)
+      rule.emplace_back(w, '-');
+    append_row(rule);
+    for (const auto& row : rows_)
+      append_row(row);
+    return out;
+  }
+
+ private:
+  std::vector<std::string> headers_;
+  std::vector<bool> left_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// Everything the report shows.
+struct ModesReport {
+  std::string deck_path;
+  const Deck* deck = nullptr;
+  const DynamicModel* model = nullptr;
+  LumpedMassStaticsSummary equilibrium;
+  LinearizationOptions linearization;
+  const LinearizedModel* linear = nullptr;
+  ModalResult system_modes;
+  std::vector<ModalResult> line_modes;  // one per line
+  std::optional<Matrix6d> stiffness;
+  std::string stiffness_note;                             // why there is none
+  const std::vector<std::vector<Vec3>>* nodes = nullptr;  // equilibrium node positions per line
+};
+
+std::string dominant_text(const System& system, const Mode& m) {
+  if (m.dominant_line >= 0)
+    return fmt::format("line {}", system.lines[static_cast<std::size_t>(m.dominant_line)].id);
+  if (m.dominant_point >= 0)
+    return fmt::format("point {}", system.points[static_cast<std::size_t>(m.dominant_point)].id);
+  return "-";
+}
+
+std::string modes_table(const System& system, const ModalResult& r) {
+  Table t({"mode", "frequency (Hz)", "period (s)", "dominant", "share", "kind"},
+          {false, false, false, true, false, true});
+  for (std::size_t j = 0; j < r.modes.size(); ++j) {
+    const Mode& m = r.modes[j];
+    std::string kind = to_string(m.kind);
+    if (m.eigenvalue < 0.0) kind += " (unstable)";
+    t.add_row({fmt::format("{}", j + 1), number_text(m.frequency), number_text(m.period),
+               dominant_text(system, m), fmt::format("{:.2f}", m.dominant_share), kind});
+  }
+  return t.str();
+}
+
+std::string text_report(const ModesReport& r) {
+  const System& system = r.deck->system;
+  std::string out;
+  int segments = 0;
+  for (const Line& l : system.lines)
+    segments += l.segments;
+  out += fmt::format(
+      "moorsim modes: {} ({} deck: {} line{}, {} segments, {} fixed, {} vessel, {} free point{})\n",
+      r.deck_path, r.deck->format, system.lines.size(), system.lines.size() == 1 ? "" : "s",
+      segments, system.count(PointKind::Fixed), system.count(PointKind::Vessel),
+      system.count(PointKind::Free), system.count(PointKind::Free) == 1 ? "" : "s");
+  out += fmt::format(
+      "equilibrium: lumped mass, coupled points at their deck positions, {}, {} "
+      "iteration{}, residual {} N\n",
+      to_string(r.equilibrium.status), r.equilibrium.iterations,
+      r.equilibrium.iterations == 1 ? "" : "s", number_text(r.equilibrium.residual));
+  out += fmt::format(
+      "linearization: {} unknown and {} coupled degrees of freedom; central differences with a "
+      "step of {} x the segment length; K symmetrised (relative asymmetry {})\n",
+      r.linear->unknown_dofs, r.linear->coupled_dofs, number_text(r.linearization.relative_step),
+      number_text(r.linear->asymmetry, 3));
+  out +=
+      "\nSystem modes (vessel and fixed points held; kind: the direction holding 3/4 of the "
+      "kinetic energy; share: the dominant line's or point's part of it)\n";
+  out += modes_table(system, r.system_modes);
+  for (std::size_t l = 0; l < r.line_modes.size(); ++l) {
+    out +=
+        fmt::format("\nLine {} alone (its ends and every other line held)\n", system.lines[l].id);
+    out += modes_table(system, r.line_modes[l]);
+  }
+  if (r.stiffness) {
+    out +=
+        "\nVessel stiffness of the linearized lumped-mass model (condensed onto the fairleads), "
+        "K_ij = -dF_i/dq_j (N/m, N/rad, N m/m, N m/rad) about the vessel reference point at (0, 0, "
+        "0) m\n";
+    std::vector<std::string> headers = {""};
+    headers.insert(headers.end(), kDofNames.begin(), kDofNames.end());
+    Table k(std::move(headers), {true});
+    for (int i = 0; i < 6; ++i) {
+      std::vector<std::string> row = {kDofNames[static_cast<std::size_t>(i)]};
+      for (int j = 0; j < 6; ++j)
+        row.push_back(number_text((*r.stiffness)(i, j), kStiffnessDigits));
+      k.add_row(std::move(row));
+    }
+    out += k.str();
+  } else if (!r.stiffness_note.empty()) {
+    out += fmt::format("\nVessel stiffness: {}\n", r.stiffness_note);
+  }
+  return out;
+}
+
+void json_modes(JsonWriter& json, const System& system, const ModalResult& r) {
+  const auto vec3 = [&](const Vec3& v) {
+    const std::array<double, 3> values = {v.x(), v.y(), v.z()};
+    json.array(values);
+  };
+  json.begin_object();
+  if (r.line >= 0) json.key("id").value(system.lines[static_cast<std::size_t>(r.line)].id);
+  json.key("dofs").value(r.dofs);
+  json.key("modes").begin_array();
+  for (std::size_t j = 0; j < r.modes.size(); ++j) {
+    const Mode& m = r.modes[j];
+    json.begin_object();
+    json.key("mode").value(static_cast<int>(j + 1));
+    json.key("frequency").value(m.frequency);
+    json.key("period").value(m.period);
+    json.key("eigenvalue").value(m.eigenvalue);
+    json.key("modal_mass").value(m.modal_mass);
+    json.key("kind").value(to_string(m.kind));
+    json.key("shares").begin_object();
+    json.key("longitudinal").value(m.longitudinal_share);
+    json.key("transverse").value(m.transverse_share);
+    json.key("vertical").value(m.vertical_share);
+    json.end_object();
+    json.key("dominant").begin_object();
+    json.key("line");
+    if (m.dominant_line >= 0) {
+      json.value(system.lines[static_cast<std::size_t>(m.dominant_line)].id);
+    } else {
+      json.null();
+    }
+    json.key("point");
+    if (m.dominant_point >= 0) {
+      json.value(system.points[static_cast<std::size_t>(m.dominant_point)].id);
+    } else {
+      json.null();
+    }
+    json.key("share").value(m.dominant_share);
+    json.end_object();
+    // Shapes: per line its N+1 nodes, per point; the largest nodal displacement is 1.
+    json.key("lines").begin_array();
+    for (const auto& nodes : m.line_shapes) {
+      json.begin_array();
+      for (const Vec3& d : nodes)
+        vec3(d);
+      json.end_array();
+    }
+    json.end_array();
+    json.key("points").begin_array();
+    for (const Vec3& d : m.point_shapes)
+      vec3(d);
+    json.end_array();
+    json.end_object();
+  }
+  json.end_array();
+  json.end_object();
+}
+
+std::string json_report(const ModesReport& r) {
+  const System& system = r.deck->system;
+  JsonWriter json;
+  json.begin_object();
+  json.key("equilibrium").begin_object();
+  json.key("converged").value(r.equilibrium.converged());
+  json.key("termination").value(to_string(r.equilibrium.status));
+  json.key("iterations").value(r.equilibrium.iterations);
+  json.key("residual").value(r.equilibrium.residual);
+  json.end_object();
+  json.key("linearization").begin_object();
+  json.key("unknown_dofs").value(r.linear->unknown_dofs);
+  json.key("coupled_dofs").value(r.linear->coupled_dofs);
+  json.key("relative_step").value(r.linearization.relative_step);
+  json.key("asymmetry").value(r.linear->asymmetry);
+  json.end_object();
+  json.key("line_ids").begin_array(true);
+  for (const Line& l : system.lines)
+    json.value(l.id);
+  json.end_array();
+  json.key("point_ids").begin_array(true);
+  for (const Point& p : system.points)
+    json.value(p.id);
+  json.end_array();
+  // Equilibrium node positions per line (the shapes displace these).
+  json.key("nodes").begin_array();
+  for (const auto& line : *r.nodes) {
+    json.begin_array();
+    for (const Vec3& p : line) {
+      const std::array<double, 3> values = {p.x(), p.y(), p.z()};
+      json.array(values);
+    }
+    json.end_array();
+  }
+  json.end_array();
+  json.key("system");
+  json_modes(json, system, r.system_modes);
+  json.key("lines").begin_array();
+  for (const ModalResult& m : r.line_modes)
+    json_modes(json, system, m);
+  json.end_array();
+  json.key("vessel_stiffness");
+  if (r.stiffness) {
+    json.begin_array();
+    for (int i = 0; i < 6; ++i) {
+      const std::array<double, 6> row = {(*r.stiffness)(i, 0), (*r.stiffness)(i, 1),
+                                         (*r.stiffness)(i, 2), (*r.stiffness)(i, 3),
+                                         (*r.stiffness)(i, 4), (*r.stiffness)(i, 5)};
+      json.array(row);
+    }
+    json.end_array();
+  } else {
+    json.null();
+  }
+  json.end_object();
+  return json.str() + "\n";
+}
+
+// One mode shape as VTK XML PolyData: a polyline per line through its equilibrium nodes, with
+// PointData "displacement" (the shape, largest nodal displacement 1) and "line_id". ParaView's
+// "Warp By Vector" filter draws the displaced shape.
+void write_mode_vtp(const std::string& path, const std::vector<std::vector<Vec3>>& nodes,
+                    const std::vector<std::vector<Vec3>>& shape, const System& system) {
+  std::size_t points = 0;
+  for (const auto& n : nodes)
+    points += n.size();
+  fmt::memory_buffer b;
+  const auto to = std::back_inserter(b);
+  fmt::format_to(to,
+                 "<?xml version=\"1.0\"?>\n"
+                 "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                 "  <PolyData>\n"
+                 "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" "
+                 "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+                 "      <PointData Vectors=\"displacement\">\n"
+                 "        <DataArray type=\"Float64\" Name=\"displacement\" "
+                 "NumberOfComponents=\"3\" format=\"ascii\">\n",
+                 points, nodes.size());
+  for (const auto& line : shape)
+    for (const Vec3& d : line)
+      fmt::format_to(to, "          {} {} {}\n", d.x(), d.y(), d.z());
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "        <DataArray type=\"Int32\" Name=\"line_id\" format=\"ascii\">\n");
+  for (std::size_t l = 0; l < nodes.size(); ++l) {
+    b.append(std::string_view("         "));
+    for (std::size_t k = 0; k < nodes[l].size(); ++k)
+      fmt::format_to(to, " {}", system.lines[l].id);
+    b.push_back('\n');
+  }
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "      </PointData>\n"
+                 "      <Points>\n"
+                 "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                 "format=\"ascii\">\n");
+  for (const auto& line : nodes)
+    for (const Vec3& p : line)
+      fmt::format_to(to, "          {} {} {}\n", p.x(), p.y(), p.z());
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "      </Points>\n"
+                 "      <Lines>\n"
+                 "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  std::size_t index = 0;
+  for (const auto& line : nodes) {
+    b.append(std::string_view("         "));
+    for (std::size_t k = 0; k < line.size(); ++k)
+      fmt::format_to(to, " {}", index++);
+    b.push_back('\n');
+  }
+  fmt::format_to(to,
+                 "        </DataArray>\n"
+                 "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n"
+                 "         ");
+  std::size_t offset = 0;
+  for (const auto& line : nodes) {
+    offset += line.size();
+    fmt::format_to(to, " {}", offset);
+  }
+  fmt::format_to(to,
+                 "\n        </DataArray>\n"
+                 "      </Lines>\n"
+                 "    </Piece>\n"
+                 "  </PolyData>\n"
+                 "</VTKFile>\n");
+  std::ofstream file(path, std::ios::binary);
+  file.write(b.data(), static_cast<std::streamsize>(b.size()));
+  if (!file) throw Error(fmt::format("{}: cannot write the file", path));
+}
+
+// The .vtp files of every mode and a ParaView collection (.pvd) per table, its "time" the mode
+// number.
+void write_vtk(const std::string& directory, const ModesReport& r,
+               const std::vector<std::vector<Vec3>>& nodes) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw Error(fmt::format("{}: cannot create the directory: {}", directory, ec.message()));
+  const System& system = r.deck->system;
+  const auto write_set = [&](const ModalResult& modes, const std::string& stem) {
+    PvdWriter pvd((std::filesystem::path(directory) / (stem + ".pvd")).string());
+    for (std::size_t j = 0; j < modes.modes.size(); ++j) {
+      const std::string name = fmt::format("{}_{:03d}.vtp", stem, j + 1);
+      write_mode_vtp((std::filesystem::path(directory) / name).string(), nodes,
+                     modes.modes[j].line_shapes, system);
+      pvd.add(static_cast<double>(j + 1), name);
+    }
+    pvd.write();
+  };
+  write_set(r.system_modes, "modes");
+  for (std::size_t l = 0; l < r.line_modes.size(); ++l)
+    write_set(r.line_modes[l], fmt::format("line{}_modes", system.lines[l].id));
+}
+
+Deck read_deck_with_hint(const std::string& path, const ReadOptions& options) {
+  try {
+    return read_deck(path, options);
+  } catch (const InputError& error) {
+    std::string lower = error.message();
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (options.depth || lower.find("--depth") != std::string::npos ||
+        lower.find("depth") == std::string::npos) {
+      throw;
+    }
+    throw InputError(error.where(), error.message() + " (pass the water depth with --depth M)");
+  }
+}
+
+}  // namespace
+
+CLI::App* add_modes_command(CLI::App& app, ModesArguments& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "modes",
+      "Natural frequencies and mode shapes of a deck's lumped-mass model linearized about its "
+      "static equilibrium, and its vessel stiffness");
+  cmd->footer(
+      "The coupled (vessel) points stay at their deck positions and are held in the modes. Modes "
+      "of the whole system and of each line alone (its ends held). SI units, frequencies in Hz. "
+      "Exit status: 0 success, 2 bad input, 3 no equilibrium or the eigen solver failed, 1 "
+      "internal error.");
+  cmd->add_option("DECK", args.deck,
+                  "Input deck (MoorDyn layout; a MAP deck gets default settings)")
+      ->required()
+      ->type_name("PATH");
+  cmd->add_option("--count", args.count, "Modes per table (lowest first; default 10)")
+      ->type_name("K")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option_function<int>(
+         "--segments", [&args](const int& v) { args.segments = v; },
+         "Segments of every line (overrides the deck's)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option_function<double>(
+         "--depth", [&args](const double& v) { args.depth = v; },
+         "Water depth, m (overrides the deck's WtrDpth)")
+      ->type_name("M")
+      ->check(finite_number_check("a positive number", [](double v) { return v > 0.0; }));
+  cmd->add_option_function<double>(
+         "--gravity", [&args](const double& v) { args.gravity = v; },
+         "Gravitational acceleration, m/s^2 (overrides the deck's g; default 9.80665)")
+      ->type_name("G")
+      ->check(finite_number_check("a positive number", [](double v) { return v > 0.0; }));
+  cmd->add_option_function<double>(
+         "--density", [&args](const double& v) { args.water_density = v; },
+         "Water density, kg/m^3 (overrides the deck's rho; default 1025)")
+      ->type_name("R")
+      ->check(finite_number_check("a non-negative number", [](double v) { return v >= 0.0; }));
+  cmd->add_flag("--json", args.json, "Print one JSON object on stdout instead of the tables");
+  cmd->add_option("--vtk", args.vtk_directory,
+                  "Write every mode shape as a .vtp file (point data \"displacement\" on the "
+                  "equilibrium lines) and a .pvd index per table into DIR")
+      ->type_name("DIR");
+  return cmd;
+}
+
+int run_modes_command(const ModesArguments& args) {
+  ReadOptions read_options;
+  read_options.depth = args.depth;
+  read_options.gravity = args.gravity;
+  read_options.water_density = args.water_density;
+  Deck deck = read_deck_with_hint(args.deck, read_options);
+  if (args.segments) {
+    for (Line& l : deck.system.lines)
+      l.segments = *args.segments;
+  }
+  for (const std::string& warning : deck.system.warnings)
+    fmt::print(stderr, "warning: {}\n", warning);
+
+  const DynamicModel model(deck.system, deck.dynamics);
+  DynamicState state = model.make_state(model.vessel_kinematics(Pose{}));
+  const LumpedMassStaticsSummary summary = model.solve_static(state);
+  if (summary.status == SolverStatus::InvalidInput) {
+    const std::string_view message = trimmed(summary.message);
+    throw InputError(
+        fmt::format("{}: equilibrium: {}", args.deck, message.empty() ? "invalid input" : message));
+  }
+  if (!summary.converged()) {
+    const std::string_view message = trimmed(summary.message);
+    fmt::print(stderr,
+               "moorsim: error: {}: the static equilibrium did not converge ({} after {} "
+               "iteration{}, residual {:.6g} N){}{}; no modes without an equilibrium\n",
+               args.deck, to_string(summary.status), summary.iterations,
+               summary.iterations == 1 ? "" : "s", summary.residual, message.empty() ? "" : ": ",
+               message);
+    return kExitNoConvergence;
+  }
+
+  ModesReport report;
+  report.deck_path = args.deck;
+  report.deck = &deck;
+  report.model = &model;
+  report.equilibrium = summary;
+  report.nodes = &state.node_positions;
+  const LinearizedModel linear = linearize(model, state, report.linearization);
+  report.linear = &linear;
+  ModalOptions options;
+  options.count = args.count;
+  report.system_modes = modal_analysis(model, linear, options);
+  for (std::size_t l = 0; l < deck.system.lines.size(); ++l) {
+    options.line = static_cast<int>(l);
+    report.line_modes.push_back(modal_analysis(model, linear, options));
+  }
+  if (linear.coupled_dofs > 0) {
+    try {
+      report.stiffness = vessel_stiffness_lumped_mass(model, linear, Pose{});
+    } catch (const SolverError& error) {
+      report.stiffness_note = fmt::format("not available ({})", error.what());
+    }
+  }
+  write_stdout(args.json ? json_report(report) : text_report(report));
+  if (!args.vtk_directory.empty()) write_vtk(args.vtk_directory, report, *report.nodes);
+  return kExitSuccess;
+}
+
+}  // namespace moorsim::cli

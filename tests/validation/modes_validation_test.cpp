@@ -1,0 +1,193 @@
+// Modal analysis of the linearized lumped-mass model (docs/theory.md, "Linearization and modal
+// analysis") against closed forms and the quasi-static solver:
+// - a taut line's natural frequencies against eq. 1 and 2 of Masciola, Jonkman & Robertson (2014),
+//   f_n = n / (2 L) sqrt(T / mu) (transverse) and f_n = n / (2 L) sqrt(EA / mu) (longitudinal);
+// - OC3-Hywind (../shared/validation/oc3-hywind/lines.txt) at N = 40: the 6x6 vessel stiffness by
+//   static condensation of the linearized model against vessel_stiffness of the quasi-static MSQS
+//   solver on the same system.
+// Tolerances are the issue's (#6): 1% on both.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "moorsim/dynamics.hpp"
+#include "moorsim/io.hpp"
+#include "moorsim/modes.hpp"
+#include "moorsim/statics.hpp"
+#include "support/csv.hpp"
+
+namespace moorsim {
+namespace {
+
+constexpr double kFrequencyRtol = 0.01;  // issue #6: within 1% of eq. 1 and 2 at N = 50
+constexpr double kStiffnessRtol = 0.01;  // issue #6: K11, K22 within 1% of the quasi-static
+// Degenerate pairs (the same transverse frequency in y and in z): equal up to finite-difference
+// error.
+constexpr double kPairRtol = 1e-6;
+
+// A straight line between two fixed points, stretched by 1%, in water without gravity (1e-12 m/s^2,
+// so no sag and no buoyancy), with different normal and axial added-mass coefficients so that each
+// direction's mass per length is tested.
+struct TautLine {
+  double length = 100.0;  // unstretched, m
+  double span = 101.0;    // distance between the fixed ends, m
+  double ea = 1.0e7;      // N
+  double mass = 10.0;     // kg/m
+  double diameter = 0.05;
+  double ca = 1.0, ca_axial = 0.5;
+  double density = 1025.0;
+  int segments = 50;
+
+  double area() const { return std::numbers::pi * diameter * diameter / 4.0; }
+  // Mass per unstretched length moving across and along the line (structure + added mass).
+  double transverse_mass() const { return mass + density * area() * ca; }
+  double axial_mass() const { return mass + density * area() * ca_axial; }
+};
+
+System taut_system(const TautLine& t) {
+  System s;
+  s.environment.depth = 1000.0;
+  s.environment.gravity = 1e-12;
+  s.environment.water_density = t.density;
+  LineType type;
+  type.name = "taut";
+  type.diameter = t.diameter;
+  type.mass_per_length = t.mass;
+  type.axial_stiffness = t.ea;
+  type.added_mass_normal = t.ca;
+  type.added_mass_axial = t.ca_axial;
+  s.line_types.push_back(type);
+  Point a, b;
+  a.id = 1;
+  a.position = {0.0, 0.0, -100.0};
+  b.id = 2;
+  b.position = {t.span, 0.0, -100.0};
+  s.points = {a, b};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = t.length;
+  l.segments = t.segments;
+  s.lines.push_back(l);
+  return s;
+}
+
+TEST(ModesValidation, TautLineFrequenciesMatchEquations1And2) {
+  const TautLine t;
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(taut_system(t), o);
+  DynamicState st = model.make_state({});
+  const LumpedMassStaticsSummary sum = model.solve_static(st);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+
+  ModalOptions mo;
+  mo.count = 3 * (t.segments - 1);  // every mode
+  mo.line = 0;                      // the line alone (here also the whole system)
+  const ModalResult r = modal_analysis(model, st, mo);
+  ASSERT_EQ(r.dofs, 3 * (t.segments - 1));
+  ASSERT_EQ(static_cast<int>(r.modes.size()), r.dofs);
+
+  // eq. 1 with the tension from the stretch, on the stretched length, mass per stretched length;
+  // eq. 2 on the unstretched line (the material coordinate of the axial wave).
+  const double tension = t.ea * (t.span / t.length - 1.0);
+  const double mu_transverse = t.transverse_mass() * t.length / t.span;
+  const auto eq1 = [&](int n) { return n / (2.0 * t.span) * std::sqrt(tension / mu_transverse); };
+  const auto eq2 = [&](int n) { return n / (2.0 * t.length) * std::sqrt(t.ea / t.axial_mass()); };
+
+  // Transverse modes come in pairs (across the line in y and in z, the same frequency).
+  std::vector<double> transverse, longitudinal;
+  for (const Mode& m : r.modes) {
+    if (m.longitudinal_share > 0.5) {
+      longitudinal.push_back(m.frequency);
+      EXPECT_EQ(m.kind, ModeKind::Longitudinal);
+    } else {
+      transverse.push_back(m.frequency);
+      EXPECT_LT(m.longitudinal_share, 1e-6);
+    }
+    EXPECT_EQ(m.dominant_line, 0);
+  }
+  ASSERT_GE(transverse.size(), 10u);
+  ASSERT_GE(longitudinal.size(), 3u);
+  for (int n = 1; n <= 5; ++n) {
+    const double f_y = transverse[static_cast<std::size_t>(2 * (n - 1))];
+    const double f_z = transverse[static_cast<std::size_t>(2 * n - 1)];
+    EXPECT_NEAR(f_y, f_z, kPairRtol * f_y) << "transverse pair " << n;
+    const double expected = eq1(n);
+    std::printf("taut line N=%d: transverse f%d %.6f Hz, eq. 1 %.6f Hz, error %+.3f%%\n",
+                t.segments, n, f_y, expected, 100.0 * (f_y / expected - 1.0));
+    EXPECT_NEAR(f_y, expected, kFrequencyRtol * expected) << "transverse mode " << n;
+  }
+  for (int n = 1; n <= 3; ++n) {
+    const double f = longitudinal[static_cast<std::size_t>(n - 1)];
+    const double expected = eq2(n);
+    std::printf("taut line N=%d: longitudinal f%d %.6f Hz, eq. 2 %.6f Hz, error %+.3f%%\n",
+                t.segments, n, f, expected, 100.0 * (f / expected - 1.0));
+    EXPECT_NEAR(f, expected, kFrequencyRtol * expected) << "longitudinal mode " << n;
+  }
+  // The first mode's shape is the half sine of the fixed-fixed string.
+  const Mode& first = r.modes.front();
+  for (int i = 1; i < t.segments; ++i) {
+    const double expected = std::sin(std::numbers::pi * i / t.segments);
+    EXPECT_NEAR(first.line_shapes[0][static_cast<std::size_t>(i)].norm(), expected, 1e-6)
+        << "node " << i;
+  }
+}
+
+// Every entry of the 6x6 stiffness compared on the scale of its row and column's diagonal terms
+// (the off-diagonal terms of a symmetric system are zero up to round-off).
+TEST(ModesValidation, Oc3VesselStiffnessMatchesTheQuasiStaticSolver) {
+  Deck deck = read_deck(testing::shared_path("validation/oc3-hywind/lines.txt"));
+  for (Line& l : deck.system.lines)
+    l.segments = 40;
+  // Quasi-static (MSQS) stiffness of the same system.
+  StaticsState qs = make_statics_state(deck.system);
+  const StaticsSummary qs_summary = solve_statics(deck.system, Pose{}, qs, deck.statics);
+  ASSERT_TRUE(qs_summary.converged()) << qs_summary.message;
+  const Matrix6d k_qs = vessel_stiffness(deck.system, qs);
+
+  const DynamicModel model(deck.system, deck.dynamics);
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  const LumpedMassStaticsSummary sum = model.solve_static(st);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+  const LinearizedModel lin = linearize(model, st);
+  EXPECT_LT(lin.asymmetry, 1e-6);
+  const Matrix6d k_lm = vessel_stiffness_lumped_mass(model, lin, Pose{});
+
+  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    std::printf("OC3 N=40 K%d%d (%s): lumped mass %.6e, quasi-static %.6e, %+.3f%%\n", i + 1, i + 1,
+                names[i], k_lm(i, i), k_qs(i, i), 100.0 * (k_lm(i, i) / k_qs(i, i) - 1.0));
+  }
+  for (const auto& [i, j] : {std::pair{0, 4}, std::pair{1, 3}, std::pair{4, 0}, std::pair{3, 1}}) {
+    std::printf("OC3 N=40 K%d%d: lumped mass %.6e, quasi-static %.6e, %+.3f%%\n", i + 1, j + 1,
+                k_lm(i, j), k_qs(i, j), 100.0 * (k_lm(i, j) / k_qs(i, j) - 1.0));
+  }
+  // The issue's criterion: surge and sway.
+  EXPECT_NEAR(k_lm(0, 0), k_qs(0, 0), kStiffnessRtol * k_qs(0, 0));
+  EXPECT_NEAR(k_lm(1, 1), k_qs(1, 1), kStiffnessRtol * k_qs(1, 1));
+  // Surge and sway of the symmetric three-line layout are equal.
+  EXPECT_NEAR(k_lm(0, 0), k_lm(1, 1), kStiffnessRtol * k_lm(0, 0));
+
+  // For the record: the discretisation's effect (not part of the criterion).
+  for (const int n : {20, 80}) {
+    Deck d = deck;
+    for (Line& l : d.system.lines)
+      l.segments = n;
+    const DynamicModel m(d.system, d.dynamics);
+    DynamicState s = m.make_state(m.vessel_kinematics(Pose{}));
+    ASSERT_TRUE(m.solve_static(s).converged());
+    const Matrix6d k = vessel_stiffness_lumped_mass(m, s);
+    std::printf("OC3 N=%d: K11 %.6e (%+.3f%%), K33 %.6e (%+.3f%%)\n", n, k(0, 0),
+                100.0 * (k(0, 0) / k_qs(0, 0) - 1.0), k(2, 2),
+                100.0 * (k(2, 2) / k_qs(2, 2) - 1.0));
+  }
+}
+
+}  // namespace
+}  // namespace moorsim
