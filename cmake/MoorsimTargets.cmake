@@ -11,6 +11,18 @@ if(MOORSIM_SANITIZE)
   target_link_options(moorsim_options INTERFACE
     $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all>)
 endif()
+if(MOORSIM_BUILD_FUZZ)
+  # Coverage instrumentation for libFuzzer and ASan+UBSan on every library target; the fuzz targets
+  # (fuzz/) link the fuzzer's main.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MOORSIM_BUILD_FUZZ needs Clang (configure with CC=clang CXX=clang++)")
+  endif()
+  target_compile_options(moorsim_options INTERFACE
+    $<BUILD_INTERFACE:-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer>)
+  target_link_options(moorsim_options INTERFACE
+    $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all>)
+endif()
 
 # moorsim_add_library(NAME SOURCES ... DEPS ...): one area of src/ as a static library.
 function(moorsim_add_library name)

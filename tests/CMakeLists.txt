@@ -1,4 +1,5 @@
 add_subdirectory(validation)
+add_subdirectory(reliability)
 if(MOORSIM_BUILD_APPS)
   add_subdirectory(cli)
 endif()

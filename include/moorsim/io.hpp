@@ -66,6 +66,8 @@ Deck parse_moordyn_deck(std::string_view text, const std::string& name,
 /// Reads a gridded seabed in MoorDyn's SeafloorFile layout (see src/io/bathymetry.cpp); InputError
 /// at file:line.
 std::shared_ptr<const SeabedGrid> read_seabed_grid(const std::string& path);
+/// Parses seabed grid text; `name` stands for the file in messages.
+std::shared_ptr<const SeabedGrid> parse_seabed_grid(std::string_view text, const std::string& name);
 
 /// Reads any supported deck, recognising the format from its content.
 Deck read_deck(const std::string& path, const ReadOptions& options = {});

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <ios>
 #include <iterator>
 
 namespace moorsim::detail {
@@ -70,7 +72,19 @@ std::string read_text_file(const std::string& path) {
         SourceLocation{path, 0},
         fmt::format("cannot open file: {}", err != 0 ? std::strerror(err) : "unknown error"));
   }
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A directory opens on Linux and then fails its first read, which libstdc++ reports by throwing
+  // std::ios_base::failure from the stream buffer (found by fuzz_moordyn_deck: an EA column naming
+  // "." as its tension-strain file).
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(SourceLocation{path, 0}, "cannot read file: it is a directory");
+  }
+  std::string content;
+  try {
+    content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure& e) {
+    throw InputError(SourceLocation{path, 0}, fmt::format("cannot read file: {}", e.what()));
+  }
   if (in.bad()) throw InputError(SourceLocation{path, 0}, "cannot read file");
   return content;
 }

@@ -26,3 +26,8 @@ set_tests_properties(cli_corpus PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cl
 add_test(NAME cli_modes
          COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_modes.py -p no:cacheprovider)
 set_tests_properties(cli_modes PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
+
+# Runtime faults (a diverging run keeps its rows, exit 3) and the fuzz findings through the tool.
+add_test(NAME cli_reliability
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_reliability.py -p no:cacheprovider)
+set_tests_properties(cli_reliability PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")

@@ -1,0 +1,42 @@
+# Fuzz targets, one per reader and one for the C API's create-from-string (docs/reliability.md).
+#
+# MOORSIM_BUILD_FUZZ (Clang): libFuzzer executables over the instrumented library (coverage, ASan and
+# UBSan; see cmake/MoorsimTargets.cmake), built by the target moorsim_fuzzers and run by
+# scripts/fuzz. Otherwise, with the tests: the same targets with replay_main.cpp instead of
+# libFuzzer, run by CTest on their seed corpus (corpus/<target>/), the regression inputs of the
+# defects fuzzing found (regressions/<target>/) and the malformed-input corpus of tests/data.
+set(_moorsim_fuzz_targets)
+function(moorsim_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "DEPS;SEEDS" ${ARGN})
+  if(MOORSIM_BUILD_FUZZ)
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} moorsim_options)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set(_moorsim_fuzz_targets ${_moorsim_fuzz_targets} ${name} PARENT_SCOPE)
+  elseif(MOORSIM_BUILD_TESTS)
+    add_executable(${name}_replay ${name}.cpp replay_main.cpp)
+    target_link_libraries(${name}_replay PRIVATE ${ARG_DEPS} moorsim_options)
+    set(_inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+      list(APPEND _inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    endif()
+    foreach(_seed IN LISTS ARG_SEEDS)
+      list(APPEND _inputs ${PROJECT_SOURCE_DIR}/${_seed})
+    endforeach()
+    add_test(NAME fuzz_replay_${name} COMMAND ${name}_replay ${_inputs})
+    set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS "fuzz;unit")
+  endif()
+endfunction()
+
+moorsim_add_fuzzer(fuzz_map_deck DEPS moorsim_io SEEDS tests/data/map/malformed)
+moorsim_add_fuzzer(fuzz_moordyn_deck DEPS moorsim_io SEEDS tests/data/moordyn/malformed)
+moorsim_add_fuzzer(fuzz_driver DEPS moorsim_io SEEDS tests/data/driver/malformed)
+moorsim_add_fuzzer(fuzz_motion DEPS moorsim_io SEEDS tests/data/driver/malformed)
+moorsim_add_fuzzer(fuzz_seabed DEPS moorsim_io)
+moorsim_add_fuzzer(fuzz_c_api DEPS moorsim_c)
+
+if(MOORSIM_BUILD_FUZZ)
+  # Builds every fuzz target (scripts/fuzz builds this one target only).
+  add_custom_target(moorsim_fuzzers DEPENDS ${_moorsim_fuzz_targets})
+endif()

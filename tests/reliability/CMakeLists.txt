@@ -1,0 +1,41 @@
+# Reliability tests (docs/reliability.md): determinism, and valgrind memcheck of the CLI on the
+# bundled examples.
+moorsim_add_test(determinism_test SOURCES determinism_test.cpp DEPS moorsim_io LABELS determinism)
+find_package(Threads REQUIRED)
+target_link_libraries(determinism_test PRIVATE Threads::Threads)
+
+# valgrind memcheck on the bundled examples (label "memcheck"; "nosan": valgrind cannot run an ASan
+# build): the README's statics command on both MAP decks, a short dynamic run of the OC3 MoorDyn
+# deck through `moorsim simulate` (relaxation, .MD.out, node files, VTK) and the C example over the
+# C API. Any memory error or definite/indirect leak makes valgrind exit 99.
+find_program(MOORSIM_VALGRIND valgrind)
+if(MOORSIM_VALGRIND AND MOORSIM_BUILD_APPS AND NOT MOORSIM_SANITIZE AND NOT MOORSIM_BUILD_FUZZ)
+  set(_memcheck ${MOORSIM_VALGRIND} --tool=memcheck --error-exitcode=99 --leak-check=full
+      --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect --quiet)
+  set(_memcheck_out ${CMAKE_CURRENT_BINARY_DIR}/memcheck)
+  add_test(NAME memcheck_statics_oc3
+           COMMAND ${_memcheck} $<TARGET_FILE:moorsim_cli> statics
+                   ${PROJECT_SOURCE_DIR}/examples/oc3/OC3Hywind_MAP.dat --depth 320 --stiffness)
+  add_test(NAME memcheck_statics_oc4
+           COMMAND ${_memcheck} $<TARGET_FILE:moorsim_cli> statics
+                   ${PROJECT_SOURCE_DIR}/examples/oc4/OC4DeepCwindSemi_MAP.dat --depth 200
+                   --offset 10 0 0 0 0 0 --stiffness --json)
+  add_test(NAME memcheck_simulate_oc3
+           COMMAND ${_memcheck} $<TARGET_FILE:moorsim_cli> simulate
+                   ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt --tmax 1 --dt-coupling 0.01
+                   --out ${_memcheck_out} --vtk --quiet)
+  # A bad deck must fail as bad input (exit 2), not with a valgrind error (99).
+  add_test(NAME memcheck_bad_input
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh 2 ${_memcheck} $<TARGET_FILE:moorsim_cli>
+                   statics ${PROJECT_SOURCE_DIR}/tests/data/map/malformed/truncated.dat --depth 320)
+  set(_memcheck_tests memcheck_statics_oc3 memcheck_statics_oc4 memcheck_simulate_oc3 memcheck_bad_input)
+  if(TARGET moorsim_example_c)
+    add_test(NAME memcheck_example_c
+             COMMAND ${_memcheck} $<TARGET_FILE:moorsim_example_c>
+                     ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt)
+    list(APPEND _memcheck_tests memcheck_example_c)
+  endif()
+  set_tests_properties(${_memcheck_tests} PROPERTIES LABELS "memcheck;nosan" TIMEOUT 600)
+endif()
+
+moorsim_add_test(fuzz_findings_test SOURCES fuzz_findings_test.cpp DEPS moorsim_io LABELS unit)
