@@ -128,6 +128,56 @@ TEST(Linearize, StiffnessDoesNotDependOnTheStep) {
   }
 }
 
+// A free point's mass: its own mass and added mass plus half of each attached segment's nodal mass
+// (D9 with the end segment's tangent).
+TEST(Linearize, FreePointMassIncludesHalfOfEachAttachedSegment) {
+  System s = testing::oc3_two_segment(20000.0, 5.0);
+  s.line_types[0].seabed_friction = 0.0;
+  s.line_types[0].added_mass_normal = 1.0;
+  s.line_types[0].added_mass_axial = 0.3;
+  for (Point& p : s.points)
+    if (p.kind == PointKind::Free) p.added_mass = 0.8;
+  for (Line& l : s.lines)
+    l.segments = 6;
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(s, o);
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  ASSERT_TRUE(model.solve_static(st).converged());
+  const LinearizedModel lin = linearize(model, st);
+  const double rho = s.environment.water_density;
+  int checked = 0;
+  for (std::size_t b = 0; b < lin.blocks.size(); ++b) {
+    const DofBlock& blk = lin.blocks[b];
+    if (blk.line >= 0 || s.points[static_cast<std::size_t>(blk.point)].kind != PointKind::Free)
+      continue;
+    const Point& p = s.points[static_cast<std::size_t>(blk.point)];
+    Mat3 expected = (p.mass + rho * p.volume * p.added_mass) * Mat3::Identity();
+    for (std::size_t l = 0; l < s.lines.size(); ++l) {
+      const auto& d = model.lines()[l];
+      const auto& r = st.node_positions[l];
+      Vec3 q;
+      if (d.anchor == blk.point) {
+        q = (r[1] - r[0]).normalized();
+      } else if (d.fairlead == blk.point) {
+        q = (r.back() - r[r.size() - 2]).normalized();
+      } else {
+        continue;
+      }
+      const double v0 = std::numbers::pi * d.diameter * d.diameter / 4.0 * d.segment_length;
+      expected += 0.5 * (d.mass_per_length * d.segment_length * Mat3::Identity() +
+                         rho * v0 *
+                             (d.added_mass_normal * (Mat3::Identity() - q * q.transpose()) +
+                              d.added_mass_axial * q * q.transpose()));
+    }
+    const auto o3 = static_cast<Eigen::Index>(3 * b);
+    EXPECT_LT((lin.mass.block<3, 3>(o3, o3) - expected).norm(), kMassRtol * expected.norm())
+        << "point " << p.id;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 TEST(Linearize, DampingOfTheSegments) {
   const Oc3 c = oc3_equilibrium();
   LinearizationOptions options;

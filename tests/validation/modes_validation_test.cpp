@@ -19,6 +19,7 @@
 #include "moorsim/modes.hpp"
 #include "moorsim/statics.hpp"
 #include "support/csv.hpp"
+#include "support/systems.hpp"
 
 namespace moorsim {
 namespace {
@@ -186,6 +187,76 @@ TEST(ModesValidation, Oc3VesselStiffnessMatchesTheQuasiStaticSolver) {
     std::printf("OC3 N=%d: K11 %.6e (%+.3f%%), K33 %.6e (%+.3f%%)\n", n, k(0, 0),
                 100.0 * (k(0, 0) / k_qs(0, 0) - 1.0), k(2, 2),
                 100.0 * (k(2, 2) / k_qs(2, 2) - 1.0));
+  }
+}
+
+// The condensed 6x6 stiffness against central differences of full lumped-mass static re-solves
+// (the vessel moved by +-1 mm and turned by +-1e-5 rad about each world axis through the reference
+// point; loads about the displaced reference point, as vessel_stiffness defines them): OC3 with
+// every line split in two at a free point, massless and a 20 t clump (tests/support/systems.hpp, no
+// seabed friction), N = 20 per half. This checks the condensation through free points and the
+// geometric term independently of the quasi-static model.
+Vector6d lumped_mass_load(const DynamicModel& model, DynamicState state, const Pose& pose) {
+  state.coupled = model.vessel_kinematics(pose);
+  LumpedMassStaticsOptions options;
+  options.taut_start = false;  // warm start from the equilibrium
+  const LumpedMassStaticsSummary sum = model.solve_static(state, options);
+  EXPECT_TRUE(sum.converged()) << sum.message;
+  Vector6d load = Vector6d::Zero();
+  for (const int i : model.coupled_points()) {
+    const Eigen::Vector3d f = state.point_forces[static_cast<std::size_t>(i)];
+    load.head<3>() += f;
+    load.tail<3>() +=
+        (state.point_positions[static_cast<std::size_t>(i)] - pose.translation).cross(f);
+  }
+  return load;
+}
+
+TEST(ModesValidation, VesselStiffnessMatchesReSolvesWithFreePoints) {
+  constexpr double kReSolveRtol = 1e-6;  // scaled by sqrt(K_ii K_jj); measured below 1e-7
+  for (const double clump : {0.0, 20000.0}) {
+    System s = testing::oc3_two_segment(clump, 0.0);
+    s.line_types[0].seabed_friction = 0.0;
+    for (Line& l : s.lines)
+      l.segments = 20;
+    DynamicsOptions o;
+    o.ic_max_time = 0.0;
+    const DynamicModel model(s, o);
+    DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+    const LumpedMassStaticsSummary sum = model.solve_static(st);
+    ASSERT_TRUE(sum.converged()) << sum.message;
+    const Matrix6d k = vessel_stiffness_lumped_mass(model, st);
+    Matrix6d fd;
+    for (int j = 0; j < 6; ++j) {
+      const double step = j < 3 ? 1e-3 : 1e-5;  // m, rad
+      Pose plus, minus;
+      if (j < 3) {
+        plus.translation[j] = step;
+        minus.translation[j] = -step;
+      } else {
+        plus.rotation[j - 3] = step;
+        minus.rotation[j - 3] = -step;
+      }
+      fd.col(j) =
+          -(lumped_mass_load(model, st, plus) - lumped_mass_load(model, st, minus)) / (2.0 * step);
+    }
+    double worst = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        const double scale = std::sqrt(std::abs(k(i, i) * k(j, j)));
+        worst = std::max(worst, std::abs(k(i, j) - fd(i, j)) / scale);
+        EXPECT_NEAR(k(i, j), fd(i, j), kReSolveRtol * scale) << "K" << i + 1 << j + 1;
+      }
+    }
+    // For the record: the quasi-static stiffness of the same system.
+    StaticsState qs = make_statics_state(s);
+    ASSERT_TRUE(solve_statics(s, Pose{}, qs).converged());
+    const Matrix6d k_qs = vessel_stiffness(s, qs);
+    std::printf(
+        "OC3 two-segment, free point %.0f kg, N=20+20: condensed K against re-solves %.1e (worst, "
+        "scaled); K11 %.6e, quasi-static %.6e (%+.3f%%); K33 %.6e, quasi-static %.6e (%+.3f%%)\n",
+        clump, worst, k(0, 0), k_qs(0, 0), 100.0 * (k(0, 0) / k_qs(0, 0) - 1.0), k(2, 2),
+        k_qs(2, 2), 100.0 * (k(2, 2) / k_qs(2, 2) - 1.0));
   }
 }
 
