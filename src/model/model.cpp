@@ -75,6 +75,40 @@ void Environment::validate() const {
           "non-negative and finite");
   require(none, "environment", "seabed_damping", seabed_damping, non_negative,
           "non-negative and finite");
+  // The current profile is set through the C++ API only (no deck row reads it): a NaN velocity
+  // would otherwise reach the drag forces and surface as a "diverged" state.
+  for (std::size_t k = 0; k < current.size(); ++k) {
+    const auto& [z, velocity] = current[k];
+    if (!std::isfinite(z) || !velocity.allFinite()) {
+      throw InputError(fmt::format(
+          "environment: current sample {} (z = {} m, velocity ({}, {}, {}) m/s) is not finite", k,
+          z, velocity.x(), velocity.y(), velocity.z()));
+    }
+    if (k > 0 && z < current[k - 1].first) {
+      throw InputError(fmt::format(
+          "environment: current sample heights must ascend, got z = {} m after z = {} m", z,
+          current[k - 1].first));
+    }
+  }
+  if (seabed_grid) {
+    const SeabedGrid& g = *seabed_grid;
+    const auto ascending = [](const std::vector<double>& t) {
+      if (t.size() < 2) return false;
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        if (!std::isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) return false;
+      }
+      return true;
+    };
+    if (!ascending(g.x) || !ascending(g.y) || g.z.size() != g.x.size() * g.y.size()) {
+      throw InputError(
+          "environment: the seabed grid needs at least 2 finite, strictly ascending ticks per axis "
+          "and one height per node");
+    }
+    for (const double z : g.z) {
+      if (!std::isfinite(z))
+        throw InputError("environment: the seabed grid has a non-finite height");
+    }
+  }
 }
 
 double LineType::submerged_weight_per_length(const Environment& env) const {
