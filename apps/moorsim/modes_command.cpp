@@ -462,6 +462,19 @@ int run_modes_command(const ModesArguments& args) {
     for (Line& l : deck.system.lines)
       l.segments = *args.segments;
   }
+  // The dense limit, checked before the equilibrium is solved (linearize checks it again).
+  const LinearizationOptions linearization;
+  long dofs = 0;
+  for (const Line& l : deck.system.lines)
+    dofs += 3L * std::max(l.segments - 1, 0);
+  dofs += 3L * (deck.system.count(PointKind::Free) + deck.system.count(PointKind::Vessel));
+  if (dofs > linearization.max_dofs) {
+    throw InputError(
+        fmt::format("{}: the linearized model would have {} degrees of freedom, more than the "
+                    "dense limit of {}; "
+                    "use fewer segments (--segments)",
+                    args.deck, dofs, linearization.max_dofs));
+  }
   for (const std::string& warning : deck.system.warnings)
     fmt::print(stderr, "warning: {}\n", warning);
 
@@ -490,6 +503,7 @@ int run_modes_command(const ModesArguments& args) {
   report.model = &model;
   report.equilibrium = summary;
   report.nodes = &state.node_positions;
+  report.linearization = linearization;
   const LinearizedModel linear = linearize(model, state, report.linearization);
   report.linear = &linear;
   ModalOptions options;

@@ -260,7 +260,7 @@ def test_bad_options(exe, oc3_deck, args, needle):
 
 
 def test_too_many_dofs(exe, oc3_deck):
-    # 3 lines x 2000 segments: beyond the dense solver's limit, refused as bad input before any large allocation.
-    proc = run(exe, "modes", oc3_deck, "--segments", 2000)
-    assert proc.returncode == EXIT_BAD_INPUT, describe(proc)
-    assert "dense limit" in proc.stderr, describe(proc)
+    # 3 lines x 2000 segments: beyond the dense solver's limit, refused as bad input before the model is built.
+    dofs = 3 * 3 * (2000 - 1) + 3 * 3  # interior nodes of 3 lines, 3 vessel points
+    assert_bad_input(run(exe, "modes", oc3_deck, "--segments", 2000), f"{dofs} degrees of freedom",
+                     "dense limit of 3000")
