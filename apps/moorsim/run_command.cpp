@@ -133,6 +133,18 @@ std::string run_summary(const std::string& command, const std::string& input,
   text += fmt::format("coupling steps: {}", result.coupling_steps);
   if (dt_coupling) text += fmt::format(" of {:g} s", *dt_coupling);
   text += fmt::format("; mooring step dtM: {:g} s\n", result.mooring_step);
+  const IntegratorLog& log = result.integrator;
+  if (log.steps > 0) {
+    // The steps the integrator took (automatic steps, GenAlpha's Newton work and step halvings).
+    text += fmt::format("mooring steps taken: {} of {:.4g} to {:.4g} s", log.steps, log.min_step,
+                        log.max_step);
+    if (log.newton_iterations > 0 || log.jacobians > 0) {
+      text += fmt::format(" (GenAlpha: {} Newton iterations, {} Jacobians, {} step halvings)",
+                          log.newton_iterations, log.jacobians, log.step_halvings);
+    }
+    text += "\n";
+    if (!log.message.empty()) text += fmt::format("last step halving: {}\n", log.message);
+  }
   text += fmt::format("initial condition: {}\n", initial_condition_text(result.initial));
   if (!vtk_directory.empty()) {
     text += fmt::format("vtk: {} (.vtp) and a .pvd index in {}\n",

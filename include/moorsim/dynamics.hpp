@@ -19,6 +19,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,7 +35,45 @@ namespace moorsim {
 struct CoupledKinematics {
   std::vector<Eigen::Vector3d> positions;   ///< world positions, m
   std::vector<Eigen::Vector3d> velocities;  ///< world velocities, m/s
+  /// Optional orientation of the vessel at each coupled point (vessel-to-world rotation), used only
+  /// to turn the directions of clamped line ends (Line::end_a, end_b). Empty: no rotation. Held
+  /// constant within a coupling step.
+  std::vector<Eigen::Matrix3d> orientations;
 };
+
+/// What the time integrator did (cumulative over the state's life; DynamicModel::step and relax
+/// add to it). Library code never prints: a caller reads this.
+struct IntegratorLog {
+  long steps = 0;              ///< mooring steps taken
+  double last_step = 0.0;      ///< s, the last mooring step taken
+  double min_step = 0.0;       ///< s, smallest mooring step taken (0 before the first)
+  double max_step = 0.0;       ///< s, largest mooring step taken
+  long newton_iterations = 0;  ///< GenAlpha: Newton iterations in all
+  long jacobians = 0;          ///< GenAlpha: Jacobian evaluations and factorizations
+  long rejected_steps = 0;  ///< GenAlpha with automatic steps: steps redone for the error estimate
+  long step_halvings = 0;   ///< GenAlpha: steps halved because Newton did not converge
+  std::string message;      ///< the last step halving (time, step, residual), "" if none
+};
+
+namespace detail {
+struct ImplicitWork;
+/// Owner of the implicit integrator's work storage (src/dynamics/implicit.hpp), deep-copied with
+/// its state; empty until the first GenAlpha step.
+class ImplicitWorkHandle {
+ public:
+  ImplicitWorkHandle();
+  ~ImplicitWorkHandle();
+  ImplicitWorkHandle(const ImplicitWorkHandle& other);
+  ImplicitWorkHandle& operator=(const ImplicitWorkHandle& other);
+  ImplicitWorkHandle(ImplicitWorkHandle&& other) noexcept;
+  ImplicitWorkHandle& operator=(ImplicitWorkHandle&& other) noexcept;
+  ImplicitWork* get() const { return work_.get(); }
+  void reset(std::unique_ptr<ImplicitWork> work);
+
+ private:
+  std::unique_ptr<ImplicitWork> work_;
+};
+}  // namespace detail
 
 /// Everything that changes during a simulation. Made by DynamicModel::make_state().
 struct DynamicState {
@@ -70,6 +110,22 @@ struct DynamicState {
   /// Seabed friction: per line node, the point it sticks to (updated after every mooring step;
   /// equal to the node's position when it is off the seabed or sliding freely).
   std::vector<std::vector<Eigen::Vector3d>> friction_anchors_;
+  /// What the time integrator did: steps taken, Newton work, step halvings (GenAlpha).
+  IntegratorLog integrator;
+  detail::ImplicitWorkHandle implicit_;  ///< GenAlpha work storage (implicit.cpp)
+};
+
+/// Linearization of the lumped-mass nodal forces over the unknown nodes (DynamicModel::
+/// force_jacobian). Rows and columns: three per unknown node, world x, y, z, in this order: the
+/// interior nodes 1 ... N-1 of line 0, of line 1, ..., then the free points in System::points
+/// order. Coupled and fixed points are prescribed and have no columns.
+struct ForceJacobian {
+  Eigen::SparseMatrix<double> stiffness;  ///< dF/dr, N/m
+  Eigen::SparseMatrix<double> damping;    ///< dF/dv, N s/m
+  /// The nodal mass with added mass (block diagonal), kg; a free point's includes half of each
+  /// attached segment. Its dependence on the positions (the tangent in the added mass) is not in
+  /// `stiffness`.
+  Eigen::SparseMatrix<double> mass;
 };
 
 /// Summary of the initial-condition phase.
@@ -165,6 +221,18 @@ class DynamicModel {
   /// limiting term.
   double stable_step_estimate(std::string* limiting_term = nullptr) const;
 
+  /// The explicit schemes' mooring step before it is reduced to divide a coupling step: dtM, or
+  /// with DynamicsOptions::auto_time_step, auto_step_safety * stable_step_estimate(). For GenAlpha,
+  /// dtM (the fixed step, or the first step tried when automatic).
+  double mooring_step() const;
+
+  /// Analytic Jacobian of the nodal forces (docs/theory.md, "Implicit time integration"): tension
+  /// (and the tension curve; zero in compression), internal damping, Morison drag normal and
+  /// tangential relative to the current, seabed contact (flat, sloped, grid) and the sticking
+  /// friction spring; weight and external loads have none. Sliding friction and bending stiffness
+  /// are not in it. Evaluates `state` first (its output fields are refreshed).
+  ForceJacobian force_jacobian(DynamicState& state) const;
+
   /// Value of an output channel from the last evaluation of `state`. Throws InputError for a
   /// channel naming an unknown line, node or point.
   double channel_value(const DynamicState& state, const OutputChannel& channel) const;
@@ -193,6 +261,14 @@ class DynamicModel {
   void check_finite(const DynamicState& state) const;
   void update_friction_anchors(DynamicState& state, const CoupledKinematics& coupled) const;
   void check_external_forces(const DynamicState& state) const;
+  // Generalized-alpha over one coupling step (implicit.cpp), and the block Jacobian of the forces
+  // at the last evaluation in `evaluated` (jacobian.cpp).
+  void integrate_implicit(DynamicState& state, const CoupledKinematics& next, double dt_coupling,
+                          double drag_scale) const;
+  void assemble_jacobian(const DynamicState& evaluated, double drag_scale,
+                         detail::ImplicitWork& work) const;
+  double initial_mooring_step() const;
+  static void record_explicit_steps(IntegratorLog& log, double h, int steps);
 
   System system_;
   DynamicsOptions options_;
@@ -201,6 +277,7 @@ class DynamicModel {
   std::vector<int> coupled_index_;         ///< per point: index in CoupledKinematics or -1
   std::vector<Eigen::Index> free_offset_;  ///< per point: offset of its states in x or -1
   Eigen::Index state_size_ = 0;
+  double mooring_step_ = 0.0;  ///< see mooring_step()
 };
 
 }  // namespace moorsim

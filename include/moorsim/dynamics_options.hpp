@@ -13,6 +13,11 @@ namespace moorsim {
 enum class TimeScheme {
   RK2,  ///< explicit midpoint (MoorDyn's default)
   RK4,  ///< classical explicit fourth order
+  /// Implicit generalized-alpha (Chung and Hulbert 1993) on the second-order system M(q) a = F(r,
+  /// v, t), Newton on the analytic Jacobian; unconditionally stable, second order, with
+  /// high-frequency dissipation set by DynamicsOptions::rho_infinity (docs/theory.md,
+  /// "Implicit time integration").
+  GenAlpha,
 };
 
 /// How the lumped-mass model finds its initial state.
@@ -41,6 +46,29 @@ struct DynamicsOptions {
   /// default; `moorsim run` turns it on so that a MoorDyn driver file reproduces the reference
   /// driver's transient.
   bool moordyn_straight_start = false;
+
+  /// Automatic mooring step ([dtM] 0 or `auto` in a deck). Explicit schemes: a fixed step of
+  /// auto_step_safety times DynamicModel::stable_step_estimate() (then reduced to divide the
+  /// coupling step); time_step is ignored. GenAlpha: a variable step from the local error estimate
+  /// against step_tolerance, never beyond the coupling step and landing on every coupling-step
+  /// boundary; time_step is the first step tried. The steps taken are reported in
+  /// DynamicState::integrator.
+  bool auto_time_step = false;
+  double auto_step_safety =
+      0.5;  ///< explicit schemes: fraction of the stable-step estimate, (0, 1]
+  /// GenAlpha with auto_time_step: local error tolerance on the node positions per step, m (the
+  /// Newmark estimate h^2 |beta - 1/6| |a_{n+1} - a_n|, see docs/theory.md).
+  double step_tolerance = 1e-3;
+  /// GenAlpha: spectral radius at infinite frequency, in [0, 1]: 1 keeps every frequency (no
+  /// numerical dissipation, the trapezoidal rule), 0 damps the highest ones in one step. The
+  /// default 0.5 damps the axial and seabed-contact chatter of coarse lines while keeping the
+  /// slow response (h omega << 1) practically undamped (docs/theory.md).
+  double rho_infinity = 0.5;
+  /// GenAlpha: Newton stops when every node's acceleration residual |a - M^-1 F| is below
+  /// newton_tolerance * max(largest |M^-1 F|, g).
+  double newton_tolerance = 1e-3;
+  int newton_max_iterations = 8;  ///< GenAlpha: Newton iterations per step before the step halves
+  int max_step_halvings = 12;     ///< GenAlpha: halvings of a failing step before SolverError
 
   /// Throws InputError naming the violated constraint.
   void validate() const;

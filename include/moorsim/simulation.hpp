@@ -34,7 +34,9 @@ struct SimulationResult {
   std::vector<double> time;  ///< output times, s
   Eigen::MatrixXd values;    ///< rows = output times, cols = channels
   InitialConditionSummary initial;
-  double mooring_step = 0.0;  ///< dtM actually used, s
+  double mooring_step =
+      0.0;  ///< dtM actually used, s (GenAlpha with automatic steps: see integrator)
+  IntegratorLog integrator;  ///< the mooring steps taken over the run (relaxation included)
   int coupling_steps = 0;
   std::string output_path;  ///< the time-series file written ("" if none)
   std::vector<std::string> warnings;

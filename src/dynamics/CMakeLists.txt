@@ -1,6 +1,7 @@
-moorsim_add_library(moorsim_dynamics SOURCES options.cpp lumped_mass.cpp lumped_mass_statics.cpp DEPS moorsim_statics moorsim_model)
+moorsim_add_library(moorsim_dynamics SOURCES options.cpp lumped_mass.cpp lumped_mass_statics.cpp implicit.cpp jacobian.cpp DEPS moorsim_statics moorsim_model)
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(lumped_mass_test SOURCES lumped_mass_test.cpp DEPS moorsim_dynamics LABELS unit)
+  moorsim_add_test(implicit_test SOURCES implicit_test.cpp DEPS moorsim_dynamics LABELS unit)
 endif()
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(no_allocation_test SOURCES no_allocation_test.cpp DEPS moorsim_dynamics LABELS unit)

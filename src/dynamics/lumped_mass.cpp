@@ -155,6 +155,8 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
   }
   state_size_ = offset;
   (void)env;
+  // The mooring step: dtM, or a safe fraction of the stable explicit step (implicit.cpp).
+  mooring_step_ = initial_mooring_step();
 }
 
 CoupledKinematics DynamicModel::vessel_kinematics(const Pose& pose) const {
@@ -498,14 +500,19 @@ double DynamicModel::substep(double dt_coupling) const {
   if (!(dt_coupling > 0.0) || !std::isfinite(dt_coupling)) {
     throw InputError(fmt::format("coupling step must be positive and finite, got {}", dt_coupling));
   }
-  const double n = std::ceil(dt_coupling / options_.time_step - 1e-9);
+  const double n = std::ceil(dt_coupling / mooring_step_ - 1e-9);
   return dt_coupling / std::max(n, 1.0);
 }
 
 void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, double dt_coupling,
                              double drag_scale) const {
+  if (options_.scheme == TimeScheme::GenAlpha) {  // implicit.cpp
+    integrate_implicit(s, next, dt_coupling, drag_scale);
+    return;
+  }
   const double h = substep(dt_coupling);
   const int steps = static_cast<int>(std::lround(dt_coupling / h));
+  record_explicit_steps(s.integrator, h, steps);
   CoupledKinematics& start = s.coupled_start_;
   for (std::size_t k = 0; k < start.positions.size(); ++k) {  // copied in place: no allocation
     start.positions[k] = s.coupled.positions[k];
@@ -630,7 +637,7 @@ void DynamicModel::check_finite(const DynamicState& s) const {
     throw SolverError(fmt::format(
         "the state became {} at {} at t = {:.6g} s; the mooring step {:.6g} s exceeds the "
         "largest stable step {:.3g} s (limited by {}): reduce dtM",
-        std::isfinite(s.x[k]) ? "unbounded" : "non-finite", where, s.time, options_.time_step,
+        std::isfinite(s.x[k]) ? "unbounded" : "non-finite", where, s.time, mooring_step_,
         dt_stable, term));
   }
 }

@@ -44,7 +44,7 @@ TEST(LumpedMassAllocation, StepAllocatesNothing) {
     t.added_mass_normal = 1.0;
     t.internal_damping = -0.8;
   }
-  for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::RK4}) {
+  for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::RK4, TimeScheme::GenAlpha}) {
     DynamicsOptions o;
     o.time_step = 2e-3;
     o.scheme = scheme;

@@ -23,6 +23,23 @@ void DynamicsOptions::validate() const {
   positive("relaxation drag scale CdScaleIC", ic_drag_scale);
   positive("relaxation threshold threshIC", ic_threshold);
   non_negative("output interval dtOut", output_interval);
+  if (!(auto_step_safety > 0.0 && auto_step_safety <= 1.0)) {
+    throw InputError(
+        fmt::format("automatic step safety factor must be in (0, 1], got {}", auto_step_safety));
+  }
+  positive("automatic step tolerance", step_tolerance);
+  if (!(rho_infinity >= 0.0 && rho_infinity <= 1.0)) {
+    throw InputError(fmt::format("GenAlpha rho_infinity must be in [0, 1], got {}", rho_infinity));
+  }
+  positive("GenAlpha Newton tolerance", newton_tolerance);
+  if (newton_max_iterations < 1) {
+    throw InputError(fmt::format("GenAlpha Newton iterations must be at least 1, got {}",
+                                 newton_max_iterations));
+  }
+  if (max_step_halvings < 0 || max_step_halvings > 40) {
+    throw InputError(
+        fmt::format("GenAlpha step halvings must be in [0, 40], got {}", max_step_halvings));
+  }
 }
 
 }  // namespace moorsim

@@ -831,21 +831,36 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
     } else if (iequals(value, "RK4")) {
       deck.dynamics.scheme = TimeScheme::RK4;
     } else if (detail::istarts_with(value, "GenAlpha")) {
-      throw InputError(where, fmt::format("option '{}': time scheme {} is not supported yet "
-                                          "(moorsim supports RK2 and RK4)",
-                                          name, detail::quoted(value)));
+      // GenAlpha, or GenAlpha<rho> with the spectral radius at infinite frequency, e.g.
+      // GenAlpha0.8.
+      deck.dynamics.scheme = TimeScheme::GenAlpha;
+      const std::string_view suffix = value.substr(std::string_view("GenAlpha").size());
+      if (!suffix.empty()) {
+        double rho_inf = 0.0;
+        if (detail::parse_number(suffix, rho_inf) != detail::NumberStatus::Ok || rho_inf < 0.0 ||
+            rho_inf > 1.0) {
+          throw InputError(where, fmt::format("option '{}': time scheme {}: the suffix must be "
+                                              "GenAlpha's rho_infinity, a number in [0, 1]",
+                                              name, detail::quoted(value)));
+        }
+        deck.dynamics.rho_infinity = rho_inf;
+      }
     } else if (is_moordyn_scheme(value)) {
       // A scheme MoorDyn has and moorsim has not: run with MoorDyn's default and say so.
       deck.dynamics.scheme = TimeScheme::RK2;
       warnings.push_back(located(
           where, fmt::format("option '{}': MoorDyn's time scheme {} is not available in moorsim "
-                             "(it supports RK2 and RK4); using RK2",
+                             "(it supports RK2, RK4 and GenAlpha); using RK2",
                              name, detail::quoted(value))));
     } else {
       throw InputError(where, fmt::format("option '{}': unknown time scheme {} (moorsim supports "
-                                          "RK2 and RK4)",
+                                          "RK2, RK4 and GenAlpha)",
                                           name, detail::quoted(value)));
     }
+    return;
+  }
+  if (spec.target == Target::TimeStep && iequals(value, "auto")) {
+    deck.dynamics.auto_time_step = true;  // as dtM 0
     return;
   }
   double v = 0.0;
@@ -863,7 +878,13 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
   DynamicsOptions& d = deck.dynamics;
   switch (spec.target) {
     case Target::TimeStep:
-      d.time_step = v;
+      // 0: automatic step (DynamicsOptions::auto_time_step); the default dtM stays as the first
+      // step GenAlpha tries.
+      if (v == 0.0) {
+        d.auto_time_step = true;
+      } else {
+        d.time_step = v;
+      }
       break;
     case Target::SeabedStiffness:
       require(v >= 0.0, "non-negative");

@@ -229,10 +229,11 @@ TEST(MoorDynDeck, ReadsLoweLangleyWithItsPreambleOptionAndScheme) {
   EXPECT_EQ(deck.dynamics.ic_threshold, 5e-3);
   // MoorDyn's implicit midpoint scheme is not in moorsim: RK2, and a warning that says so.
   EXPECT_EQ(deck.dynamics.scheme, TimeScheme::RK2);
-  EXPECT_EQ(count_warnings(deck,
-                           ":24: option 'tScheme': MoorDyn's time scheme 'midpoint5' is "
-                           "not available in moorsim (it supports RK2 and RK4); using RK2"),
-            1);
+  EXPECT_EQ(
+      count_warnings(deck,
+                     ":24: option 'tScheme': MoorDyn's time scheme 'midpoint5' is "
+                     "not available in moorsim (it supports RK2, RK4 and GenAlpha); using RK2"),
+      1);
   // "True Echo" in the preamble is read as the option it is.
   EXPECT_EQ(s.warnings.at(0), kLowe + ":2: option 'Echo' has no effect in moorsim (yet)");
   for (const char* name : {"writeLog", "ICgenDynamic", "WaveKin", "disableOutTime"})
@@ -761,8 +762,36 @@ TEST(MoorDynDeck, TimeSchemes) {
     EXPECT_NE(d.system.warnings[0].find("is not available in moorsim"), std::string::npos);
   }
   EXPECT_EQ(error_of([&] { scheme("RK3"); }),
-            "t.dat:17: option 'tScheme': unknown time scheme 'RK3' (moorsim supports RK2 and RK4)");
-  EXPECT_NE(error_of([&] { scheme("GenAlpha"); }).find("is not supported yet"), std::string::npos);
+            "t.dat:17: option 'tScheme': unknown time scheme 'RK3' (moorsim supports RK2, RK4 and "
+            "GenAlpha)");
+  // GenAlpha, with the default rho_infinity or the one its suffix gives.
+  const Deck ga = scheme("GenAlpha");
+  EXPECT_EQ(ga.dynamics.scheme, TimeScheme::GenAlpha);
+  EXPECT_EQ(ga.dynamics.rho_infinity, DynamicsOptions{}.rho_infinity);
+  EXPECT_TRUE(ga.system.warnings.empty());
+  const Deck ga8 = scheme("genalpha0.8");
+  EXPECT_EQ(ga8.dynamics.scheme, TimeScheme::GenAlpha);
+  EXPECT_EQ(ga8.dynamics.rho_infinity, 0.8);
+  EXPECT_EQ(scheme("GenAlpha0").dynamics.rho_infinity, 0.0);
+  for (const char* bad : {"GenAlpha1.5", "GenAlpha-0.1", "GenAlphaX"}) {
+    EXPECT_EQ(error_of([&] { scheme(bad); }),
+              std::string("t.dat:17: option 'tScheme': time scheme '") + bad +
+                  "': the suffix must be GenAlpha's rho_infinity, a number in [0, 1]");
+  }
+}
+
+TEST(MoorDynDeck, AutomaticMooringStep) {
+  const auto dtm = [](const std::string& value) {
+    return parse_moordyn_deck(small_deck("320 WtrDpth\n" + value + " dtM\n"), "t.dat");
+  };
+  EXPECT_FALSE(dtm("0.002").dynamics.auto_time_step);
+  EXPECT_EQ(dtm("0.002").dynamics.time_step, 0.002);
+  for (const char* automatic : {"0", "auto", "AUTO"}) {
+    const Deck d = dtm(automatic);
+    EXPECT_TRUE(d.dynamics.auto_time_step) << automatic;
+    EXPECT_EQ(d.dynamics.time_step, DynamicsOptions{}.time_step) << automatic;
+  }
+  EXPECT_NE(error_of([&] { dtm("-0.002"); }).find("must be positive"), std::string::npos);
 }
 
 TEST(MoorDynDeck, TmaxIcZeroMeansNoRelaxation) {
@@ -871,9 +900,9 @@ const Malformed kMalformed[] = {
      R"(^output channel 'L1N21T': line 1 has nodes 0 to 20, not 21$)"},
     {"channel_body.dat", 20, R"(^output channel 'Body1PX': bodies are not supported yet$)"},
     {"unsupported_tscheme.dat", 19,
-     R"(^option 'tScheme': unknown time scheme 'Newmark' \(moorsim supports RK2 and RK4\)$)"},
+     R"(^option 'tScheme': unknown time scheme 'Newmark' \(moorsim supports RK2, RK4 and GenAlpha\)$)"},
     {"genalpha_tscheme.dat", 19,
-     R"(^option 'tScheme': time scheme 'GenAlpha' is not supported yet \(moorsim supports RK2 and RK4\)$)"},
+     R"(^option 'tScheme': time scheme 'GenAlpha1\.5': the suffix must be GenAlpha's rho_infinity, a number in \[0, 1\]$)"},
     {"unknown_attachment.dat", 11, R"(^point 2: unknown attachment 'Floating' \(expected Fixed, )"},
     {"body_attachment.dat", 11, R"(^point 2: attachment 'Body1': bodies are not supported yet)"},
     {"rod_attachment.dat", 15,

@@ -235,6 +235,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     }
     if (settings.progress) settings.progress(static_cast<double>(k) / steps);
   }
+  result.integrator = st.integrator;
   result.values.resize(static_cast<Eigen::Index>(rows.size()),
                        static_cast<Eigen::Index>(channels.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {

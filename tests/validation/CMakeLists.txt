@@ -8,3 +8,5 @@ moorsim_add_test(moordyn_validation_test SOURCES moordyn_validation_test.cpp DEP
 moorsim_add_test(dynamic_cases_test SOURCES dynamic_cases_test.cpp DEPS moorsim_io LABELS validation)
 moorsim_add_test(modes_validation_test SOURCES modes_validation_test.cpp DEPS moorsim_io moorsim_modes
                  LABELS validation)
+moorsim_add_test(implicit_validation_test SOURCES implicit_validation_test.cpp DEPS moorsim_io
+                 LABELS validation nosan)

@@ -450,7 +450,10 @@ Raises:
             const DynamicsOptions& o = s.deck.dynamics;
             return py::dict(
                 "time_step"_a = o.time_step,
-                "scheme"_a = o.scheme == TimeScheme::RK2 ? "rk2" : "rk4",
+                "scheme"_a = o.scheme == TimeScheme::RK2   ? "rk2"
+                             : o.scheme == TimeScheme::RK4 ? "rk4"
+                                                           : "genalpha",
+                "auto_time_step"_a = o.auto_time_step, "rho_infinity"_a = o.rho_infinity,
                 "initial_condition"_a = o.initial_condition == InitialCondition::Catenary
                                             ? "catenary"
                                             : "dynamic_relaxation",
@@ -458,8 +461,10 @@ Raises:
                 "ic_drag_scale"_a = o.ic_drag_scale, "ic_threshold"_a = o.ic_threshold,
                 "output_interval"_a = o.output_interval);
           },
-          "The deck's dynamic settings (a dict: time_step dtM in s, scheme, initial_condition, "
-          "ic_check_interval, ic_max_time, ic_drag_scale, ic_threshold, output_interval).")
+          "The deck's dynamic settings (a dict: time_step dtM in s, scheme ('rk2', 'rk4' or "
+          "'genalpha', the deck's tScheme RK2, RK4, GenAlpha), auto_time_step (dtM 0 or auto), "
+          "rho_infinity (GenAlpha), initial_condition, ic_check_interval, ic_max_time, "
+          "ic_drag_scale, ic_threshold, output_interval).")
       .def(
           "coupled_positions",
           [](const SystemData& s, const py::object& offset) {

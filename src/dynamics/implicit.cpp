@@ -1,0 +1,408 @@
+// Generalized-alpha time integration of the lumped-mass model (Chung and Hulbert 1993; docs/
+// theory.md, "Implicit time integration"): Newton on the analytic block Jacobian (jacobian.cpp)
+// with a line search on the residual, step halving when Newton fails, and automatic steps from the
+// local error estimate. Also the mooring step of the explicit schemes (fixed or automatic).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+
+#include "dynamics/implicit.hpp"
+#include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+
+namespace moorsim {
+namespace detail {
+
+ImplicitWorkHandle::ImplicitWorkHandle() = default;
+ImplicitWorkHandle::~ImplicitWorkHandle() = default;
+ImplicitWorkHandle::ImplicitWorkHandle(const ImplicitWorkHandle& other)
+    : work_(other.work_ ? std::make_unique<ImplicitWork>(*other.work_) : nullptr) {}
+ImplicitWorkHandle& ImplicitWorkHandle::operator=(const ImplicitWorkHandle& other) {
+  if (this != &other) work_ = other.work_ ? std::make_unique<ImplicitWork>(*other.work_) : nullptr;
+  return *this;
+}
+ImplicitWorkHandle::ImplicitWorkHandle(ImplicitWorkHandle&& other) noexcept = default;
+ImplicitWorkHandle& ImplicitWorkHandle::operator=(ImplicitWorkHandle&& other) noexcept = default;
+void ImplicitWorkHandle::reset(std::unique_ptr<ImplicitWork> work) {
+  work_ = std::move(work);
+}
+
+ImplicitWork& ensure_work(const DynamicModel& model, DynamicState& state) {
+  if (ImplicitWork* w = state.implicit_.get()) return *w;
+  auto w = std::make_unique<ImplicitWork>();
+  const auto& lines = model.lines();
+  const System& system = model.system();
+  Eigen::Index offset = 0;
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    const auto& d = lines[l];
+    w->line_first_block.push_back(w->blocks);
+    w->line_block_count.push_back(d.segments - 1);
+    for (int i = 1; i < d.segments; ++i) {
+      w->position_index.push_back(d.offset + 3 * (i - 1));
+      w->velocity_index.push_back(d.offset + 3 * (d.segments - 1) + 3 * (i - 1));
+      w->line_of_block.push_back(static_cast<int>(l));
+      ++w->blocks;
+    }
+    offset = std::max(offset, d.offset + 6 * (d.segments - 1));
+  }
+  w->interior_blocks = w->blocks;
+  w->point_block.assign(system.points.size(), -1);
+  for (std::size_t i = 0; i < system.points.size(); ++i) {
+    if (system.points[i].kind != PointKind::Free) continue;
+    w->point_block[i] = w->blocks++;
+    w->position_index.push_back(offset);
+    w->velocity_index.push_back(offset + 3);
+    offset += 6;
+  }
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    const int count = w->line_block_count[l];
+    if (count <= 0) continue;
+    const auto first = static_cast<std::size_t>(w->line_first_block[l]);
+    w->chunks.push_back({3 * static_cast<Eigen::Index>(first), w->position_index[first],
+                         w->velocity_index[first], 3 * static_cast<Eigen::Index>(count)});
+  }
+  for (int b = w->interior_blocks; b < w->blocks; ++b) {
+    const auto k = static_cast<std::size_t>(b);
+    w->chunks.push_back(
+        {3 * static_cast<Eigen::Index>(b), w->position_index[k], w->velocity_index[k], 3});
+  }
+  if (offset != model.state_size()) {
+    throw SolverError("implicit integrator: the state layout does not match the model (a bug)");
+  }
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    const auto& d = lines[l];
+    if (d.segments < 2) continue;
+    for (const int p : {d.anchor, d.fairlead}) {
+      const int pb = w->point_block[static_cast<std::size_t>(p)];
+      if (pb < 0) continue;
+      if (p == d.fairlead && d.fairlead == d.anchor) continue;
+      w->couplings.push_back(
+          {static_cast<int>(l), pb, std::vector<Mat3>(static_cast<std::size_t>(d.segments - 1))});
+    }
+  }
+  const auto nb = static_cast<std::size_t>(w->blocks);
+  w->stiffness.resize(w->blocks);
+  w->damping.resize(w->blocks);
+  w->matrix.resize(w->blocks);
+  w->mass.assign(nb, Mat3::Zero());
+  w->pivot_inverse.assign(nb, Mat3::Zero());
+  w->multiplier.assign(nb, Mat3::Zero());
+  const Eigen::Index n = 3 * w->blocks;
+  for (Eigen::VectorXd* v : {&w->acceleration, &w->acceleration_previous, &w->a_new, &w->a_trial,
+                             &w->residual, &w->correction, &w->forces_rhs})
+    v->setZero(n);
+  for (Eigen::VectorXd* v : {&w->accel_x, &w->x_start, &w->x_new, &w->x_alpha, &w->dxdt})
+    v->setZero(model.state_size());
+  w->coupled_alpha = state.coupled;
+  w->coupled_end = state.coupled;
+  state.integrator.message.reserve(256);
+  state.implicit_.reset(std::move(w));
+  return *state.implicit_.get();
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Mat3;
+using detail::Vec3;
+
+void record_step(IntegratorLog& log, double h, long count) {
+  if (count <= 0) return;
+  log.min_step = log.steps == 0 ? h : std::min(log.min_step, h);
+  log.max_step = std::max(log.max_step, h);
+  log.last_step = h;
+  log.steps += count;
+}
+
+// Parameters of the generalized-alpha method from the spectral radius at infinite frequency
+// (Chung and Hulbert 1993, eq. 25 and 17-18).
+struct AlphaParameters {
+  double alpha_m, alpha_f, gamma, beta;
+  explicit AlphaParameters(double rho) {
+    alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+    alpha_f = rho / (rho + 1.0);
+    gamma = 0.5 - alpha_m + alpha_f;
+    beta = 0.25 * (1.0 - alpha_m + alpha_f) * (1.0 - alpha_m + alpha_f);
+  }
+};
+
+}  // namespace
+
+void DynamicModel::record_explicit_steps(IntegratorLog& log, double h, int steps) {
+  record_step(log, h, steps);
+}
+
+double DynamicModel::initial_mooring_step() const {
+  if (!options_.auto_time_step || options_.scheme == TimeScheme::GenAlpha)
+    return options_.time_step;
+  const double stable = stable_step_estimate();
+  return std::isfinite(stable) && stable > 0.0 ? options_.auto_step_safety * stable
+                                               : options_.time_step;
+}
+
+double DynamicModel::mooring_step() const {
+  return mooring_step_;
+}
+
+void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& next,
+                                      double dt_coupling, double drag_scale) const {
+  detail::ImplicitWork& w = detail::ensure_work(*this, s);
+  const AlphaParameters ga(options_.rho_infinity);
+  const double g = system_.environment.gravity;
+  const auto nb = static_cast<std::size_t>(w.blocks);
+
+  // The coupled points move linearly over the coupling step (their orientation held), as in the
+  // explicit schemes.
+  CoupledKinematics& start = s.coupled_start_;
+  for (std::size_t k = 0; k < start.positions.size(); ++k) {
+    start.positions[k] = s.coupled.positions[k];
+    start.velocities[k] = s.coupled.velocities[k];
+  }
+  if (start.orientations.size() != s.coupled.orientations.size())
+    start.orientations = s.coupled.orientations;
+  for (std::size_t k = 0; k < start.orientations.size(); ++k)
+    start.orientations[k] = s.coupled.orientations[k];
+  for (CoupledKinematics* c : {&w.coupled_alpha, &w.coupled_end}) {
+    if (c->orientations.size() != start.orientations.size()) c->orientations = start.orientations;
+  }
+  const auto interpolate = [&](double tau, CoupledKinematics& into) {
+    for (std::size_t k = 0; k < start.orientations.size(); ++k)
+      into.orientations[k] = start.orientations[k];
+    const double f = tau / dt_coupling;
+    for (std::size_t k = 0; k < start.positions.size(); ++k) {
+      into.positions[k] = (1.0 - f) * start.positions[k] + f * next.positions[k];
+      into.velocities[k] = (1.0 - f) * start.velocities[k] + f * next.velocities[k];
+    }
+  };
+
+  const auto gather_accelerations = [&](const Eigen::VectorXd& dxdt, Eigen::VectorXd& a) {
+    for (const detail::ImplicitWork::Chunk& c : w.chunks)
+      a.segment(c.dof, c.size) = dxdt.segment(c.velocity, c.size);
+  };
+  // The algorithmic acceleration a_n: kept from the last step when the state is where that step
+  // left it, otherwise (first step, a state changed by relax, solve_static or the caller) the
+  // physical acceleration M^-1 F.
+  if (!w.accel_valid || w.accel_time != s.time || w.accel_x.size() != s.x.size() ||
+      w.accel_x != s.x) {
+    derivative(s.time, s.x, s.coupled, w.dxdt, s, drag_scale);
+    gather_accelerations(w.dxdt, w.acceleration);
+    w.previous_step = 0.0;  // no history for the predictor
+  }
+
+  // One generalized-alpha step of h from (s.x, w.acceleration) at tau: true when Newton converged,
+  // with the new state in w.x_new and w.a_new.
+  const double tolerance = options_.newton_tolerance;
+  double last_residual = 0.0;
+  bool fresh_start = false;  // rebuild the iteration matrix at the predictor
+  const auto newton_step_once = [&](double tau, double h) {
+    const double t_alpha = s.time + (1.0 - ga.alpha_f) * h;
+    interpolate(tau + (1.0 - ga.alpha_f) * h, w.coupled_alpha);
+    w.x_start = s.x;
+    const Eigen::VectorXd& a_n = w.acceleration;
+    // Residual R = (1 - alpha_m) a_(n+1) + alpha_m a_n - M^-1 F(x_(n+1-alpha_f)) for a trial
+    // a_(n+1); returns its max norm relative to max(|M^-1 F|, g), and its 2-norm.
+    const auto residual = [&](const Eigen::VectorXd& a, double& norm2) {
+      // Newmark, per contiguous run of coordinates (a line's interior nodes, a free point):
+      // r = r_n + h v_n + h^2 ((1/2 - beta) a_n + beta a), v = v_n + h ((1 - gamma) a_n + gamma a).
+      for (const detail::ImplicitWork::Chunk& c : w.chunks) {
+        const auto an = a_n.segment(c.dof, c.size), a1 = a.segment(c.dof, c.size);
+        const auto r0 = w.x_start.segment(c.position, c.size),
+                   v0 = w.x_start.segment(c.velocity, c.size);
+        auto r1 = w.x_new.segment(c.position, c.size), v1 = w.x_new.segment(c.velocity, c.size);
+        r1 = r0 + h * v0 + (h * h * (0.5 - ga.beta)) * an + (h * h * ga.beta) * a1;
+        v1 = v0 + (h * (1.0 - ga.gamma)) * an + (h * ga.gamma) * a1;
+        w.x_alpha.segment(c.position, c.size) = (1.0 - ga.alpha_f) * r1 + ga.alpha_f * r0;
+        w.x_alpha.segment(c.velocity, c.size) = (1.0 - ga.alpha_f) * v1 + ga.alpha_f * v0;
+      }
+      derivative(t_alpha, w.x_alpha, w.coupled_alpha, w.dxdt, s, drag_scale);
+      double scale = g, worst = 0.0;
+      norm2 = 0.0;
+      for (const detail::ImplicitWork::Chunk& c : w.chunks) {
+        const auto acc = w.dxdt.segment(c.velocity, c.size);
+        auto r = w.residual.segment(c.dof, c.size);
+        r = (1.0 - ga.alpha_m) * a.segment(c.dof, c.size) +
+            ga.alpha_m * a_n.segment(c.dof, c.size) - acc;
+        scale = std::max(scale, acc.cwiseAbs().maxCoeff());
+        worst = std::max(worst, r.cwiseAbs().maxCoeff());
+        norm2 += r.squaredNorm();
+      }
+      norm2 = std::sqrt(norm2);
+      return std::isfinite(norm2) ? worst / scale : std::numeric_limits<double>::infinity();
+    };
+    const double c_m = 1.0 - ga.alpha_m, c_k = (1.0 - ga.alpha_f) * ga.beta * h * h,
+                 c_c = (1.0 - ga.alpha_f) * ga.gamma * h;
+    // Predictor: the acceleration extrapolated linearly from the last two steps (constant at the
+    // first step).
+    w.a_new = a_n;
+    if (w.previous_step > 0.0) w.a_new += (h / w.previous_step) * (a_n - w.acceleration_previous);
+    double norm2 = 0.0;
+    double rel = residual(w.a_new, norm2);
+    // The iteration matrix is kept across steps (modified Newton) while it contracts the residual
+    // fast enough; it is rebuilt at the current iterate when the step changes, when an iteration
+    // contracts by less than kSlowContraction, or when a step fails with an old matrix.
+    constexpr double kSlowContraction = 0.3;
+    bool fresh = false;  // the matrix is from the current iterate
+    double previous_rel = std::numeric_limits<double>::infinity();
+    for (int it = 0; it < options_.newton_max_iterations; ++it) {
+      if (rel <= tolerance) {
+        last_residual = rel;
+        return true;
+      }
+      if (!std::isfinite(rel)) break;
+      const bool stale = !w.factor_ok || w.factored_step != h;
+      const bool slow = it > 0 && rel > kSlowContraction * previous_rel;
+      if (!fresh && (stale || slow || fresh_start)) {
+        assemble_jacobian(s, drag_scale, w);
+        ++s.integrator.jacobians;
+        w.factor_ok = detail::factor_iteration_matrix(w, c_m, c_k, c_c);
+        w.factored_step = h;
+        if (!w.factor_ok) break;
+        fresh = true;
+        fresh_start = false;
+      }
+      previous_rel = rel;
+      std::fprintf(stderr, "t %.4f h %.4g it %d rel %.3e fresh %d\n", s.time, h, it, rel,
+                   fresh ? 1 : 0);
+      // Newton: J da = -M R (the force form of the residual).
+      for (std::size_t b = 0; b < nb; ++b) {
+        const auto k = static_cast<Eigen::Index>(3 * b);
+        w.forces_rhs.segment<3>(k) = -(w.mass[b] * w.residual.segment<3>(k));
+      }
+      detail::solve_iteration_matrix(w, w.forces_rhs, w.correction);
+      ++s.integrator.newton_iterations;
+      // Line search on the residual (tension-only segments and seabed contact make it
+      // non-smooth): halve the correction until the residual decreases.
+      double lambda = 1.0, trial_norm = 0.0, trial_rel = 0.0;
+      for (int ls = 0; ls < 6; ++ls) {
+        w.a_trial = w.a_new + lambda * w.correction;
+        trial_rel = residual(w.a_trial, trial_norm);
+        if (trial_norm < (1.0 - 1e-4 * lambda) * norm2) break;
+        lambda *= 0.5;
+      }
+      w.a_new = w.a_trial;
+      norm2 = trial_norm;
+      rel = trial_rel;
+      fresh = false;
+    }
+    last_residual = rel;
+    return rel <= tolerance;
+  };
+
+  // A step that fails with a matrix from earlier steps is retried once with a fresh one.
+  const auto newton_step = [&](double tau, double h) {
+    if (newton_step_once(tau, h)) return true;
+    fresh_start = true;
+    const bool ok = newton_step_once(tau, h);
+    fresh_start = false;
+    return ok;
+  };
+
+  const auto commit = [&](double tau, double h) {
+    s.x = w.x_new;
+    w.acceleration_previous = w.acceleration;
+    w.previous_step = h;
+    w.acceleration = w.a_new;
+    s.time += h;
+    record_step(s.integrator, h, 1);
+    check_finite(s);
+    if (system_.environment.friction_transverse > 0.0 || system_.environment.friction_axial > 0.0) {
+      interpolate(tau + h, w.coupled_end);
+      update_friction_anchors(s, w.coupled_end);
+    }
+  };
+  const auto halving_note = [&](double h) {
+    ++s.integrator.step_halvings;
+    // Written into the storage reserved by ensure_work: no allocation for a message that fits.
+    s.integrator.message.clear();
+    fmt::format_to(std::back_inserter(s.integrator.message),
+                   "t = {:.6g} s: Newton did not converge in {} iterations with the step {:.4g} s "
+                   "(relative residual {:.3g}); the step was halved",
+                   s.time, options_.newton_max_iterations, h, last_residual);
+  };
+  const auto give_up = [&](double h) {
+    std::string term;
+    const double stable = stable_step_estimate(&term);
+    throw SolverError(fmt::format(
+        "GenAlpha: Newton did not converge at t = {:.6g} s even with the step halved to {:.4g} s "
+        "(relative residual {:.3g}; the explicit stable step would be {:.3g} s, limited by {})",
+        s.time, h, last_residual, stable, term));
+  };
+
+  const double t0 = s.time;
+  if (!options_.auto_time_step) {
+    // Fixed steps: dtM reduced to divide the coupling step; a step whose Newton fails is done as
+    // two halves, recursively.
+    const double h = substep(dt_coupling);
+    const int steps = static_cast<int>(std::lround(dt_coupling / h));
+    const auto advance = [&](auto& self, double tau, double hh, int depth) -> void {
+      if (newton_step(tau, hh)) {
+        commit(tau, hh);
+        return;
+      }
+      if (depth >= options_.max_step_halvings) give_up(hh);
+      halving_note(hh);
+      self(self, tau, 0.5 * hh, depth + 1);
+      self(self, tau + 0.5 * hh, 0.5 * hh, depth + 1);
+    };
+    for (int j = 0; j < steps; ++j) {
+      s.time = t0 + j * h;
+      advance(advance, j * h, h, 0);
+    }
+  } else {
+    // Automatic steps: the local error estimate of the Newmark family, h^2 |beta - 1/6| |a_(n+1)
+    // - a_n| (max over the nodes), against step_tolerance; never beyond the coupling step, and
+    // the last step of a coupling step lands on its end.
+    const double err_coef = std::abs(ga.beta - 1.0 / 6.0);
+    double h = w.next_step > 0.0 ? w.next_step : options_.time_step;
+    h = std::min(h, dt_coupling);
+    const double h_min = dt_coupling * std::ldexp(1.0, -options_.max_step_halvings - 10);
+    double tau = 0.0;
+    while (tau < dt_coupling * (1.0 - 1e-12)) {
+      const double remaining = dt_coupling - tau;
+      double hh = std::min(h, remaining);
+      if (remaining - hh < 0.05 * hh) hh = remaining;  // no sliver step before the boundary
+      if (!newton_step(tau, hh)) {
+        if (hh <= h_min) give_up(hh);
+        halving_note(hh);
+        h = 0.5 * hh;
+        continue;
+      }
+      const double err = hh * hh * err_coef * (w.a_new - w.acceleration).cwiseAbs().maxCoeff();
+      const double ratio = err / options_.step_tolerance;
+      // Step factor for an error of order h^3, with a safety factor, bounded in [0.2, 2].
+      const double factor = ratio > 0.0 ? std::clamp(0.9 * std::cbrt(1.0 / ratio), 0.2, 2.0) : 2.0;
+      if (ratio > 1.0 && hh > h_min) {
+        ++s.integrator.rejected_steps;
+        h = hh * factor;
+        continue;
+      }
+      commit(tau, hh);
+      tau += hh;
+      // A step cut short by the boundary does not shrink the next one.
+      double h_next = hh * factor;
+      if (hh < h * (1.0 - 1e-12) && factor >= 1.0) h_next = std::max(h_next, h);
+      h = std::min(h_next, dt_coupling);
+      w.next_step = h;
+    }
+  }
+  s.time = t0 + dt_coupling;
+  for (std::size_t k = 0; k < next.positions.size(); ++k) {
+    s.coupled.positions[k] = next.positions[k];
+    s.coupled.velocities[k] = next.velocities[k];
+  }
+  if (next.orientations.size() == s.coupled.orientations.size()) {
+    for (std::size_t k = 0; k < next.orientations.size(); ++k)
+      s.coupled.orientations[k] = next.orientations[k];
+  } else if (!next.orientations.empty()) {
+    s.coupled.orientations = next.orientations;
+  }
+  w.accel_x = s.x;
+  w.accel_time = s.time;
+  w.accel_valid = true;
+}
+
+}  // namespace moorsim

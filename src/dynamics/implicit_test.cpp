@@ -1,0 +1,364 @@
+// The analytic force Jacobian against central finite differences, and the generalized-alpha
+// integrator and automatic steps on small cases (the validation cases are in tests/validation).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+
+#include "dynamics/implicit.hpp"
+#include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+#include "support/systems.hpp"
+
+namespace moorsim {
+namespace {
+
+// Largest entry error of the analytic Jacobian, relative to the largest entry of its column (at
+// least 1e-6 of the largest entry of the matrix).
+constexpr double kJacobianRtol = 1e-5;
+// GenAlpha at dtM = 0.01 s against RK4 at 2e-4 s: fairlead tension after 2 s of surge.
+constexpr double kGenAlphaVsRk4Rtol = 2e-3;
+
+void set_coefficients(System& s, int segments) {
+  LineType& t = s.line_types[0];
+  t.internal_damping = -0.8;
+  t.drag_normal = 1.6;
+  t.added_mass_normal = 1.0;
+  t.drag_axial = 0.1;
+  t.added_mass_axial = 0.3;
+  for (Line& l : s.lines)
+    l.segments = segments;
+}
+
+DynamicsOptions genalpha(double dt = 0.01) {
+  DynamicsOptions o;
+  o.time_step = dt;
+  o.scheme = TimeScheme::GenAlpha;
+  return o;
+}
+
+enum class Variant { Plain, Current, Sloped, TensionCurve, Friction, Slack };
+
+struct JacobianCase {
+  const char* name;
+  Variant variant;
+};
+
+System jacobian_system(Variant v) {
+  // OC3 split by free points (with drag and added mass), so that lines couple through them.
+  // The free points sit 1 m above the seabed, 470 m from the anchors, so that the lower halves lie
+  // partly on the seabed.
+  System s = testing::oc3_two_segment(2000.0, 1.0);
+  set_coefficients(s, 6);
+  for (Line& l : s.lines) {
+    const bool lower = s.points[static_cast<std::size_t>(l.fairlead)].kind == PointKind::Free;
+    l.unstretched_length = lower ? 496.0 : 470.0;
+    if (!lower) continue;
+    Point& mid = s.points[static_cast<std::size_t>(l.fairlead)];
+    const Eigen::Vector3d a = s.points[static_cast<std::size_t>(l.anchor)].position;
+    Eigen::Vector3d towards = -a;
+    towards.z() = 0.0;
+    mid.position = a + 470.0 * towards.normalized();
+    mid.position.z() = -319.0;
+  }
+  for (Point& p : s.points) {
+    if (p.kind != PointKind::Free) continue;
+    p.drag_area = 3.0;
+    p.added_mass = 0.8;
+  }
+  if (v == Variant::Current) {
+    s.environment.current = {{-320.0, Eigen::Vector3d(0.2, 0.1, 0.0)},
+                             {-100.0, Eigen::Vector3d(0.5, -0.2, 0.05)},
+                             {0.0, Eigen::Vector3d(0.9, -0.3, 0.0)}};
+  }
+  if (v == Variant::Sloped) {
+    s.environment.depth = 321.5;
+    s.environment.seabed_gradient = Eigen::Vector2d(0.001, -0.0006);
+  }
+  if (v == Variant::TensionCurve) {
+    s.line_types[0].tension_curve = {{0.0005, 1.5e5}, {0.002, 7.0e5}, {0.01, 4.5e6}};
+  }
+  if (v == Variant::Friction) {
+    s.environment.friction_transverse = 1.0;
+    s.environment.friction_axial = 0.5;
+    s.environment.friction_static_ratio = 1.2;
+  }
+  return s;
+}
+
+// Net force on every unknown node (interior line nodes, then free points) in the order of
+// ForceJacobian.
+Eigen::VectorXd unknown_forces(const DynamicModel& model, const DynamicState& st) {
+  std::vector<double> f;
+  for (std::size_t l = 0; l < model.lines().size(); ++l) {
+    for (int i = 1; i < model.lines()[l].segments; ++i) {
+      for (int c = 0; c < 3; ++c)
+        f.push_back(st.node_forces[l][static_cast<std::size_t>(i)][c]);
+    }
+  }
+  for (std::size_t p = 0; p < model.system().points.size(); ++p) {
+    if (model.system().points[p].kind != PointKind::Free) continue;
+    for (int c = 0; c < 3; ++c)
+      f.push_back(st.point_forces[p][c]);
+  }
+  return Eigen::Map<Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+}
+
+// x index of unknown coordinate j (position) in the order of ForceJacobian.
+std::vector<Eigen::Index> unknown_positions(const DynamicModel& model) {
+  std::vector<Eigen::Index> out;
+  Eigen::Index offset = 0;
+  for (const auto& d : model.lines()) {
+    for (int i = 1; i < d.segments; ++i) {
+      for (int c = 0; c < 3; ++c)
+        out.push_back(d.offset + 3 * (i - 1) + c);
+    }
+    offset = d.offset + 6 * (d.segments - 1);
+  }
+  for (const Point& p : model.system().points) {
+    if (p.kind != PointKind::Free) continue;
+    for (int c = 0; c < 3; ++c)
+      out.push_back(offset + c);
+    offset += 6;
+  }
+  return out;
+}
+
+// Velocity index belonging to a position index.
+Eigen::Index velocity_of(const DynamicModel& model, Eigen::Index pos) {
+  for (const auto& d : model.lines()) {
+    const Eigen::Index n = 3 * (d.segments - 1);
+    if (pos >= d.offset && pos < d.offset + n) return pos + n;
+  }
+  return pos + 3;  // a free point: position then velocity
+}
+
+TEST(ImplicitJacobian, AgreesWithFiniteDifferences) {
+  const JacobianCase cases[] = {{"plain", Variant::Plain},
+                                {"current", Variant::Current},
+                                {"sloped seabed", Variant::Sloped},
+                                {"tension curve", Variant::TensionCurve},
+                                {"sticking friction", Variant::Friction},
+                                {"slack segment", Variant::Slack}};
+  for (const JacobianCase& c : cases) {
+    const DynamicModel model(jacobian_system(c.variant), genalpha());
+    CoupledKinematics coupled = model.vessel_kinematics(Pose{});
+    for (auto& v : coupled.velocities)
+      v = Eigen::Vector3d(0.4, -0.2, 0.1);
+    DynamicState st = model.make_state(coupled);
+    const std::vector<Eigen::Index> pos = unknown_positions(model);
+    // Move every node off the seabed plane's kink (|pen| >= 2 cm) and give it a velocity.
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const double speed = c.variant == Variant::Friction ? 0.005 : 0.5;
+    for (const Eigen::Index p : pos) {
+      const double kick = unit(rng);
+      st.x[p] += (p % 3 == 2) ? std::copysign(0.02 + 0.04 * std::abs(kick), kick) : 0.05 * kick;
+      st.x[velocity_of(model, p)] = speed * unit(rng);
+    }
+    if (c.variant == Variant::Slack) {
+      // Node 2 of line 1 pulled halfway to node 1: segment 1 in compression (no tension).
+      const auto& d = model.lines()[0];
+      const Eigen::Vector3d n1 = st.x.segment<3>(d.offset), n2 = st.x.segment<3>(d.offset + 3);
+      st.x.segment<3>(d.offset + 3) = n1 + 0.4 * (n2 - n1);
+    }
+    model.evaluate(st);
+    if (c.variant == Variant::Friction) st.friction_anchors_ = st.node_positions;  // sticking
+    int grounded = 0;
+    for (const auto& line : st.node_positions) {
+      for (const auto& r : line)
+        grounded += r.z() < model.system().environment.seabed_height(r.x(), r.y()) ? 1 : 0;
+    }
+    const ForceJacobian jac = model.force_jacobian(st);
+    const Eigen::MatrixXd k = Eigen::MatrixXd(jac.stiffness), damp = Eigen::MatrixXd(jac.damping);
+    ASSERT_EQ(k.rows(), static_cast<Eigen::Index>(pos.size()));
+    DynamicState work = st;
+    const auto forces = [&](const Eigen::VectorXd& x) {
+      Eigen::VectorXd dxdt;
+      model.state_derivative(st.time, x, st.coupled, dxdt, work);
+      return unknown_forces(model, work);
+    };
+    double worst_k = 0.0, worst_c = 0.0;
+    for (std::size_t j = 0; j < pos.size(); ++j) {
+      for (const bool velocity : {false, true}) {
+        const Eigen::Index at = velocity ? velocity_of(model, pos[j]) : pos[j];
+        const double h = velocity ? 1e-5 : 1e-4;
+        Eigen::VectorXd xp = st.x, xm = st.x;
+        xp[at] += h;
+        xm[at] -= h;
+        const Eigen::VectorXd fd = (forces(xp) - forces(xm)) / (2.0 * h);
+        const Eigen::VectorXd an = (velocity ? damp : k).col(static_cast<Eigen::Index>(j));
+        // Relative to the column's largest entry, at least 1e-6 of the matrix's largest.
+        const double scale =
+            std::max(fd.cwiseAbs().maxCoeff(), 1e-6 * (velocity ? damp : k).cwiseAbs().maxCoeff());
+        Eigen::Index worst_row = 0;
+        const double err = (fd - an).cwiseAbs().maxCoeff(&worst_row) / scale;
+        if (std::getenv("MOORSIM_JAC_DEBUG") && err > 1e-6)
+          std::printf("  %s col %zu row %ld: fd %.6g an %.6g\n", velocity ? "v" : "r", j,
+                      static_cast<long>(worst_row), fd[worst_row], an[worst_row]);
+        (velocity ? worst_c : worst_k) = std::max(velocity ? worst_c : worst_k, err);
+      }
+    }
+    std::printf("Jacobian vs central differences (%s, %d grounded nodes): dF/dr %.2e, dF/dv %.2e\n",
+                c.name, grounded, worst_k, worst_c);
+    EXPECT_GT(grounded, 0) << c.name;
+    EXPECT_LE(worst_k, kJacobianRtol) << c.name;
+    EXPECT_LE(worst_c, kJacobianRtol) << c.name;
+    // The mass: block diagonal, symmetric, positive.
+    const Eigen::MatrixXd m = Eigen::MatrixXd(jac.mass);
+    EXPECT_LE((m - m.transpose()).cwiseAbs().maxCoeff(), 1e-9 * m.cwiseAbs().maxCoeff());
+    EXPECT_GT(m.diagonal().minCoeff(), 0.0);
+  }
+}
+
+TEST(ImplicitJacobian, BandedSolveMatchesADenseSolve) {
+  // The block Thomas elimination with the Schur complement of the free points against a dense LU
+  // of the same iteration matrix c_m M - c_k K - c_c C.
+  const DynamicModel model(jacobian_system(Variant::Current), genalpha());
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  const ForceJacobian jac = model.force_jacobian(st);
+  detail::ImplicitWork& w = *st.implicit_.get();
+  const double c_m = 1.0, c_k = 0.3 * 4e-4, c_c = 0.6 * 0.02;
+  ASSERT_TRUE(detail::factor_iteration_matrix(w, c_m, c_k, c_c));
+  const Eigen::MatrixXd dense = c_m * Eigen::MatrixXd(jac.mass) -
+                                c_k * Eigen::MatrixXd(jac.stiffness) -
+                                c_c * Eigen::MatrixXd(jac.damping);
+  ASSERT_GT(w.blocks, w.interior_blocks);  // free points present
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd rhs(dense.rows()), banded;
+  for (Eigen::Index i = 0; i < rhs.size(); ++i)
+    rhs[i] = 1e4 * unit(rng);
+  detail::solve_iteration_matrix(w, rhs, banded);
+  const Eigen::VectorXd reference = dense.partialPivLu().solve(rhs);
+  EXPECT_LE((banded - reference).norm(), 1e-10 * reference.norm());
+  EXPECT_LE((dense * banded - rhs).norm(), 1e-10 * rhs.norm());
+}
+
+System oc3_dynamic(int segments) {
+  System s = testing::oc3();
+  set_coefficients(s, segments);
+  s.line_types[0].added_mass_axial = 0.0;
+  return s;
+}
+
+CoupledKinematics surge(const DynamicModel& model, double t, double amplitude) {
+  Pose p;
+  p.translation.x() = amplitude * std::sin(2.0 * std::numbers::pi * t / 20.0);
+  CoupledKinematics k = model.vessel_kinematics(p);
+  const double v =
+      amplitude * 2.0 * std::numbers::pi / 20.0 * std::cos(2.0 * std::numbers::pi * t / 20.0);
+  for (auto& vel : k.velocities)
+    vel = Eigen::Vector3d(v, 0.0, 0.0);
+  return k;
+}
+
+double fairlead_after_surge(const DynamicModel& model, double seconds,
+                            DynamicState* out = nullptr) {
+  DynamicState st = model.make_state(surge(model, 0.0, 5.0));
+  const int steps = static_cast<int>(std::lround(seconds / 0.01));
+  for (int k = 1; k <= steps; ++k)
+    model.step(st, surge(model, 0.01 * k, 5.0), 0.01);
+  if (out) *out = st;
+  return st.node_forces[0].back().norm();
+}
+
+TEST(GenAlpha, AgreesWithRk4OnOc3Surge) {
+  DynamicsOptions rk4;
+  rk4.time_step = 2e-4;
+  rk4.scheme = TimeScheme::RK4;
+  const double reference = fairlead_after_surge(DynamicModel(oc3_dynamic(10), rk4), 2.0);
+  DynamicState st;
+  const double ours = fairlead_after_surge(DynamicModel(oc3_dynamic(10), genalpha(0.01)), 2.0, &st);
+  std::printf(
+      "OC3 surge 2 s, N=10: fairlead tension RK4 %.1f N, GenAlpha(0.01 s) %.1f N (%+.4f%%); "
+      "%ld steps, %ld Newton iterations, %ld Jacobians\n",
+      reference, ours, 100.0 * (ours / reference - 1.0), st.integrator.steps,
+      st.integrator.newton_iterations, st.integrator.jacobians);
+  EXPECT_NEAR(ours, reference, kGenAlphaVsRk4Rtol * reference);
+  EXPECT_EQ(st.integrator.steps, 200);
+  EXPECT_EQ(st.integrator.step_halvings, 0);
+}
+
+TEST(GenAlpha, FreePointsAndCopiesOfTheState) {
+  // Lines joined by free points: the Schur complement path; a copied state continues identically.
+  System s = testing::oc3_two_segment(1000.0, 0.5);
+  set_coefficients(s, 5);
+  const DynamicModel model(s, genalpha(0.01));
+  DynamicState st = model.make_state(surge(model, 0.0, 5.0));
+  for (int k = 1; k <= 100; ++k)
+    model.step(st, surge(model, 0.01 * k, 5.0), 0.01);
+  DynamicState copy = st;
+  for (int k = 101; k <= 150; ++k) {
+    model.step(st, surge(model, 0.01 * k, 5.0), 0.01);
+    model.step(copy, surge(model, 0.01 * k, 5.0), 0.01);
+  }
+  EXPECT_TRUE(st.x.allFinite());
+  EXPECT_EQ(st.x, copy.x);
+  std::printf("two-segment OC3 with free points, 1.5 s: %ld steps, %ld step halvings (%s)\n",
+              st.integrator.steps, st.integrator.step_halvings, st.integrator.message.c_str());
+}
+
+TEST(GenAlpha, NewtonFailureHalvesTheStepThenThrows) {
+  DynamicsOptions o = genalpha(0.01);
+  o.newton_max_iterations = 1;  // Newton can never finish: every step halves until the limit
+  o.newton_tolerance = 1e-14;
+  o.max_step_halvings = 3;
+  const DynamicModel model(oc3_dynamic(10), o);
+  DynamicState st = model.make_state(surge(model, 0.0, 5.0));
+  try {
+    model.step(st, surge(model, 0.01, 5.0), 0.01);
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("GenAlpha: Newton did not converge"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(st.integrator.step_halvings, 3);
+  EXPECT_NE(st.integrator.message.find("the step was halved"), std::string::npos);
+}
+
+TEST(AutomaticStep, ExplicitSchemesUseTheStableStepWithTheSafetyFactor) {
+  for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::RK4}) {
+    DynamicsOptions o;
+    o.scheme = scheme;
+    o.auto_time_step = true;
+    o.auto_step_safety = 0.5;
+    o.time_step = 1.0;  // ignored
+    const DynamicModel model(oc3_dynamic(20), o);
+    EXPECT_DOUBLE_EQ(model.mooring_step(), 0.5 * model.stable_step_estimate());
+    EXPECT_LE(model.substep(0.01), model.mooring_step());
+  }
+}
+
+TEST(AutomaticStep, GenAlphaLandsOnCouplingStepsAndReportsItsSteps) {
+  DynamicsOptions o = genalpha(1e-3);
+  o.auto_time_step = true;
+  const DynamicModel model(oc3_dynamic(10), o);
+  DynamicState st = model.make_state(surge(model, 0.0, 5.0));
+  for (int k = 1; k <= 50; ++k) {
+    model.step(st, surge(model, 0.02 * k, 5.0), 0.02);
+    ASSERT_NEAR(st.time, 0.02 * k, 1e-12);
+  }
+  EXPECT_TRUE(st.x.allFinite());
+  EXPECT_GT(st.integrator.max_step, 1e-3);  // it grew from the first step tried
+  EXPECT_LE(st.integrator.max_step, 0.02 * (1 + 1e-12));
+  EXPECT_GE(st.integrator.steps, 50);
+}
+
+TEST(AutomaticStep, OptionsAreValidated) {
+  DynamicsOptions o;
+  o.rho_infinity = 1.5;
+  EXPECT_THROW(o.validate(), InputError);
+  o = DynamicsOptions{};
+  o.auto_step_safety = 0.0;
+  EXPECT_THROW(o.validate(), InputError);
+  o = DynamicsOptions{};
+  o.newton_max_iterations = 0;
+  EXPECT_THROW(o.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace moorsim

@@ -1,0 +1,454 @@
+// The analytic Jacobian of the lumped-mass nodal forces (docs/theory.md, "Implicit time
+// integration", Jacobian terms): dF/dr and dF/dv over the unknown nodes, block tridiagonal along
+// each line, and its block solve (block Thomas algorithm per line, dense Schur complement of the
+// free points).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "dynamics/implicit.hpp"
+#include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+
+namespace moorsim {
+namespace detail {
+
+void BlockMatrix::resize(int blocks) {
+  const auto n = static_cast<std::size_t>(blocks);
+  diag.assign(n, Mat3::Zero());
+  upper.assign(n, Mat3::Zero());
+  lower.assign(n, Mat3::Zero());
+  extra.clear();
+}
+
+void BlockMatrix::set_zero() {
+  for (auto* v : {&diag, &upper, &lower}) {
+    for (Mat3& m : *v)
+      m.setZero();
+  }
+  for (Entry& e : extra)
+    e.value.setZero();
+}
+
+void add_block(const ImplicitWork& w, BlockMatrix& m, int row, int col, const Mat3& value) {
+  if (row < 0 || col < 0) return;
+  const auto r = static_cast<std::size_t>(row);
+  if (row == col) {
+    m.diag[r] += value;
+    return;
+  }
+  if (row < w.interior_blocks && col < w.interior_blocks &&
+      w.line_of_block[r] == w.line_of_block[static_cast<std::size_t>(col)]) {
+    if (col == row + 1) {
+      m.upper[r] += value;
+      return;
+    }
+    if (col == row - 1) {
+      m.lower[static_cast<std::size_t>(col)] += value;
+      return;
+    }
+  }
+  for (BlockMatrix::Entry& e : m.extra) {
+    if (e.row == row && e.col == col) {
+      e.value += value;
+      return;
+    }
+  }
+  // Two interior nodes of one line further apart than neighbours (a bending term) would not fit
+  // the banded solve: such terms are left out of the Jacobian.
+  if (row < w.interior_blocks && col < w.interior_blocks) return;
+  m.extra.push_back({row, col, value});  // first assembly only: the pattern is topological
+}
+
+bool factor_iteration_matrix(ImplicitWork& w, double c_m, double c_k, double c_c) {
+  BlockMatrix& j = w.matrix;
+  const auto nb = static_cast<std::size_t>(w.blocks);
+  if (j.diag.size() != nb) j.resize(w.blocks);
+  for (std::size_t b = 0; b < nb; ++b) {
+    j.diag[b] = c_m * w.mass[b] - c_k * w.stiffness.diag[b] - c_c * w.damping.diag[b];
+    j.upper[b] = -c_k * w.stiffness.upper[b] - c_c * w.damping.upper[b];
+    j.lower[b] = -c_k * w.stiffness.lower[b] - c_c * w.damping.lower[b];
+  }
+  if (j.extra.size() != w.stiffness.extra.size()) j.extra = w.stiffness.extra;
+  for (std::size_t e = 0; e < j.extra.size(); ++e) {
+    j.extra[e].row = w.stiffness.extra[e].row;
+    j.extra[e].col = w.stiffness.extra[e].col;
+    j.extra[e].value = -c_k * w.stiffness.extra[e].value;
+    const BlockMatrix::Entry& d = w.damping.extra[e];  // same pattern (assembled together)
+    j.extra[e].value -= c_c * d.value;
+  }
+  // Block LU of each line's tridiagonal part: P_0 = D_0, P_i = D_i - L_(i-1) P_(i-1)^-1 U_(i-1).
+  for (std::size_t l = 0; l < w.line_first_block.size(); ++l) {
+    const int first = w.line_first_block[l], count = w.line_block_count[l];
+    for (int i = 0; i < count; ++i) {
+      const auto b = static_cast<std::size_t>(first + i);
+      Mat3 p = j.diag[b];
+      if (i > 0) {
+        w.multiplier[b] = j.lower[b - 1] * w.pivot_inverse[b - 1];
+        p -= w.multiplier[b] * j.upper[b - 1];
+      }
+      const double det = p.determinant();
+      if (!std::isfinite(det) || std::abs(det) <= 1e-300) return false;
+      w.pivot_inverse[b] = p.inverse();
+    }
+  }
+  // Schur complement of the free points: S = D_p - C A^-1 B.
+  const int np = w.blocks - w.interior_blocks;
+  if (np == 0) return true;
+  const auto solve_line = [&](int line, std::vector<Mat3>& x) {
+    // x holds B's blocks on entry (rows of the line), A_l^-1 B on exit.
+    const int first = w.line_first_block[static_cast<std::size_t>(line)],
+              count = w.line_block_count[static_cast<std::size_t>(line)];
+    for (int i = 1; i < count; ++i) {
+      x[static_cast<std::size_t>(i)] -=
+          w.multiplier[static_cast<std::size_t>(first + i)] * x[static_cast<std::size_t>(i - 1)];
+    }
+    for (int i = count - 1; i >= 0; --i) {
+      const auto b = static_cast<std::size_t>(first + i);
+      if (i + 1 < count)
+        x[static_cast<std::size_t>(i)] -= j.upper[b] * x[static_cast<std::size_t>(i + 1)];
+      x[static_cast<std::size_t>(i)] = w.pivot_inverse[b] * x[static_cast<std::size_t>(i)];
+    }
+  };
+  for (LinePointCoupling& c : w.couplings) {
+    for (Mat3& m : c.x)
+      m.setZero();
+    const int first = w.line_first_block[static_cast<std::size_t>(c.line)];
+    for (const BlockMatrix::Entry& e : j.extra) {
+      if (e.col == c.point_block && e.row < w.interior_blocks &&
+          w.line_of_block[static_cast<std::size_t>(e.row)] == c.line) {
+        c.x[static_cast<std::size_t>(e.row - first)] += e.value;
+      }
+    }
+    solve_line(c.line, c.x);
+  }
+  Eigen::MatrixXd& s = w.schur;
+  if (s.rows() != 3 * np) s.resize(3 * np, 3 * np);
+  s.setZero();
+  const int pb0 = w.interior_blocks;
+  for (int p = 0; p < np; ++p)
+    s.block<3, 3>(3 * p, 3 * p) = j.diag[static_cast<std::size_t>(pb0 + p)];
+  for (const BlockMatrix::Entry& e : j.extra) {
+    if (e.row >= pb0 && e.col >= pb0)
+      s.block<3, 3>(3 * (e.row - pb0), 3 * (e.col - pb0)) += e.value;
+  }
+  for (const BlockMatrix::Entry& e : j.extra) {
+    if (e.row < pb0 || e.col >= pb0) continue;  // C's entries: row a point, column an interior node
+    const int line = w.line_of_block[static_cast<std::size_t>(e.col)];
+    const int first = w.line_first_block[static_cast<std::size_t>(line)];
+    for (const LinePointCoupling& c : w.couplings) {
+      if (c.line != line) continue;
+      s.block<3, 3>(3 * (e.row - pb0), 3 * (c.point_block - pb0)) -=
+          e.value * c.x[static_cast<std::size_t>(e.col - first)];
+    }
+  }
+  w.schur_lu.compute(s);
+  // A singular Schur complement shows as a (near) zero pivot of its LU (rcond() would allocate).
+  const auto pivots = w.schur_lu.matrixLU().diagonal().cwiseAbs();
+  const double largest = pivots.maxCoeff();
+  return std::isfinite(largest) && pivots.minCoeff() > 1e-14 * largest;
+}
+
+void solve_iteration_matrix(ImplicitWork& w, const Eigen::VectorXd& rhs, Eigen::VectorXd& out) {
+  const BlockMatrix& j = w.matrix;
+  out = rhs;
+  // Interior: y0 = A^-1 f per line (forward, then back substitution).
+  for (std::size_t l = 0; l < w.line_first_block.size(); ++l) {
+    const int first = w.line_first_block[l], count = w.line_block_count[l];
+    for (int i = 1; i < count; ++i) {
+      const auto b = static_cast<Eigen::Index>(first + i);
+      out.segment<3>(3 * b) -=
+          w.multiplier[static_cast<std::size_t>(b)] * out.segment<3>(3 * (b - 1));
+    }
+    for (int i = count - 1; i >= 0; --i) {
+      const auto b = static_cast<Eigen::Index>(first + i);
+      Vec3 g = out.segment<3>(3 * b);
+      if (i + 1 < count) g -= j.upper[static_cast<std::size_t>(b)] * out.segment<3>(3 * (b + 1));
+      out.segment<3>(3 * b) = w.pivot_inverse[static_cast<std::size_t>(b)] * g;
+    }
+  }
+  const int np = w.blocks - w.interior_blocks, pb0 = w.interior_blocks;
+  if (np == 0) return;
+  // Points: S z = f_p - C y0, then y = y0 - A^-1 B z.
+  Eigen::VectorXd& z = w.schur_rhs;
+  z = rhs.tail(3 * np);
+  for (const BlockMatrix::Entry& e : j.extra) {
+    if (e.row >= pb0 && e.col < pb0)
+      z.segment<3>(3 * (e.row - pb0)) -= e.value * out.segment<3>(3 * e.col);
+  }
+  w.schur_solution = w.schur_lu.solve(z);
+  z = w.schur_solution;
+  out.tail(3 * np) = z;
+  for (const LinePointCoupling& c : w.couplings) {
+    const int first = w.line_first_block[static_cast<std::size_t>(c.line)];
+    const Vec3 zp = z.segment<3>(3 * (c.point_block - pb0));
+    for (std::size_t i = 0; i < c.x.size(); ++i)
+      out.segment<3>(3 * (first + static_cast<Eigen::Index>(i))) -= c.x[i] * zp;
+  }
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Mat3;
+using detail::Vec3;
+
+// Current velocity at height z and its slope dU/dz (linear between the samples, constant beyond:
+// the same profile as the force routine's).
+std::pair<Vec3, Vec3> current_and_slope(const Environment& env, double z) {
+  const auto& c = env.current;
+  if (c.empty()) return {Vec3::Zero(), Vec3::Zero()};
+  if (z <= c.front().first) return {c.front().second, Vec3::Zero()};
+  if (z >= c.back().first) return {c.back().second, Vec3::Zero()};
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    if (z <= c[k].first) {
+      const double dz = c[k].first - c[k - 1].first;
+      const double f = (z - c[k - 1].first) / dz;
+      return {(1.0 - f) * c[k - 1].second + f * c[k].second, (c[k].second - c[k - 1].second) / dz};
+    }
+  }
+  return {c.back().second, Vec3::Zero()};
+}
+
+// Tension (eq. 17 or the tension curve, as the force routine's axial_tension) and dT/dstrain; zero
+// in compression.
+std::pair<double, double> tension_and_slope(const DynamicModel::LineData& d, double strain) {
+  if (strain <= 0.0) return {0.0, 0.0};
+  const auto& curve = d.tension_curve;
+  if (curve.empty()) return {d.ea * strain, d.ea};
+  if (strain <= curve.front().strain) {
+    const double k = curve.front().tension / curve.front().strain;
+    return {k * strain, k};
+  }
+  for (std::size_t k = 1; k < curve.size(); ++k) {
+    if (strain <= curve[k].strain) {
+      const double slope =
+          (curve[k].tension - curve[k - 1].tension) / (curve[k].strain - curve[k - 1].strain);
+      return {curve[k - 1].tension + slope * (strain - curve[k - 1].strain), slope};
+    }
+  }
+  if (curve.size() == 1) {
+    const double k = curve.front().tension / curve.front().strain;
+    return {k * strain, k};
+  }
+  const auto& a = curve[curve.size() - 2];
+  const auto& b = curve.back();
+  const double slope = (b.tension - a.tension) / (b.strain - a.strain);
+  return {b.tension + (strain - b.strain) * slope, slope};
+}
+
+// d(|u| u)/du = |u| I + u u^T / |u|.
+Mat3 quadratic_drag_slope(const Vec3& u) {
+  const double n = u.norm();
+  if (n <= 0.0) return Mat3::Zero();
+  return n * Mat3::Identity() + (u * u.transpose()) / n;
+}
+
+}  // namespace
+
+void DynamicModel::assemble_jacobian(const DynamicState& out, double drag_scale,
+                                     detail::ImplicitWork& w) const {
+  const Environment& env = system_.environment;
+  const double rho = env.water_density, seabed_z = -env.depth;
+  const bool sloped = !env.seabed_is_flat();
+  const bool has_friction = env.friction_transverse > 0.0 || env.friction_axial > 0.0;
+  const Vec3 flat_normal = env.seabed_normal();
+  const Mat3 eye = Mat3::Identity();
+  w.stiffness.set_zero();
+  w.damping.set_zero();
+  for (Mat3& m : w.mass)
+    m.setZero();
+  const auto add = [&](int row, int col, const Mat3& k, const Mat3& c) {
+    detail::add_block(w, w.stiffness, row, col, k);
+    detail::add_block(w, w.damping, row, col, c);
+  };
+  const Mat3 zero = Mat3::Zero();
+
+  // Points: their own drag (0.5 rho CdA |u| u, u = U(z) - v) and their mass.
+  for (std::size_t i = 0; i < system_.points.size(); ++i) {
+    const int pb = w.point_block[i];
+    if (pb < 0) continue;
+    w.mass[static_cast<std::size_t>(pb)] = out.point_mass_[i];
+    const Point& p = system_.points[i];
+    if (p.drag_area <= 0.0) continue;
+    const auto [current, slope] = current_and_slope(env, out.point_positions[i].z());
+    const Vec3 u = current - out.point_velocities[i];
+    const Mat3 du = drag_scale * 0.5 * rho * p.drag_area * quadratic_drag_slope(u);
+    Mat3 k = Mat3::Zero();
+    k.col(2) = du * slope;
+    add(pb, pb, k, -du);
+  }
+
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineData& d = lines_[l];
+    const int n = d.segments;
+    const auto& r = out.node_positions[l];
+    const auto& v = out.node_velocities[l];
+    const auto block = [&](int i) {
+      return w.node_block(static_cast<int>(l), i, n, d.anchor, d.fairlead);
+    };
+    const double l0 = d.segment_length;
+    const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
+
+    // Segments (eq. 16-19): f = (T(strain) + b strain_rate) q on node i, -f on node i+1.
+    // df/d(dr) = T'/l0 q q^T + T/L P + (b/l0)((q.w) P + q (P w)^T)/L, df/d(dv) = (b/l0) q q^T,
+    // with dr = r_(i+1) - r_i, w = v_(i+1) - v_i, P = I - q q^T.
+    const double c_axial = d.damping / l0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Vec3 dr = r[k + 1] - r[k];
+      const double length = dr.norm();
+      if (!(length > 0.0)) continue;
+      const Vec3 q = dr / length;
+      const Mat3 qq = q * q.transpose(), proj = eye - qq;
+      const auto [tension, slope] = tension_and_slope(d, length / l0 - 1.0);
+      const Vec3 dv = v[k + 1] - v[k];
+      const Mat3 kd = (slope / l0) * qq + (tension / length) * proj +
+                      (c_axial / length) * (q.dot(dv) * proj + q * (proj * dv).transpose());
+      const Mat3 cd = c_axial * qq;
+      const int a = block(i), b = block(i + 1);
+      add(a, b, kd, cd);
+      add(a, a, -kd, -cd);
+      add(b, b, -kd, -cd);
+      add(b, a, kd, cd);
+    }
+    // Bending (the lead's eq. 20-24 forces): not in the Jacobian; Newton then converges as a
+    // quasi-Newton method on the full residual. Hook: add its blocks here with add().
+
+    // Node loads: drag on u = U(z) - v, split along the node tangent q (eq. 25), seabed contact,
+    // sticking friction; and the nodal mass alpha I + beta q q^T.
+    const double drag_n = drag_scale * 0.5 * rho * d.drag_normal * d.diameter * l0;
+    const double drag_t =
+        drag_scale * 0.5 * rho * d.drag_axial * std::numbers::pi * d.diameter * l0;
+    const double contact_k = env.seabed_stiffness * d.diameter * l0,
+                 contact_c = env.seabed_damping * d.diameter * l0;
+    const double alpha = d.mass_per_length * l0 + rho * area * l0 * d.added_mass_normal;
+    const double beta = rho * area * l0 * (d.added_mass_axial - d.added_mass_normal);
+    for (int i = 0; i <= n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const int row = block(i);
+      if (row < 0) continue;
+      const double scale = (i == 0 || i == n) ? 0.5 : 1.0;
+      // The tangent q = s / |s| from the neighbours (interior) or the end segment.
+      const int hi = i == n ? n : i + 1, lo = i == 0 ? 0 : i - 1;
+      const Vec3 s = r[static_cast<std::size_t>(hi)] - r[static_cast<std::size_t>(lo)];
+      const double sn = s.norm();
+      const Vec3 q = sn > 0.0 ? Vec3(s / sn) : Vec3::UnitZ();
+      const Mat3 qq = q * q.transpose(), proj = eye - qq;
+      if (i > 0 && i < n) w.mass[static_cast<std::size_t>(row)] = alpha * eye + beta * qq;
+      // Drag: f = Dn |u_n| u_n + Dt |u.q| (u.q) q.
+      const auto [current, current_slope] = current_and_slope(env, r[k].z());
+      const Vec3 u = current - v[k];
+      const double uq = u.dot(q);
+      const Vec3 un = u - uq * q;
+      const double dn = drag_n * scale, dt = drag_t * scale;
+      const Mat3 dun = dn * quadratic_drag_slope(un);
+      const Mat3 du = dun * proj + (2.0 * dt * std::abs(uq)) * qq;  // df/du
+      Mat3 k_self = Mat3::Zero(), c_self = -du;
+      k_self.col(2) += du * current_slope;
+      if (sn > 0.0) {
+        // df/dq (un = u - (u.q) q), then dq/ds = P / |s|.
+        const Mat3 dq = -dun * (q * u.transpose() + uq * eye) +
+                        dt * (2.0 * std::abs(uq) * q * u.transpose() + std::abs(uq) * uq * eye);
+        const Mat3 g = dq * proj / sn;
+        add(row, block(hi), g, zero);
+        add(row, block(lo), -g, zero);
+      }
+      // Seabed contact: normal force (k pen - c v.n) along the normal n, pen = (h - z) n_z; the
+      // normal's own variation over a grid is left out.
+      double normal_force = 0.0;
+      if (!sloped) {
+        const double pen = seabed_z - r[k].z();
+        if (pen > 0.0) {
+          normal_force = (contact_k * pen - contact_c * v[k].z()) * scale;
+          k_self(2, 2) -= contact_k * scale;
+          c_self(2, 2) -= contact_c * scale;
+        }
+      } else {
+        const Vec3 nrm = env.seabed_normal_at(r[k].x(), r[k].y());
+        const double pen = (env.seabed_height(r[k].x(), r[k].y()) - r[k].z()) * nrm.z();
+        if (pen > 0.0) {
+          normal_force = (contact_k * pen - contact_c * v[k].dot(nrm)) * scale;
+          const Eigen::Vector2d grad = env.seabed_slope_at(r[k].x(), r[k].y());
+          const Vec3 dpen = nrm.z() * Vec3(grad.x(), grad.y(), -1.0);
+          k_self += (contact_k * scale) * nrm * dpen.transpose();
+          c_self -= (contact_c * scale) * nrm * nrm.transpose();
+        }
+      }
+      // Friction: the sticking spring-damper -(k P d + c P v) of each direction that sticks
+      // (friction_force_impl's test); sliding friction is left out.
+      if (has_friction && normal_force > 0.0) {
+        const Vec3& nf = flat_normal;
+        const Mat3 tangential = eye - nf * nf.transpose();
+        Vec3 qa = tangential * q;
+        const double qa_norm = qa.norm();
+        qa = qa_norm > 1e-9 ? Vec3(qa / qa_norm) : Vec3::Zero();
+        const Vec3 disp = tangential * (r[k] - out.friction_anchors_[l][k]),
+                   vel = tangential * v[k];
+        const double kt = contact_k * scale, ct = contact_c * scale;
+        const Mat3 p_axial = qa * qa.transpose(), p_trans = tangential - p_axial;
+        const auto sticks = [&](const Mat3& p, double mu) {
+          if (mu <= 0.0) return false;
+          const Vec3 stick = -(kt * (p * disp) + ct * (p * vel));
+          return stick.norm() <= env.friction_static_ratio * mu * normal_force;
+        };
+        if (sticks(p_axial, env.friction_axial)) {
+          k_self -= kt * p_axial;
+          c_self -= ct * p_axial;
+        }
+        if (sticks(p_trans, env.friction_transverse)) {
+          k_self -= kt * p_trans;
+          c_self -= ct * p_trans;
+        }
+      }
+      add(row, row, k_self, c_self);
+    }
+  }
+}
+
+ForceJacobian DynamicModel::force_jacobian(DynamicState& state) const {
+  evaluate(state);
+  detail::ImplicitWork& w = detail::ensure_work(*this, state);
+  assemble_jacobian(state, 1.0, w);
+  const auto n = static_cast<Eigen::Index>(3 * w.blocks);
+  ForceJacobian j;
+  using Triplet = Eigen::Triplet<double>;
+  const auto to_sparse = [&](const detail::BlockMatrix* m, Eigen::SparseMatrix<double>& out,
+                             bool mass) {
+    std::vector<Triplet> t;
+    const auto put = [&](int row, int col, const Mat3& b) {
+      for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) {
+          if (b(a, c) != 0.0) t.emplace_back(3 * row + a, 3 * col + c, b(a, c));
+        }
+      }
+    };
+    for (int b = 0; b < w.blocks; ++b) {
+      const auto k = static_cast<std::size_t>(b);
+      if (mass) {
+        put(b, b, w.mass[k]);
+        continue;
+      }
+      put(b, b, m->diag[k]);
+      if (b < w.interior_blocks && b + 1 < w.interior_blocks &&
+          w.line_of_block[k] == w.line_of_block[k + 1]) {
+        put(b, b + 1, m->upper[k]);
+        put(b + 1, b, m->lower[k]);
+      }
+    }
+    if (!mass) {
+      for (const auto& e : m->extra)
+        put(e.row, e.col, e.value);
+    }
+    out.resize(n, n);
+    out.setFromTriplets(t.begin(), t.end());
+  };
+  to_sparse(&w.stiffness, j.stiffness, false);
+  to_sparse(&w.damping, j.damping, false);
+  to_sparse(nullptr, j.mass, true);
+  return j;
+}
+
+}  // namespace moorsim
