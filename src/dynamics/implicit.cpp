@@ -265,8 +265,6 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
         fresh_start = false;
       }
       previous_rel = rel;
-      std::fprintf(stderr, "t %.4f h %.4g it %d rel %.3e fresh %d\n", s.time, h, it, rel,
-                   fresh ? 1 : 0);
       // Newton: J da = -M R (the force form of the residual).
       for (std::size_t b = 0; b < nb; ++b) {
         const auto k = static_cast<Eigen::Index>(3 * b);
