@@ -91,6 +91,10 @@ struct DynamicState {
   std::vector<std::vector<Eigen::Vector3d>> node_forces;  ///< per line: net force on each node, N
   std::vector<std::vector<double>>
       segment_tensions;  ///< per line: (tension + damping) along each segment, N
+  /// Per line, N+1 nodes: the bending moment vector (world frame, N m; EI times the curvature
+  /// vector of the spline through the nodes, eq. 21-24). Zero for lines without bending stiffness.
+  /// Entry 0 is the moment at the line root (end A), eq. 33.
+  std::vector<std::vector<Eigen::Vector3d>> node_moments;
   std::vector<Eigen::Vector3d> point_forces;         ///< per point: net force (see header), N
   std::vector<Eigen::Vector3d> point_positions;      ///< per point, m
   std::vector<Eigen::Vector3d> point_velocities;     ///< per point, m/s
@@ -107,6 +111,17 @@ struct DynamicState {
   Eigen::VectorXd k1_, k2_, k3_, k4_, xtmp_;
   CoupledKinematics coupled_tmp_, coupled_start_;
   std::vector<Eigen::Matrix3d> point_mass_;
+  /// The inputs of the last evaluate() (time, x, coupled kinematics), whose derivative is in k4_:
+  /// the first stage of the next explicit step reuses it when they are unchanged (no external node
+  /// forces, unscaled drag), saving one force evaluation per coupling step.
+  Eigen::VectorXd evaluated_x_;
+  CoupledKinematics evaluated_coupled_;
+  double evaluated_time_ = 0.0;
+  bool evaluated_ = false;
+  /// Bending: per line, the spline's second derivatives and slopes at the nodes, the chords and the
+  /// sweep factors of its tridiagonal solve (the constraint states z of eq. 34 follow from them).
+  std::vector<std::vector<Eigen::Vector3d>> spline_second_, spline_slope_;
+  std::vector<std::vector<double>> spline_chord_, spline_sweep_;
   /// Seabed friction: per line node, the point it sticks to (updated after every mooring step;
   /// equal to the node's position when it is off the seabed or sliding freely).
   std::vector<std::vector<Eigen::Vector3d>> friction_anchors_;
@@ -186,6 +201,11 @@ class DynamicModel {
   /// apart, or TmaxIC passes. Time is reset to 0 afterwards.
   InitialConditionSummary relax(DynamicState& state) const;
 
+  /// The initial condition the options choose (DynamicsOptions::initial_condition): nothing for
+  /// Catenary, relax() for DynamicRelaxation (when TmaxIC > 0), solve_static() for Static (with
+  /// relax() as the fallback when it does not converge). Leaves the state at rest at t = 0.
+  InitialConditionSummary initialize(DynamicState& state) const;
+
   /// Evaluates the state derivative at (state.time, state.x, state.coupled) and fills the state's
   /// output fields.
   void evaluate(DynamicState& state) const;
@@ -248,6 +268,8 @@ class DynamicModel {
     double added_mass_normal = 0, added_mass_axial = 0;
     double drag_normal = 0, drag_axial = 0;
     std::vector<TensionStrainPoint> tension_curve;
+    double bending_stiffness = 0;  ///< EI in N m^2, 0 when bending is off
+    LineEnd end_a, end_b;          ///< bending end conditions (directions normalised)
     int anchor = 0, fairlead = 0;  ///< point indices
     Eigen::Index offset = 0;       ///< start of this line's states in x
   };

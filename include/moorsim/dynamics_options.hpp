@@ -26,6 +26,8 @@ enum class InitialCondition {
              ///< relaxation
   DynamicRelaxation,  ///< the catenary shape, then a damped simulation with scaled drag until it
                       ///< settles
+  Static,  ///< the static equilibrium of the lumped-mass model (DynamicModel::solve_static, paper
+           ///< Section 3.4) from the catenary shape; dynamic relaxation if that fails
 };
 
 /// Settings of a dynamic run, as MoorDyn's OPTIONS section gives them (names in brackets).
@@ -46,6 +48,9 @@ struct DynamicsOptions {
   /// default; `moorsim run` turns it on so that a MoorDyn driver file reproduces the reference
   /// driver's transient.
   bool moordyn_straight_start = false;
+  /// [Bending] Bending stiffness of the line types with EI > 0 (paper eq. 20-24). Off: every line
+  /// is a cable (results equal those of EI = 0).
+  bool bending = true;
 
   /// Automatic mooring step ([dtM] 0 or `auto` in a deck). Explicit schemes: a fixed step of
   /// auto_step_safety times DynamicModel::stable_step_estimate() (then reduced to divide the
@@ -66,7 +71,7 @@ struct DynamicsOptions {
   double rho_infinity = 0.5;
   /// GenAlpha: Newton stops when every node's acceleration residual |a - M^-1 F| is below
   /// newton_tolerance * max(largest |M^-1 F|, g).
-  double newton_tolerance = 1e-3;
+  double newton_tolerance = 1e-2;
   int newton_max_iterations = 8;  ///< GenAlpha: Newton iterations per step before the step halves
   int max_step_halvings = 12;     ///< GenAlpha: halvings of a failing step before SolverError
 
@@ -89,6 +94,7 @@ enum class ChannelQuantity {
   ForceY,
   ForceZ,   ///< net force on a line end node or point (see the conventions in docs/user-guide.md)
   Tension,  ///< magnitude (see the conventions)
+  BendingMoment,  ///< magnitude of the bending moment at a line node, N m (moorsim's `M` suffix)
 };
 
 /// What an output channel refers to.

@@ -1,4 +1,4 @@
-moorsim_add_library(moorsim_dynamics SOURCES options.cpp lumped_mass.cpp lumped_mass_statics.cpp implicit.cpp jacobian.cpp DEPS moorsim_statics moorsim_model)
+moorsim_add_library(moorsim_dynamics SOURCES options.cpp lumped_mass.cpp lumped_mass_statics.cpp bending.cpp implicit.cpp jacobian.cpp DEPS moorsim_statics moorsim_model)
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(lumped_mass_test SOURCES lumped_mass_test.cpp DEPS moorsim_dynamics LABELS unit)
   moorsim_add_test(implicit_test SOURCES implicit_test.cpp DEPS moorsim_dynamics LABELS unit)
@@ -8,4 +8,8 @@ if(MOORSIM_BUILD_TESTS)
   # The test replaces operator new/delete with malloc/free counters; GCC 12 then warns about the pairing inside
   # the standard library's inlined code, which is what the replacement intends.
   target_compile_options(no_allocation_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
+endif()
+if(MOORSIM_BUILD_TESTS)
+  moorsim_add_test(bending_test SOURCES bending_test.cpp DEPS moorsim_dynamics LABELS unit)
+  target_include_directories(bending_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

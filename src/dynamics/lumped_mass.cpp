@@ -7,10 +7,21 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <numbers>
+#include <type_traits>
 
+#include "bending.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
+
+// The per-node load lambda of the force loop is inlined by hand: left out of line (GCC 12 does once
+// it grew friction and the free surface) it costs about 20% of the step (docs/performance.md 5.4).
+#if defined(__GNUC__) || defined(__clang__)
+#define MOORSIM_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define MOORSIM_ALWAYS_INLINE
+#endif
 
 namespace moorsim {
 namespace {
@@ -137,6 +148,12 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
     d.drag_normal = t.drag_normal;
     d.drag_axial = t.drag_axial;
     d.tension_curve = t.tension_curve;
+    d.bending_stiffness = options_.bending ? t.bending_stiffness : 0.0;
+    d.end_a = l.end_a;
+    d.end_b = l.end_b;
+    for (LineEnd* e : {&d.end_a, &d.end_b}) {
+      if (e->condition == EndCondition::Clamped) e->direction.normalize();
+    }
     d.anchor = l.anchor;
     d.fairlead = l.fairlead;
     d.offset = offset;
@@ -161,9 +178,11 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
 
 CoupledKinematics DynamicModel::vessel_kinematics(const Pose& pose) const {
   CoupledKinematics k;
+  const Mat3 rotation = pose.rotation_matrix();
   for (const int i : coupled_points_) {
     k.positions.push_back(pose.to_world(system_.points[static_cast<std::size_t>(i)].position));
     k.velocities.push_back(Vec3::Zero());
+    k.orientations.push_back(rotation);
   }
   return k;
 }
@@ -246,6 +265,20 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
     s.node_forces[l].assign(n + 1, Vec3::Zero());
     s.segment_tensions[l].assign(n, 0.0);
   }
+  s.node_moments.resize(nl);
+  s.spline_second_.resize(nl);
+  s.spline_slope_.resize(nl);
+  s.spline_chord_.resize(nl);
+  s.spline_sweep_.resize(nl);
+  for (std::size_t l = 0; l < nl; ++l) {
+    const auto n = static_cast<std::size_t>(lines_[l].segments);
+    s.node_moments[l].assign(n + 1, Vec3::Zero());
+    const std::size_t m = lines_[l].bending_stiffness > 0.0 ? n + 1 : 0;
+    s.spline_second_[l].assign(m, Vec3::Zero());
+    s.spline_slope_[l].assign(m, Vec3::Zero());
+    s.spline_chord_[l].assign(m, 0.0);
+    s.spline_sweep_[l].assign(m, 0.0);
+  }
   const auto np = system_.points.size();
   s.point_forces.assign(np, Vec3::Zero());
   s.point_positions.assign(np, Vec3::Zero());
@@ -270,7 +303,36 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
 void DynamicModel::evaluate(DynamicState& state) const {
   check_external_forces(state);
   derivative(state.time, state.x, state.coupled, state.k4_, state, 1.0);
+  // Remember what k4_ is the derivative of (copied in place once sized: no allocation).
+  state.evaluated_x_ = state.x;
+  CoupledKinematics& e = state.evaluated_coupled_;
+  if (e.positions.size() != state.coupled.positions.size()) e = state.coupled;
+  for (std::size_t k = 0; k < e.positions.size(); ++k) {
+    e.positions[k] = state.coupled.positions[k];
+    e.velocities[k] = state.coupled.velocities[k];
+  }
+  state.evaluated_time_ = state.time;
+  state.evaluated_ = state.external_node_forces.empty();
 }
+
+namespace {
+
+// True when k4_ of `s` is the derivative at (t, s.x, s.coupled) with unscaled drag (see
+// DynamicState::evaluated_).
+bool derivative_is_cached(const DynamicState& s, double t) {
+  if (!s.evaluated_ || s.evaluated_time_ != t || s.evaluated_x_.size() != s.x.size()) return false;
+  if (std::memcmp(s.evaluated_x_.data(), s.x.data(),
+                  sizeof(double) * static_cast<std::size_t>(s.x.size())) != 0)
+    return false;
+  const CoupledKinematics &a = s.evaluated_coupled_, &b = s.coupled;
+  if (a.positions.size() != b.positions.size()) return false;
+  for (std::size_t k = 0; k < a.positions.size(); ++k) {
+    if (a.positions[k] != b.positions[k] || a.velocities[k] != b.velocities[k]) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 void DynamicModel::state_derivative(double t, const Eigen::VectorXd& x,
                                     const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
@@ -317,6 +379,7 @@ void DynamicModel::check_external_forces(const DynamicState& state) const {
 void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
                               const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
                               DynamicState& out, double drag_scale) const {
+  out.evaluated_ = false;  // the output fields and k-vectors are about to change
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
   const bool sloped = !env.seabed_is_flat();
@@ -328,6 +391,14 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
   const Vec3 normal = env.seabed_normal();
   const bool has_current = !env.current.empty();
   const auto np = system_.points.size();
+  // A clamped end's tangent in the world frame (turned with the vessel at a vessel point).
+  const auto clamp_direction = [&](const LineEnd& e, std::size_t point,
+                                   const CoupledKinematics& c) -> Vec3 {
+    const int ci = coupled_index_[point];
+    if (ci >= 0 && static_cast<std::size_t>(ci) < c.orientations.size())
+      return c.orientations[static_cast<std::size_t>(ci)] * e.direction;
+    return e.direction;
+  };
 
   // Point kinematics and the point's own loads (weight, buoyancy, external force, drag, added
   // mass).
@@ -374,8 +445,10 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     v[static_cast<std::size_t>(n)] = out.point_velocities[ib];
     const Eigen::Index base = d.offset;
     const Eigen::Index vel_base = base + 3 * (n - 1);
+    double z_top = std::max(r[0].z(), r[static_cast<std::size_t>(n)].z());
     for (int i = 1; i < n; ++i) {
       r[static_cast<std::size_t>(i)] = x.segment<3>(base + 3 * (i - 1));
+      z_top = std::max(z_top, r[static_cast<std::size_t>(i)].z());
       v[static_cast<std::size_t>(i)] = x.segment<3>(vel_base + 3 * (i - 1));
     }
     const double l0 = d.segment_length;
@@ -406,6 +479,17 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       f[k + 1] -= force * q;
       q_prev = q;
     }
+    // Bending (eq. 20-24): shear forces from the spline curvature.
+    if (d.bending_stiffness > 0.0) {
+      detail::SplineEnds ends;
+      ends.clamped_a = d.end_a.condition == EndCondition::Clamped;
+      ends.clamped_b = d.end_b.condition == EndCondition::Clamped;
+      if (ends.clamped_a) ends.tangent_a = clamp_direction(d.end_a, ia, coupled);
+      if (ends.clamped_b) ends.tangent_b = clamp_direction(d.end_b, ib, coupled);
+      detail::SplineWork work{out.spline_second_[l], out.spline_slope_[l], out.spline_chord_[l],
+                              out.spline_sweep_[l]};
+      detail::add_bending_forces(d.bending_stiffness, r, ends, work, f, out.node_moments[l]);
+    }
     // Nodes: weight and buoyancy (eq. 26), drag on the relative velocity (eq. 25), seabed contact,
     // and the acceleration M^-1 F with the 3x3 nodal mass (structural + added mass, normal and
     // tangential).
@@ -419,15 +503,36 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     const double alpha_full = d.mass_per_length * l0 + rho * volume_full * d.added_mass_normal;
     const double beta_full = rho * volume_full * (d.added_mass_axial - d.added_mass_normal);
     const double inv_alpha = 1.0 / alpha_full, shrink = beta_full / (alpha_full + beta_full);
+    // The free surface (z = 0, still water): a node's share of line above it has no buoyancy, drag
+    // or added mass. `submerged(k)` is the fraction of node k's share (half of each adjacent
+    // segment, taken straight) below the surface; 1 for a line wholly under water (the usual case,
+    // checked once per line).
+    const bool surface = rho > 0.0 && z_top > 0.0;
+    const auto below = [](double za, double zb) {  // fraction of a straight piece below z = 0
+      if (za <= 0.0 && zb <= 0.0) return 1.0;
+      if (za >= 0.0 && zb >= 0.0) return 0.0;
+      const double cross = za / (za - zb);
+      return za < 0.0 ? cross : 1.0 - cross;
+    };
+    const auto submerged = [&](std::size_t k) {
+      if (!surface) return 1.0;
+      const double z = r[k].z();
+      if (k == 0) return below(z, 0.5 * (z + r[1].z()));
+      if (k == static_cast<std::size_t>(n)) return below(z, 0.5 * (z + r[k - 1].z()));
+      return 0.5 * (below(z, 0.5 * (z + r[k - 1].z())) + below(z, 0.5 * (z + r[k + 1].z())));
+    };
+    const double buoyancy_full = rho * area * g * l0;
     // Loads shared by every node: weight, drag on the relative velocity, seabed contact.
-    const auto node_loads = [&](std::size_t k, const Vec3& q, double scale, Vec3& fi) {
-      fi.z() -= weight_full * scale;
+    const auto node_loads = [&](std::size_t k, const Vec3& q, double scale, double sub,
+                                Vec3& fi) MOORSIM_ALWAYS_INLINE {
+      fi.z() -= (weight_full + (1.0 - sub) * buoyancy_full) * scale;
       Vec3 u = -v[k];
       if (has_current) u += current_at(env, r[k].z());
       const double uq = u.dot(q);
       const Vec3 ut = uq * q;
       const Vec3 un = u - ut;
-      fi += (drag_n_full * scale * un.norm()) * un + (drag_t_full * scale * std::abs(uq)) * ut;
+      fi += (drag_n_full * scale * sub * un.norm()) * un +
+            (drag_t_full * scale * sub * std::abs(uq)) * ut;
       double normal_force = 0.0;
       Vec3 local_normal = normal;
       if (!sloped) {
@@ -450,18 +555,36 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
                              contact_k_full * scale, contact_c_full * scale, normal);
       }
     };
-    for (int i = 1; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      Vec3 q = r[k + 1] - r[k - 1];
-      const double qn = q.norm();
-      q = qn > 0.0 ? Vec3(q * (1.0 / qn)) : Vec3::UnitZ();
-      Vec3& fi = f[k];
-      node_loads(k, q, 1.0, fi);
-      if (ext != nullptr) fi += (*ext)[k];
-      const Vec3 acc = (fi - (shrink * q.dot(fi)) * q) * inv_alpha;
-      a[k] = acc;
-      dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
-      dxdt.segment<3>(vel_base + 3 * (i - 1)) = acc;
+    // Interior nodes, compiled twice: for a line wholly under water (the common case, every
+    // submergence factor the constant 1) and for a line that reaches the surface.
+    const auto interior_nodes = [&](auto under_water) MOORSIM_ALWAYS_INLINE {
+      for (int i = 1; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        Vec3 q = r[k + 1] - r[k - 1];
+        const double qn = q.norm();
+        q = qn > 0.0 ? Vec3(q * (1.0 / qn)) : Vec3::UnitZ();
+        Vec3& fi = f[k];
+        double sub = 1.0;
+        if constexpr (!decltype(under_water)::value) sub = submerged(k);
+        node_loads(k, q, 1.0, sub, fi);
+        if (ext != nullptr) fi += (*ext)[k];
+        Vec3 acc;
+        if (sub == 1.0) {
+          acc = (fi - (shrink * q.dot(fi)) * q) * inv_alpha;
+        } else {
+          const double al = d.mass_per_length * l0 + sub * (alpha_full - d.mass_per_length * l0);
+          const double be = sub * beta_full;
+          acc = (fi - (be / (al + be) * q.dot(fi)) * q) / al;
+        }
+        a[k] = acc;
+        dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
+        dxdt.segment<3>(vel_base + 3 * (i - 1)) = acc;
+      }
+    };
+    if (surface) {
+      interior_nodes(std::false_type{});
+    } else {
+      interior_nodes(std::true_type{});
     }
     // End nodes: their force and mass go to the point they sit on.
     for (const int i : {0, n}) {
@@ -469,11 +592,13 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       Vec3 q = i == 0 ? Vec3(r[1] - r[0]) : Vec3(r[k] - r[k - 1]);
       const double qn = q.norm();
       q = qn > 0.0 ? Vec3(q / qn) : Vec3::UnitZ();
-      node_loads(k, q, 0.5, f[k]);
+      const double sub = submerged(k);
+      node_loads(k, q, 0.5, sub, f[k]);
       if (ext != nullptr) f[k] += (*ext)[k];
       const std::size_t pi = i == 0 ? ia : ib;
       out.point_forces[pi] += f[k];
-      point_mass[pi] += 0.5 * (alpha_full * Mat3::Identity() + beta_full * q * q.transpose());
+      const double al = d.mass_per_length * l0 + sub * (alpha_full - d.mass_per_length * l0);
+      point_mass[pi] += 0.5 * (al * Mat3::Identity() + sub * beta_full * q * q.transpose());
     }
   }
   // Free points: integrate with their own and the attached end nodes' masses.
@@ -518,7 +643,18 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
     start.positions[k] = s.coupled.positions[k];
     start.velocities[k] = s.coupled.velocities[k];
   }
+  if (start.orientations.size() != s.coupled.orientations.size())
+    start.orientations = s.coupled.orientations;
+  for (std::size_t k = 0; k < start.orientations.size(); ++k)
+    start.orientations[k] = s.coupled.orientations[k];
+  for (CoupledKinematics* c : {&s.coupled_tmp_}) {
+    if (c->orientations.size() != start.orientations.size()) c->orientations = start.orientations;
+  }
   const auto interpolate = [&](double tau, CoupledKinematics& into) {
+    if (into.orientations.size() == start.orientations.size()) {
+      for (std::size_t k = 0; k < start.orientations.size(); ++k)
+        into.orientations[k] = start.orientations[k];
+    }
     const double f = tau / dt_coupling;
     for (std::size_t k = 0; k < start.positions.size(); ++k) {
       into.positions[k] = (1.0 - f) * start.positions[k] + f * next.positions[k];
@@ -531,15 +667,19 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
   for (int j = 0; j < steps; ++j) {
     const double tau = j * h;
     interpolate(tau, s.coupled);
+    // The first stage of the first substep is the derivative the last evaluate() computed (step()
+    // ends with one), unless the state changed since.
+    const bool cached = j == 0 && drag_scale == 1.0 && derivative_is_cached(s, t0);
+    if (cached) s.k1_ = s.k4_;
     if (options_.scheme == TimeScheme::RK2) {
       // Midpoint rule: k1 at the start, k2 at the half step, x += h k2.
-      derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
+      if (!cached) derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
       s.xtmp_ = s.x + 0.5 * h * s.k1_;
       interpolate(tau + 0.5 * h, s.coupled_tmp_);
       derivative(t0 + tau + 0.5 * h, s.xtmp_, s.coupled_tmp_, s.k2_, s, drag_scale);
       s.x += h * s.k2_;
     } else {
-      derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
+      if (!cached) derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
       interpolate(tau + 0.5 * h, s.coupled_tmp_);
       s.xtmp_ = s.x + 0.5 * h * s.k1_;
       derivative(t0 + tau + 0.5 * h, s.xtmp_, s.coupled_tmp_, s.k2_, s, drag_scale);
@@ -561,6 +701,12 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
   for (std::size_t k = 0; k < next.positions.size(); ++k) {
     s.coupled.positions[k] = next.positions[k];
     s.coupled.velocities[k] = next.velocities[k];
+  }
+  if (next.orientations.size() == s.coupled.orientations.size()) {
+    for (std::size_t k = 0; k < next.orientations.size(); ++k)
+      s.coupled.orientations[k] = next.orientations[k];
+  } else if (!next.orientations.empty()) {
+    s.coupled.orientations = next.orientations;
   }
 }
 
@@ -615,6 +761,9 @@ void DynamicModel::update_friction_anchors(DynamicState& s,
 void DynamicModel::check_finite(const DynamicState& s) const {
   constexpr double kLimit =
       1e12;  // |coordinate| or |velocity| beyond this is an explosion, not a motion
+  // The common case in one vectorised pass (a NaN fails the comparison); the loop below finds the
+  // entry only when something is wrong.
+  if (std::isfinite(s.x.sum()) && s.x.cwiseAbs().maxCoeff() < kLimit) return;
   for (Eigen::Index k = 0; k < s.x.size(); ++k) {
     if (std::isfinite(s.x[k]) && std::abs(s.x[k]) < kLimit) continue;
     // Locate the entry: a line node or a free point.
@@ -637,8 +786,8 @@ void DynamicModel::check_finite(const DynamicState& s) const {
     throw SolverError(fmt::format(
         "the state became {} at {} at t = {:.6g} s; the mooring step {:.6g} s exceeds the "
         "largest stable step {:.3g} s (limited by {}): reduce dtM",
-        std::isfinite(s.x[k]) ? "unbounded" : "non-finite", where, s.time, mooring_step_,
-        dt_stable, term));
+        std::isfinite(s.x[k]) ? "unbounded" : "non-finite", where, s.time, mooring_step_, dt_stable,
+        term));
   }
 }
 
@@ -659,6 +808,36 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
   check_external_forces(state);
   integrate(state, next, dt_coupling, 1.0);
   evaluate(state);
+}
+
+InitialConditionSummary DynamicModel::initialize(DynamicState& s) const {
+  switch (options_.initial_condition) {
+    case InitialCondition::Catenary:
+      return {};
+    case InitialCondition::DynamicRelaxation:
+      return relax(s);
+    case InitialCondition::Static: {
+      const double t0 = s.time;
+      const DynamicState start = s;
+      const LumpedMassStaticsSummary st = solve_static(s);
+      InitialConditionSummary sum;
+      if (st.converged()) {
+        sum.converged = true;
+        sum.message =
+            fmt::format("static equilibrium in {} Newton iterations (force residual {:.3g} N)",
+                        st.iterations, st.residual);
+        s.time = 0.0;
+        evaluate(s);
+        return sum;
+      }
+      s = start;
+      s.time = t0;
+      sum = relax(s);
+      sum.message = fmt::format("{}; then {}", st.message, sum.message);
+      return sum;
+    }
+  }
+  return {};
 }
 
 InitialConditionSummary DynamicModel::relax(DynamicState& s) const {
@@ -744,7 +923,19 @@ double DynamicModel::stable_step_estimate(std::string* limiting_term) const {
         d.mass_per_length * l0 + env.water_density * area * l0 * d.added_mass_normal;
     const double h_seabed = stable_step(m_normal, env.seabed_damping * d.diameter * l0,
                                         env.seabed_stiffness * d.diameter * l0, options_.scheme);
+    // Bending: the highest mode of the discrete beam, the zig-zag r_i = (-1)^i e, whose spline
+    // curvature 12 e / l0^2 (three times the finite-difference value) gives a nodal stiffness of
+    // 48 EI / l0^3 (docs/theory.md, "Bending stiffness").
+    const double h_bending =
+        d.bending_stiffness > 0.0
+            ? stable_step(m_normal, 0.0, 48.0 * d.bending_stiffness / (l0 * l0 * l0),
+                          options_.scheme)
+            : std::numeric_limits<double>::infinity();
     const int id = system_.lines[l].id;
+    if (h_bending < best) {
+      best = h_bending;
+      if (limiting_term) *limiting_term = fmt::format("the bending stiffness of line {}", id);
+    }
     if (h_axial < best) {
       best = h_axial;
       if (limiting_term)
@@ -784,6 +975,8 @@ double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c
         return component(f, ChannelQuantity::ForceX, c.quantity);
       case ChannelQuantity::Tension:
         return tension;
+      case ChannelQuantity::BendingMoment:
+        break;  // line nodes only, below
     }
     return 0.0;
   };
@@ -806,6 +999,7 @@ double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c
                      fmt::format("channel {}: line {} has nodes 0 to {}", c.name, c.id, n));
   }
   const auto k = static_cast<std::size_t>(node);
+  if (c.quantity == ChannelQuantity::BendingMoment) return s.node_moments[l][k].norm();
   const auto& r = s.node_positions[l];
   double tension;
   if (node == 0 || node == n) {

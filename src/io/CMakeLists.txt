@@ -2,6 +2,7 @@ moorsim_add_library(moorsim_io SOURCES text.cpp map_deck.cpp moordyn_deck.cpp de
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(map_deck_test SOURCES map_deck_test.cpp DEPS moorsim_io LABELS unit)
   moorsim_add_test(moordyn_deck_test SOURCES moordyn_deck_test.cpp DEPS moorsim_io LABELS unit)
+  moorsim_add_test(bending_deck_test SOURCES bending_deck_test.cpp DEPS moorsim_io LABELS unit)
   moorsim_add_test(driver_test SOURCES driver_test.cpp DEPS moorsim_io LABELS unit)
   moorsim_add_test(output_test SOURCES output_test.cpp DEPS moorsim_io LABELS unit)
 endif()

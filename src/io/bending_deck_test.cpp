@@ -50,7 +50,7 @@ TEST(BendingDeck, ReadsStiffnessEndConditionsOptionsAndMomentChannels) {
   const Line& l = d.system.lines[0];
   EXPECT_EQ(l.end_a.condition, EndCondition::Clamped);
   EXPECT_EQ(l.end_a.direction, Eigen::Vector3d(0, 0, -1));  // normalised
-  EXPECT_EQ(l.end_a.source.line, 16);
+  EXPECT_EQ(l.end_a.source.line, 18);
   EXPECT_EQ(l.end_b.condition, EndCondition::Pinned);
   EXPECT_FALSE(d.dynamics.bending);
   EXPECT_EQ(d.dynamics.initial_condition, InitialCondition::Static);
@@ -76,24 +76,24 @@ TEST(BendingDeck, MalformedLineEndsNameFileAndLine) {
       "--- LINE ENDS ---\nLine End Condition DirX DirY DirZ\n(#) (-) (-) (-) "
       "(-) (-)\n";
   EXPECT_EQ(error_of(deck_with(head + "3 A clamped 1 0 0\n")),
-            "b.dat:16: column Line: there is no line 3");
+            "b.dat:18: column Line: there is no line 3");
   EXPECT_EQ(error_of(deck_with(head + "1 C clamped 1 0 0\n")),
-            "b.dat:16: column End: expected A or B, got 'C'");
+            "b.dat:18: column End: expected A or B, got 'C'");
   EXPECT_EQ(error_of(deck_with(head + "1 A welded 1 0 0\n")),
-            "b.dat:16: column Condition: expected pinned or clamped, got 'welded'");
+            "b.dat:18: column Condition: expected pinned or clamped, got 'welded'");
   EXPECT_EQ(error_of(deck_with(head + "1 A clamped\n")),
-            "b.dat:16: a clamped end needs its direction (DirX DirY DirZ)");
+            "b.dat:18: a clamped end needs its direction (DirX DirY DirZ)");
   EXPECT_EQ(error_of(deck_with(head + "1 A clamped 0 0 0\n")),
-            "b.dat:16: a clamped end's direction must not be zero");
-  EXPECT_NE(error_of(deck_with(head + "1 A clamped 1 x 0\n")).find("b.dat:16: "),
+            "b.dat:18: a clamped end's direction must not be zero");
+  EXPECT_NE(error_of(deck_with(head + "1 A clamped 1 x 0\n")).find("b.dat:18: "),
             std::string::npos);
   EXPECT_EQ(error_of(deck_with(head + "1 A pinned\n1 a clamped 1 0 0\n")),
-            "b.dat:17: line 1 end a given twice (first at b.dat:16)");
+            "b.dat:19: line 1 end a given twice (first at b.dat:18)");
   EXPECT_EQ(error_of(deck_with(head + "1 A clamped 1 0\n")),
-            "b.dat:16: expected 6 columns (Line End Condition DirX DirY DirZ; 3 for a pinned "
+            "b.dat:18: expected 6 columns (Line End Condition DirX DirY DirZ; 3 for a pinned "
             "end), found 5");
   EXPECT_EQ(error_of(deck_with("", "2 Bending\n")),
-            "b.dat:18: option 'Bending' must be 0 or 1, got 2");
+            "b.dat:17: option 'Bending' must be 0 or 1, got 2");
   EXPECT_NE(error_of(deck_with("", "", "P2M\n")).find("b.dat:18: unknown output channel 'P2M'"),
             std::string::npos);
 }

@@ -47,7 +47,7 @@ using detail::trim;
 // --- sections
 // -------------------------------------------------------------------------------------------------
 
-enum class Kind { LineTypes, Points, Lines, Options, Outputs, Unsupported, Other };
+enum class Kind { LineTypes, Points, Lines, LineEnds, Options, Outputs, Unsupported, Other };
 
 struct SectionName {
   std::string_view name;
@@ -65,6 +65,9 @@ constexpr SectionName kSectionNames[] = {
     {"CONNECTIONS", Kind::Points},
     {"LINES", Kind::Lines},
     {"LINE PROPERTIES", Kind::Lines},
+    // moorsim's bending end conditions (docs/user-guide.md).
+    {"LINE ENDS", Kind::LineEnds},
+    {"LINE END CONDITIONS", Kind::LineEnds},
     {"OPTIONS", Kind::Options},
     {"SOLVER OPTIONS", Kind::Options},
     {"OUTPUTS", Kind::Outputs},
@@ -83,7 +86,8 @@ constexpr SectionName kSectionNames[] = {
 };
 
 constexpr std::string_view kSectionList =
-    "LINE TYPES, POINTS, LINES, OPTIONS, OUTPUTS (and ROD TYPES, RODS, BODIES, EXTERNAL LOADS, "
+    "LINE TYPES, POINTS, LINES, OPTIONS, OUTPUTS, moorsim's LINE ENDS (and ROD TYPES, RODS, "
+    "BODIES, EXTERNAL LOADS, "
     "FAILURE, CONTROL, which moorsim does not support yet)";
 
 // One non-blank row of the deck, trimmed, as written (comments not yet removed).
@@ -702,6 +706,65 @@ std::vector<Line> read_lines(const Section& section, const std::vector<LineType>
   return lines;
 }
 
+// --- LINE ENDS (moorsim): bending end conditions
+// --------------------------------------------------------------------------------------------------
+
+// Rows `Line End Condition DirX DirY DirZ`: End A or B, Condition pinned or clamped, the direction
+// the clamped end's tangent points (from end A toward end B), "-" or omitted for a pinned end.
+void read_line_ends(const Section& section, std::vector<Line>& lines) {
+  const Table table = read_table(section);
+  constexpr std::string_view columns[] = {"Line", "End", "Condition", "DirX", "DirY", "DirZ"};
+  for (const DataRow& row : table.rows) {
+    const auto& f = row.fields;
+    if (f.size() != 3 && f.size() != 6) {
+      throw InputError(row.where, fmt::format("expected 6 columns (Line End Condition DirX DirY "
+                                              "DirZ; 3 for a pinned end), found {}",
+                                              f.size()));
+    }
+    const int id = require_integer(f[0], row.where, columns[0]);
+    const auto line =
+        std::find_if(lines.begin(), lines.end(), [&](const Line& l) { return l.id == id; });
+    if (line == lines.end()) {
+      throw InputError(row.where, fmt::format("column Line: there is no line {}", id));
+    }
+    LineEnd* end = nullptr;
+    if (iequals(f[1], "A")) {
+      end = &line->end_a;
+    } else if (iequals(f[1], "B")) {
+      end = &line->end_b;
+    } else {
+      throw InputError(row.where,
+                       fmt::format("column End: expected A or B, got {}", detail::quoted(f[1])));
+    }
+    if (end->source.line > 0) {
+      throw InputError(row.where, fmt::format("line {} end {} given twice (first at {})", id, f[1],
+                                              end->source.str()));
+    }
+    end->source = row.where;
+    if (iequals(f[2], "pinned")) {
+      end->condition = EndCondition::Pinned;
+      continue;
+    }
+    if (!iequals(f[2], "clamped")) {
+      throw InputError(row.where,
+                       fmt::format("column Condition: expected pinned or clamped, got {}",
+                                   detail::quoted(f[2])));
+    }
+    if (f.size() != 6) {
+      throw InputError(row.where, "a clamped end needs its direction (DirX DirY DirZ)");
+    }
+    end->condition = EndCondition::Clamped;
+    for (int k = 0; k < 3; ++k) {
+      end->direction[k] = require_number(f[static_cast<std::size_t>(3 + k)], row.where,
+                                         columns[static_cast<std::size_t>(3 + k)]);
+    }
+    if (!(end->direction.norm() > 0.0)) {
+      throw InputError(row.where, "a clamped end's direction must not be zero");
+    }
+    end->direction.normalize();
+  }
+}
+
 // --- OPTIONS
 // --------------------------------------------------------------------------------------------------
 
@@ -721,6 +784,8 @@ enum class Target {
   Friction,  // kept in Deck::extra_options
   NoEffect,
   SeafloorFile,  // a path: the gridded seabed
+  Bending,       // moorsim: 0 turns bending stiffness off
+  IcGenerator,   // ICgenDynamic: 0 the static solver, 1 dynamic relaxation
 };
 
 struct OptionSpec {
@@ -774,7 +839,8 @@ constexpr OptionSpec kOptions[] = {
     {"inertialF_rampT", Target::NoEffect},
     {"SeafloorFile", Target::SeafloorFile},
     {"dtM0", Target::NoEffect},
-    {"ICgenDynamic", Target::NoEffect},
+    {"ICgenDynamic", Target::IcGenerator},
+    {"Bending", Target::Bending},
     {"OutSwitch", Target::NoEffect},
 };
 
@@ -804,6 +870,7 @@ struct EnvironmentSettings {
   std::optional<double> depth;
   std::optional<double> water_density;
   std::optional<double> gravity;
+  std::optional<double> ic_generator;  // ICgenDynamic, applied once every option is read
 };
 
 void apply_option(const Row& row, std::string_view value, std::string_view name,
@@ -923,6 +990,14 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
       break;
     case Target::OutputInterval:
       d.output_interval = v;
+      break;
+    case Target::Bending:
+      require(v == 0.0 || v == 1.0, "0 or 1");
+      d.bending = v != 0.0;
+      break;
+    case Target::IcGenerator:
+      require(v == 0.0 || v == 1.0, "0 (static solver) or 1 (dynamic relaxation)");
+      env.ic_generator = v;
       break;
     case Target::Friction: {
       // Seabed friction of the lumped-mass model (Environment::friction_*); FricDamp and CV
@@ -1050,7 +1125,7 @@ std::optional<ChannelQuantity> quantity_of(std::string_view q) {
       {"vx", Q::VelocityX},     {"vy", Q::VelocityY},     {"vz", Q::VelocityZ},
       {"ax", Q::AccelerationX}, {"ay", Q::AccelerationY}, {"az", Q::AccelerationZ},
       {"fx", Q::ForceX},        {"fy", Q::ForceY},        {"fz", Q::ForceZ},
-      {"t", Q::Tension},        {"ten", Q::Tension},
+      {"t", Q::Tension},        {"ten", Q::Tension},      {"m", Q::BendingMoment},
   };
   for (const auto& [name, quantity] : table) {
     if (q == name) return quantity;
@@ -1078,6 +1153,8 @@ const char* unit_of(ChannelQuantity q) {
     case Q::ForceZ:
     case Q::Tension:
       return "(N)";
+    case Q::BendingMoment:
+      return "(Nm)";
   }
   return "";
 }
@@ -1085,7 +1162,7 @@ const char* unit_of(ChannelQuantity q) {
 constexpr std::string_view kChannelGrammar =
     "expected FairTen<n>, AnchTen<n>, Line<n>TenA, Line<n>TenB, L<n>N<k><q> or Line<n>N<k><q> "
     "(k a node number, A or B), or Con<n><q>, Connect<n><q>, Point<n><q> or P<n><q>, with q one of "
-    "PX PY PZ VX VY VZ AX AY AZ FX FY FZ T";
+    "PX PY PZ VX VY VZ AX AY AZ FX FY FZ T (and M, the bending moment, for line nodes)";
 
 // MoorDyn's channel grammar, case-insensitive. nullopt: not a channel name.
 std::optional<ChannelName> parse_channel(std::string_view written, const SourceLocation& where) {
@@ -1141,7 +1218,7 @@ std::optional<ChannelName> parse_channel(std::string_view written, const SourceL
     if (!take(rest, prefix) || !starts_with_digit(rest)) continue;
     const auto id = take_number(rest);
     const auto q = quantity_of(rest);
-    if (!id || !q) return std::nullopt;
+    if (!id || !q || *q == ChannelQuantity::BendingMoment) return std::nullopt;
     return ChannelName{ChannelObject::Point, *id, 0, *q};
   }
   return std::nullopt;
@@ -1282,11 +1359,19 @@ Deck parse_moordyn_deck(std::string_view text, const std::string& name,
   system.line_types = read_line_types(*find_section(split, Kind::LineTypes), name, warnings);
   system.points = read_points(*find_section(split, Kind::Points));
   system.lines = read_lines(*find_section(split, Kind::Lines), system.line_types, system.points);
+  if (const Section* ends = find_section(split, Kind::LineEnds))
+    read_line_ends(*ends, system.lines);
 
   EnvironmentSettings env;
   read_options(split.preamble, false, deck, env);
   const Section* options_section = find_section(split, Kind::Options);
   if (options_section != nullptr) read_options(options_section->rows, true, deck, env);
+  // ICgenDynamic 0: MoorDyn's stationary solver, here the lumped-mass statics (unless TmaxIC 0
+  // asked for no initial-condition phase at all).
+  if (env.ic_generator && *env.ic_generator == 0.0 &&
+      deck.dynamics.initial_condition != InitialCondition::Catenary) {
+    deck.dynamics.initial_condition = InitialCondition::Static;
+  }
   if (const Section* outputs = find_section(split, Kind::Outputs)) {
     deck.outputs = read_outputs(*outputs, system, warnings);
   }

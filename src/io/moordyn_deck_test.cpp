@@ -236,8 +236,11 @@ TEST(MoorDynDeck, ReadsLoweLangleyWithItsPreambleOptionAndScheme) {
       1);
   // "True Echo" in the preamble is read as the option it is.
   EXPECT_EQ(s.warnings.at(0), kLowe + ":2: option 'Echo' has no effect in moorsim (yet)");
-  for (const char* name : {"writeLog", "ICgenDynamic", "WaveKin", "disableOutTime"})
+  for (const char* name : {"writeLog", "WaveKin", "disableOutTime"})
     EXPECT_EQ(count_warnings(deck, std::string("option '") + name + "' has no effect"), 1) << name;
+  // ICgenDynamic 0: MoorDyn's stationary solver, here the lumped-mass statics.
+  EXPECT_EQ(count_warnings(deck, "option 'ICgenDynamic' has no effect"), 0);
+  EXPECT_EQ(deck.dynamics.initial_condition, InitialCondition::Static);
 }
 
 TEST(MoorDynDeck, ReadsTheOc4SemiRegressionDeck) {
@@ -687,9 +690,9 @@ TEST(MoorDynDeck, NamesAreCaseInsensitive) {
 }
 
 TEST(MoorDynDeck, NoEffectAndUnknownOptionsWarn) {
-  const std::vector<std::string> no_effect = {
-      "writeLog", "disableOutTime", "disableOutput", "CFL",  "Echo",
-      "WaterKin", "dtWave",         "inertialF",     "dtM0", "ICgenDynamic"};
+  const std::vector<std::string> no_effect = {"writeLog", "disableOutTime", "disableOutput",
+                                              "CFL",      "Echo",           "WaterKin",
+                                              "dtWave",   "inertialF",      "dtM0"};
   std::string options = "320 WtrDpth\n";
   for (const auto& name : no_effect)
     options += "1 " + name + " some comment\n";
@@ -704,8 +707,8 @@ TEST(MoorDynDeck, NoEffectAndUnknownOptionsWarn) {
                         ": option '" + no_effect[i] + "' has no effect in moorsim (yet)");
   }
   EXPECT_EQ(w[no_effect.size()].find("option 'FricDamp' has no effect in moorsim: sticking uses"),
-            std::string("w.dat:29: ").size());
-  EXPECT_EQ(w.back(), "w.dat:30: unknown option 'NoSuchOption' is ignored");
+            std::string("w.dat:28: ").size());
+  EXPECT_EQ(w.back(), "w.dat:29: unknown option 'NoSuchOption' is ignored");
   EXPECT_EQ(deck.system.environment.friction_axial, 0.7);
   EXPECT_EQ(deck.system.environment.friction_transverse, 0.7);
   EXPECT_EQ(deck.system.environment.friction_static_ratio, 2.0);

@@ -176,9 +176,8 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     v.setZero();
   DynamicState st = model.make_state(start, &result.initial);
   const int straight = result.initial.lines_straight;
-  if (deck.dynamics.initial_condition == InitialCondition::DynamicRelaxation &&
-      deck.dynamics.ic_max_time > 0.0) {
-    result.initial = model.relax(st);
+  if (deck.dynamics.initial_condition != InitialCondition::Catenary) {
+    result.initial = model.initialize(st);
     result.initial.lines_straight = straight;
   }
   st.time = t0;

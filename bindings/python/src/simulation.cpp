@@ -91,10 +91,9 @@ DynamicState start(const DynamicModel& model, const Deck& deck, const std::vecto
   k.positions = positions;
   k.velocities.assign(positions.size(), Vec3::Zero());
   DynamicState state = model.make_state(k, &initial);
-  if (relax && deck.dynamics.initial_condition == InitialCondition::DynamicRelaxation &&
-      deck.dynamics.ic_max_time > 0.0) {
+  if (relax && deck.dynamics.initial_condition != InitialCondition::Catenary) {
     const int straight = initial.lines_straight;
-    initial = model.relax(state);
+    initial = model.initialize(state);
     initial.lines_straight = straight;
   }
   if (velocities != nullptr) state.coupled.velocities = *velocities;

@@ -454,12 +454,13 @@ Raises:
                              : o.scheme == TimeScheme::RK4 ? "rk4"
                                                            : "genalpha",
                 "auto_time_step"_a = o.auto_time_step, "rho_infinity"_a = o.rho_infinity,
-                "initial_condition"_a = o.initial_condition == InitialCondition::Catenary
-                                            ? "catenary"
-                                            : "dynamic_relaxation",
-                "ic_check_interval"_a = o.ic_check_interval, "ic_max_time"_a = o.ic_max_time,
-                "ic_drag_scale"_a = o.ic_drag_scale, "ic_threshold"_a = o.ic_threshold,
-                "output_interval"_a = o.output_interval);
+                "initial_condition"_a =
+                    o.initial_condition == InitialCondition::Catenary ? "catenary"
+                    : o.initial_condition == InitialCondition::Static ? "static"
+                                                                      : "dynamic_relaxation",
+                "bending"_a = o.bending, "ic_check_interval"_a = o.ic_check_interval,
+                "ic_max_time"_a = o.ic_max_time, "ic_drag_scale"_a = o.ic_drag_scale,
+                "ic_threshold"_a = o.ic_threshold, "output_interval"_a = o.output_interval);
           },
           "The deck's dynamic settings (a dict: time_step dtM in s, scheme ('rk2', 'rk4' or "
           "'genalpha', the deck's tScheme RK2, RK4, GenAlpha), auto_time_step (dtM 0 or auto), "
