@@ -71,7 +71,7 @@ struct DynamicsOptions {
   double rho_infinity = 0.5;
   /// GenAlpha: Newton stops when every node's acceleration residual |a - M^-1 F| is below
   /// newton_tolerance * max(largest |M^-1 F|, g).
-  double newton_tolerance = 1e-2;
+  double newton_tolerance = 1e-3;
   int newton_max_iterations = 8;  ///< GenAlpha: Newton iterations per step before the step halves
   int max_step_halvings = 12;     ///< GenAlpha: halvings of a failing step before SolverError
 
