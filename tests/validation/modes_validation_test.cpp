@@ -140,6 +140,44 @@ TEST(ModesValidation, TautLineFrequenciesMatchEquations1And2) {
   }
 }
 
+// Bending enters the linearization with the model's forces: the taut line with bending stiffness
+// EI and pinned ends against the tensioned pinned-pinned beam, omega_n^2 = (k_n^2 T + k_n^4 EI) /
+// mu with k_n = n pi / L (L the stretched length, mu the transverse mass per stretched length).
+// EI is chosen so that bending raises f_5 by 11% over eq. 1: the test tells a beam from a string.
+TEST(ModesValidation, TautLineWithBendingStiffnessMatchesTheTensionedBeam) {
+  const TautLine t;
+  constexpr double kBendingStiffness = 1.0e6;  // N m^2
+  System s = taut_system(t);
+  s.line_types[0].bending_stiffness = kBendingStiffness;
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(s, o);
+  DynamicState st = model.make_state({});
+  const LumpedMassStaticsSummary sum = model.solve_static(st);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+  ModalOptions mo;
+  mo.count = 12;
+  const ModalResult r = modal_analysis(model, st, mo);
+  std::vector<double> transverse;
+  for (const Mode& m : r.modes)
+    if (m.longitudinal_share < 0.5) transverse.push_back(m.frequency);
+  ASSERT_GE(transverse.size(), 10u);
+  const double tension = t.ea * (t.span / t.length - 1.0);
+  const double mu = t.transverse_mass() * t.length / t.span;
+  for (int n = 1; n <= 5; ++n) {
+    const double k = n * std::numbers::pi / t.span;
+    const double beam = std::sqrt((k * k * tension + k * k * k * k * kBendingStiffness) / mu) /
+                        (2.0 * std::numbers::pi);
+    const double string = n / (2.0 * t.span) * std::sqrt(tension / mu);
+    const double f = transverse[static_cast<std::size_t>(2 * (n - 1))];
+    std::printf(
+        "taut line with EI %.3g N m^2, N=%d: transverse f%d %.6f Hz, tensioned beam %.6f Hz "
+        "(%+.3f%%), string %.6f Hz\n",
+        kBendingStiffness, t.segments, n, f, beam, 100.0 * (f / beam - 1.0), string);
+    EXPECT_NEAR(f, beam, kFrequencyRtol * beam) << "mode " << n;
+  }
+}
+
 // Every entry of the 6x6 stiffness compared on the scale of its row and column's diagonal terms
 // (the off-diagonal terms of a symmetric system are zero up to round-off).
 TEST(ModesValidation, Oc3VesselStiffnessMatchesTheQuasiStaticSolver) {
