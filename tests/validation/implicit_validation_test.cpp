@@ -268,10 +268,11 @@ TEST(ImplicitValidation, RtestCasesWithAutomaticSteps) {
       if (std::abs(m_ref[c]) < 1.0) continue;  // near-zero channels: the 1% is not meaningful
       EXPECT_NEAR(a, m_ref[c], kMeanRtol * std::abs(m_ref[c])) << name << " " << ref.names[c];
     }
+    const double stable = rk2_stable_step(name);
     std::printf(
-        "%s with automatic RK2 steps: dtM %.4g s chosen (RK2 stable step %.4g s), %zu "
-        "channels, means within 1%% of MoorDyn\n",
-        name.c_str(), run.mooring_step, rk2_stable_step(name), ref.names.size());
+        "%s with automatic RK2 steps: %.4g s (0.5 x the stable step %.4g s), %.4g s after "
+        "dividing dtC; %zu channels, means within 1%% of MoorDyn\n",
+        name.c_str(), 0.5 * stable, stable, run.mooring_step, ref.names.size());
   }
 }
 
