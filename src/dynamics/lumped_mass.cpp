@@ -552,7 +552,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       }
       if (has_friction && normal_force > 0.0) {
         fi += friction_force(r[k], v[k], q, out.friction_anchors_[l][k], normal_force,
-                             contact_k_full * scale, contact_c_full * scale, normal);
+                             contact_k_full * scale, contact_c_full * scale, local_normal);
       }
     };
     // Interior nodes, compiled twice: for a line wholly under water (the common case, every

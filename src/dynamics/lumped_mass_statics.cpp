@@ -76,13 +76,28 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
     }
   }
   const auto n = static_cast<Eigen::Index>(3 * unknown_x.size());
-  const auto gather = [&](const Eigen::VectorXd& x, Eigen::VectorXd& u) {
+  // The unknowns u are offsets from reference positions `ref` (the start): segment vectors are
+  // formed as (ref_b - ref_a) + (u_b - u_a), so their round-off is that of the segment length, not
+  // of the world coordinates (hundreds of metres), and the residual can be resolved far below the
+  // 1e-6 N that world coordinates allow (docs/theory.md, Section 10).
+  Eigen::VectorXd ref(n);
+  const auto gather = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     for (std::size_t b = 0; b < unknown_x.size(); ++b)
-      u.segment<3>(3 * static_cast<Eigen::Index>(b)) = x.segment<3>(unknown_x[b]);
+      r.segment<3>(3 * static_cast<Eigen::Index>(b)) = x.segment<3>(unknown_x[b]);
   };
   const auto scatter = [&](const Eigen::VectorXd& u, Eigen::VectorXd& x) {
-    for (std::size_t b = 0; b < unknown_x.size(); ++b)
-      x.segment<3>(unknown_x[b]) = u.segment<3>(3 * static_cast<Eigen::Index>(b));
+    for (std::size_t b = 0; b < unknown_x.size(); ++b) {
+      const auto k = 3 * static_cast<Eigen::Index>(b);
+      x.segment<3>(unknown_x[b]) = ref.segment<3>(k) + u.segment<3>(k);
+    }
+  };
+  // A node's place as reference + offset (fixed and coupled ends: offset zero).
+  struct Place {
+    Vec3 ref, offset;
+    Vec3 world() const { return ref + offset; }
+  };
+  const auto chord = [](const Place& a, const Place& b) -> Vec3 {
+    return (b.ref - a.ref) + (b.offset - a.offset);
   };
 
   // Bending (eq. 20-24): the forces of a line with EI > 0 depend on all its nodes through the
@@ -133,13 +148,14 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       pushed = false;
     }
     triplets.clear();
-    const auto position = [&](std::size_t l, int i, const std::vector<int>& nu) -> Vec3 {
+    const auto position = [&](std::size_t l, int i, const std::vector<int>& nu) -> Place {
       const int b = nu[static_cast<std::size_t>(i)];
-      if (b >= 0) return u.segment<3>(3 * b);
+      if (b >= 0) return {ref.segment<3>(3 * b), u.segment<3>(3 * b)};
       const int p = i == 0 ? lines_[l].anchor : lines_[l].fairlead;
       const int c = coupled_index_[static_cast<std::size_t>(p)];
-      return c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
-                    : system_.points[static_cast<std::size_t>(p)].position;
+      return {c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
+                     : system_.points[static_cast<std::size_t>(p)].position,
+              Vec3::Zero()};
     };
     const auto add_block = [&](int rb, int cb, const Mat3& k) {
       if (rb < 0 || cb < 0 || jac == nullptr) return;
@@ -155,10 +171,10 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
       const double wet_weight = (d.mass_per_length - rho * area) * g;
       const double contact_k = env.seabed_stiffness * d.diameter;
-      Vec3 ra = position(l, 0, nu);
+      Place ra = position(l, 0, nu);
       for (int i = 0; i < d.segments; ++i) {
-        const Vec3 rb = position(l, i + 1, nu);
-        const Vec3 dr = rb - ra;
+        const Place rb = position(l, i + 1, nu);
+        const Vec3 dr = chord(ra, rb);
         const double length = dr.norm();
         const Vec3 q = dr / length;
         const auto [t, slope] = tension_and_slope(d, length / l0 - 1.0);  // eq. 16-17
@@ -194,7 +210,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (b < 0) continue;
         const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
         f[3 * b + 2] -= wet_weight * share;  // eq. 26
-        const Vec3 rb_node = u.segment<3>(3 * b);
+        const Vec3 rb_node = ref.segment<3>(3 * b) + u.segment<3>(3 * b);
         const double pen = penetration(rb_node);
         if (pen > 0.0) {
           const Vec3 normal = env.seabed_normal_at(rb_node.x(), rb_node.y());
@@ -206,7 +222,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         const detail::SplineEnds ends = line_ends(d);
         bend_r.resize(static_cast<std::size_t>(d.segments) + 1);
         for (int i = 0; i <= d.segments; ++i)
-          bend_r[static_cast<std::size_t>(i)] = position(l, i, nu);
+          bend_r[static_cast<std::size_t>(i)] = position(l, i, nu).world();
         bending_of(d, ends, bend_f);
         for (int i = 0; i <= d.segments; ++i) {
           const int b = nu[static_cast<std::size_t>(i)];
@@ -305,7 +321,8 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   }
 
   Eigen::VectorXd u(n), f(n), f0(n), step(n), trial(n), ftrial(n);
-  gather(state.x, u);
+  gather(state.x, ref);
+  u.setZero();
   residual(u, f0, nullptr);
   Eigen::SparseMatrix<double> jac;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
@@ -325,18 +342,19 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
       const double wet_weight = (d.mass_per_length - rho * area) * g;
       const double contact_k = env.seabed_stiffness * d.diameter;
-      const auto pos = [&](int i) -> Vec3 {
+      const auto pos = [&](int i) -> Place {
         const int bb = nu[static_cast<std::size_t>(i)];
-        if (bb >= 0) return uu.segment<3>(3 * bb);
+        if (bb >= 0) return {ref.segment<3>(3 * bb), uu.segment<3>(3 * bb)};
         const int pp = i == 0 ? d.anchor : d.fairlead;
         const int c = coupled_index_[static_cast<std::size_t>(pp)];
-        return c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
-                      : system_.points[static_cast<std::size_t>(pp)].position;
+        return {c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
+                       : system_.points[static_cast<std::size_t>(pp)].position,
+                Vec3::Zero()};
       };
-      Vec3 ra = pos(0);
+      Place ra = pos(0);
       for (int i = 0; i < d.segments; ++i) {
-        const Vec3 rb = pos(i + 1);
-        const double strain = (rb - ra).norm() / l0 - 1.0;
+        const Place rb = pos(i + 1);
+        const double strain = chord(ra, rb).norm() / l0 - 1.0;
         if (strain > 0.0) {
           if (d.tension_curve.empty()) {
             e += 0.5 * d.ea * strain * strain * l0;
@@ -369,7 +387,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (bb < 0) continue;
         const double share = (i == 0 || i == d.segments) ? 0.5 * l0 : l0;
         e += wet_weight * share * uu[3 * bb + 2];
-        const double pen = penetration(uu.segment<3>(3 * bb));
+        const double pen = penetration(Vec3(ref.segment<3>(3 * bb) + uu.segment<3>(3 * bb)));
         if (pen > 0.0) e += 0.5 * contact_k * share * pen * pen;
       }
     }
@@ -397,9 +415,20 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
           if (it.row() == it.col()) stiffness_scale = std::max(stiffness_scale, -it.value());
         }
       }
-      // The residual cannot be resolved below the round-off of the positions times the stiffness.
-      const double floor = 16.0 * std::numeric_limits<double>::epsilon() *
-                           (u.size() ? u.cwiseAbs().maxCoeff() : 0.0) * stiffness_scale;
+      // The residual cannot be resolved below the round-off of the segment vectors (reference
+      // chords plus offsets, of the order of a segment length) times the stiffness, nor below that
+      // of the bending forces, which the spline forms from world positions (their stiffest mode
+      // 48 EI / l0^3, Section 9.16).
+      double max_l0 = 0.0, bending_k = 0.0;
+      for (const LineData& d : lines_) {
+        max_l0 = std::max(max_l0, d.segment_length);
+        if (d.bending_stiffness > 0.0)
+          bending_k =
+              std::max(bending_k, 48.0 * d.bending_stiffness / std::pow(d.segment_length, 3));
+      }
+      const double world = n > 0 ? (ref + u).cwiseAbs().maxCoeff() : 0.0;
+      const double floor = std::numeric_limits<double>::epsilon() *
+                           std::max(2.0 * max_l0 * stiffness_scale, 4.0 * world * bending_k);
       if (rnorm <= std::max(opt.force_tolerance, floor)) return true;
       if (iterations >= opt.max_iterations) return false;
       ++iterations;

@@ -239,6 +239,18 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
         "%d Newton iterations\n",
         n, t, t_qs, 100.0 * (t / t_qs - 1.0), sum.residual, sum.iterations);
     EXPECT_LE(sum.residual, 1e-10 * t_qs);  // the round-off floor of the nodal forces
+    // The criterion: a nodal force residual below 1e-6 N (the solver's own, with segment
+    // vectors formed from reference chords plus offsets). The state stores world coordinates,
+    // whose round-off (about 1e-13 m at 900 m) times EA / l0 bounds what a re-evaluation shows.
+    EXPECT_LT(sum.residual, 1e-6) << "N = " << n;
+    double stored = 0.0;
+    for (const auto& line : st.node_forces) {
+      for (std::size_t k = 1; k + 1 < line.size(); ++k)
+        stored = std::max(stored, line[k].norm());
+    }
+    std::printf(
+        "  re-evaluated from the stored world coordinates: largest interior net force %.2e N\n",
+        stored);
     if (previous > 0) {
       EXPECT_LT(err, previous) << "N = " << n;
     }
