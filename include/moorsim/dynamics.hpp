@@ -118,6 +118,10 @@ struct DynamicState {
   CoupledKinematics evaluated_coupled_;
   double evaluated_time_ = 0.0;
   bool evaluated_ = false;
+  /// Set by the implicit integrator when its last force evaluation was at the end of the coupling
+  /// step (alpha_f = 0, i.e. rho_infinity = 0, and no friction update after it): step() then needs
+  /// no output evaluation of its own.
+  bool outputs_current_ = false;
   /// Bending: per line, the spline's second derivatives and slopes at the nodes, the chords and the
   /// sweep factors of its tridiagonal solve (the constraint states z of eq. 34 follow from them).
   std::vector<std::vector<Eigen::Vector3d>> spline_second_, spline_slope_;

@@ -401,6 +401,12 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
   w.accel_x = s.x;
   w.accel_time = s.time;
   w.accel_valid = true;
+  // With alpha_f = 0 the converged residual was evaluated at x_(n+1) with the coupled points at the
+  // end of the step (to round-off of the interpolation): the state's output fields are those of
+  // the end of the step already, unless friction anchors moved after it.
+  const bool friction =
+      system_.environment.friction_transverse > 0.0 || system_.environment.friction_axial > 0.0;
+  s.outputs_current_ = ga.alpha_f == 0.0 && !friction && drag_scale == 1.0;
 }
 
 }  // namespace moorsim

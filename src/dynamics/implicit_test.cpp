@@ -362,3 +362,43 @@ TEST(AutomaticStep, OptionsAreValidated) {
 
 }  // namespace
 }  // namespace moorsim
+
+namespace moorsim {
+namespace {
+
+// With rho_infinity = 0 (alpha_f = 0) step() reuses the integrator's last force evaluation as the
+// outputs at the end of the step: they must equal a fresh evaluation of the end state.
+TEST(GenAlpha, ReusedOutputsEqualAFreshEvaluation) {
+  System s = testing::oc3();
+  set_coefficients(s, 10);
+  for (const double rho : {0.0, 0.5}) {
+    DynamicsOptions o = genalpha(0.02);
+    o.rho_infinity = rho;
+    const DynamicModel model(s, o);
+    DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+    for (int k = 1; k <= 20; ++k) {
+      Pose p;
+      p.translation.x() = 2.0 * std::sin(0.3 * 0.02 * k);
+      CoupledKinematics next = model.vessel_kinematics(p);
+      for (auto& v : next.velocities)
+        v = Eigen::Vector3d(0.6 * std::cos(0.3 * 0.02 * k), 0, 0);
+      model.step(st, next, 0.02);
+    }
+    DynamicState fresh = st;
+    model.evaluate(fresh);
+    double worst = 0.0, scale = 0.0;
+    for (std::size_t l = 0; l < st.node_forces.size(); ++l) {
+      for (std::size_t i = 0; i < st.node_forces[l].size(); ++i) {
+        worst = std::max(worst, (st.node_forces[l][i] - fresh.node_forces[l][i]).norm());
+        scale = std::max(scale, fresh.node_forces[l][i].norm());
+      }
+    }
+    EXPECT_LE(worst, 1e-9 * scale) << "rho_infinity " << rho;
+    EXPECT_EQ(st.point_forces.size(), fresh.point_forces.size());
+    for (std::size_t i = 0; i < st.point_forces.size(); ++i)
+      EXPECT_LE((st.point_forces[i] - fresh.point_forces[i]).norm(), 1e-9 * scale) << i;
+  }
+}
+
+}  // namespace
+}  // namespace moorsim

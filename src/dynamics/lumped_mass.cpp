@@ -373,6 +373,12 @@ void DynamicModel::check_external_forces(const DynamicState& state) const {
       throw InputError(fmt::format("line {}: external forces for {} nodes given, it has {}",
                                    system_.lines[l].id, ext[l].size(), lines_[l].segments + 1));
     }
+    for (std::size_t k = 0; k < ext[l].size(); ++k) {
+      if (!ext[l][k].allFinite()) {
+        throw InputError(
+            fmt::format("line {}: non-finite external force on node {}", system_.lines[l].id, k));
+      }
+    }
   }
 }
 
@@ -807,7 +813,11 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
   }
   check_external_forces(state);
   integrate(state, next, dt_coupling, 1.0);
-  evaluate(state);
+  if (state.outputs_current_) {
+    state.outputs_current_ = false;  // GenAlpha with alpha_f = 0 left them at the step's end
+  } else {
+    evaluate(state);
+  }
 }
 
 InitialConditionSummary DynamicModel::initialize(DynamicState& s) const {
