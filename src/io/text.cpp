@@ -79,9 +79,21 @@ std::string read_text_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(SourceLocation{path, 0}, "cannot read file: it is a directory");
   }
+  // A device (/dev/zero, a terminal) never ends or blocks: refused. Anything else is read up to a
+  // limit far above any deck, grid or table (a pipe may be endless too).
+  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec)) {
+    throw InputError(SourceLocation{path, 0}, "cannot read file: it is a device, not a file");
+  }
+  constexpr std::size_t kLimit = std::size_t{512} << 20;  // 512 MiB
   std::string content;
   try {
-    content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+      content.append(buffer, static_cast<std::size_t>(in.gcount()));
+      if (content.size() > kLimit) {
+        throw InputError(SourceLocation{path, 0}, "cannot read file: it is larger than 512 MiB");
+      }
+    }
   } catch (const std::ios_base::failure& e) {
     throw InputError(SourceLocation{path, 0}, fmt::format("cannot read file: {}", e.what()));
   }

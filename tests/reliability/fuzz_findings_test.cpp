@@ -37,6 +37,18 @@ TEST(FuzzFindings, TensionCurveNamingADirectory) {
             std::string::npos);
 }
 
+// A file name that never ends (found by review of the same reader): a device such as /dev/zero
+// would be read until memory ran out. Devices are refused; other files are read up to 512 MiB.
+TEST(FuzzFindings, ADeviceIsNotReadForever) {
+  EXPECT_EQ(input_error([] { detail::read_text_file("/dev/zero"); }),
+            "/dev/zero: cannot read file: it is a device, not a file");
+  EXPECT_NE(input_error([] { detail::read_text_file("/dev/null"); }).find("is a device"),
+            std::string::npos);
+  EXPECT_EQ(detail::read_text_file(std::string(MOORSIM_SOURCE_DIR) + "/tests/validation/README.md")
+                .substr(0, 18),
+            "# Validation tests");
+}
+
 // A seabed grid with more nodes than the file has rows: the reader allocated nx * ny heights
 // before reading them (two ticks rows of 100000 values asked for 80 GB). Now it reports the first
 // missing node without the dense array.
