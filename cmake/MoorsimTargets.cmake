@@ -46,5 +46,9 @@ function(moorsim_add_test name)
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_compile_definitions(${name} PRIVATE
     MOORSIM_SHARED_DIR="${MOORSIM_SHARED_DIR}" MOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # gtest_discover_tests cannot pass a list in PROPERTIES (it splits "validation;nosan" into a label
+  # and a stray property), so several labels are joined into one, "validation_nosan": ctest's -L and
+  # -LE match labels as regular expressions, so "-L validation" and "-LE nosan" both still select it.
+  list(JOIN ARG_LABELS "_" _labels)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${_labels}")
 endfunction()

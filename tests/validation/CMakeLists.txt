@@ -10,5 +10,5 @@ moorsim_add_test(modes_validation_test SOURCES modes_validation_test.cpp DEPS mo
                  LABELS validation)
 moorsim_add_test(bending_validation_test SOURCES bending_validation_test.cpp DEPS moorsim_io LABELS validation)
 moorsim_add_test(implicit_validation_test SOURCES implicit_validation_test.cpp DEPS moorsim_io
-                 LABELS validation nosan)
-moorsim_add_test(lowe_langley_test SOURCES lowe_langley_test.cpp DEPS moorsim_io LABELS "validation;nosan")
+                 LABELS validation)
+moorsim_add_test(lowe_langley_test SOURCES lowe_langley_test.cpp DEPS moorsim_io LABELS validation)
