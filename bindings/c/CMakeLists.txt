@@ -24,4 +24,6 @@ install(TARGETS moorsim_c EXPORT moorsimTargets
 if(MOORSIM_BUILD_TESTS)
   # GoogleTest driving the C functions through the C header only.
   moorsim_add_test(moorsim_c_test SOURCES moorsim_c_test.cpp DEPS moorsim_c moorsim_options LABELS unit)
+  moorsim_add_test(moorsim_c_corpus_test SOURCES moorsim_c_corpus_test.cpp DEPS moorsim_c moorsim_options
+                   LABELS unit)
 endif()
