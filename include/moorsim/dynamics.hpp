@@ -56,6 +56,7 @@ struct IntegratorLog {
 };
 
 namespace detail {
+struct SplineEnds;  // src/dynamics/bending.hpp
 struct ImplicitWork;
 /// Owner of the implicit integrator's work storage (src/dynamics/implicit.hpp), deep-copied with
 /// its state; empty until the first GenAlpha step.
@@ -287,6 +288,9 @@ class DynamicModel {
   void check_finite(const DynamicState& state) const;
   void update_friction_anchors(DynamicState& state, const CoupledKinematics& coupled) const;
   void check_external_forces(const DynamicState& state) const;
+  /// The spline end conditions of a line with bending: clamped tangents in the world frame (turned
+  /// with the vessel at a vessel point, by `coupled`'s orientations).
+  detail::SplineEnds spline_ends(const LineData& line, const CoupledKinematics& coupled) const;
   // Generalized-alpha over one coupling step (implicit.cpp), and the block Jacobian of the forces
   // at the last evaluation in `evaluated` (jacobian.cpp).
   void integrate_implicit(DynamicState& state, const CoupledKinematics& next, double dt_coupling,

@@ -397,14 +397,6 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
   const Vec3 normal = env.seabed_normal();
   const bool has_current = !env.current.empty();
   const auto np = system_.points.size();
-  // A clamped end's tangent in the world frame (turned with the vessel at a vessel point).
-  const auto clamp_direction = [&](const LineEnd& e, std::size_t point,
-                                   const CoupledKinematics& c) -> Vec3 {
-    const int ci = coupled_index_[point];
-    if (ci >= 0 && static_cast<std::size_t>(ci) < c.orientations.size())
-      return c.orientations[static_cast<std::size_t>(ci)] * e.direction;
-    return e.direction;
-  };
 
   // Point kinematics and the point's own loads (weight, buoyancy, external force, drag, added
   // mass).
@@ -487,11 +479,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     }
     // Bending (eq. 20-24): shear forces from the spline curvature.
     if (d.bending_stiffness > 0.0) {
-      detail::SplineEnds ends;
-      ends.clamped_a = d.end_a.condition == EndCondition::Clamped;
-      ends.clamped_b = d.end_b.condition == EndCondition::Clamped;
-      if (ends.clamped_a) ends.tangent_a = clamp_direction(d.end_a, ia, coupled);
-      if (ends.clamped_b) ends.tangent_b = clamp_direction(d.end_b, ib, coupled);
+      const detail::SplineEnds ends = spline_ends(d, coupled);
       detail::SplineWork work{out.spline_second_[l], out.spline_slope_[l], out.spline_chord_[l],
                               out.spline_sweep_[l]};
       detail::add_bending_forces(d.bending_stiffness, r, ends, work, f, out.node_moments[l]);
@@ -653,9 +641,8 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
     start.orientations = s.coupled.orientations;
   for (std::size_t k = 0; k < start.orientations.size(); ++k)
     start.orientations[k] = s.coupled.orientations[k];
-  for (CoupledKinematics* c : {&s.coupled_tmp_}) {
-    if (c->orientations.size() != start.orientations.size()) c->orientations = start.orientations;
-  }
+  if (s.coupled_tmp_.orientations.size() != start.orientations.size())
+    s.coupled_tmp_.orientations = start.orientations;
   const auto interpolate = [&](double tau, CoupledKinematics& into) {
     if (into.orientations.size() == start.orientations.size()) {
       for (std::size_t k = 0; k < start.orientations.size(); ++k)
@@ -818,6 +805,22 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
   } else {
     evaluate(state);
   }
+}
+
+detail::SplineEnds DynamicModel::spline_ends(const LineData& d,
+                                             const CoupledKinematics& coupled) const {
+  const auto tangent = [&](const LineEnd& e, int point) -> Vec3 {
+    const int ci = coupled_index_[static_cast<std::size_t>(point)];
+    if (ci >= 0 && static_cast<std::size_t>(ci) < coupled.orientations.size())
+      return coupled.orientations[static_cast<std::size_t>(ci)] * e.direction;
+    return e.direction;
+  };
+  detail::SplineEnds ends;
+  ends.clamped_a = d.end_a.condition == EndCondition::Clamped;
+  ends.clamped_b = d.end_b.condition == EndCondition::Clamped;
+  if (ends.clamped_a) ends.tangent_a = tangent(d.end_a, d.anchor);
+  if (ends.clamped_b) ends.tangent_b = tangent(d.end_b, d.fairlead);
+  return ends;
 }
 
 InitialConditionSummary DynamicModel::initialize(DynamicState& s) const {

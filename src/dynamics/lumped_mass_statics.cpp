@@ -107,20 +107,6 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
     has_bending = has_bending || d.bending_stiffness > 0.0;
   std::vector<Vec3> bend_r, bend_f, bend_fp, bend_m, bend_second, bend_slope;
   std::vector<double> bend_chord, bend_sweep;
-  const auto line_ends = [&](const LineData& d) {
-    detail::SplineEnds ends;
-    const auto dir = [&](const LineEnd& e, int p) -> Vec3 {
-      const int c = coupled_index_[static_cast<std::size_t>(p)];
-      if (c >= 0 && static_cast<std::size_t>(c) < state.coupled.orientations.size())
-        return state.coupled.orientations[static_cast<std::size_t>(c)] * e.direction;
-      return e.direction;
-    };
-    ends.clamped_a = d.end_a.condition == EndCondition::Clamped;
-    ends.clamped_b = d.end_b.condition == EndCondition::Clamped;
-    if (ends.clamped_a) ends.tangent_a = dir(d.end_a, d.anchor);
-    if (ends.clamped_b) ends.tangent_b = dir(d.end_b, d.fairlead);
-    return ends;
-  };
   const auto bending_of = [&](const LineData& d, const detail::SplineEnds& ends,
                               std::vector<Vec3>& into) {
     const auto m = static_cast<std::size_t>(d.segments) + 1;
@@ -219,7 +205,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         }
       }
       if (d.bending_stiffness > 0.0) {
-        const detail::SplineEnds ends = line_ends(d);
+        const detail::SplineEnds ends = spline_ends(d, state.coupled);
         bend_r.resize(static_cast<std::size_t>(d.segments) + 1);
         for (int i = 0; i <= d.segments; ++i)
           bend_r[static_cast<std::size_t>(i)] = position(l, i, nu).world();
