@@ -94,8 +94,8 @@ double stable_step(double m, double c, double k, TimeScheme scheme) {
 
 // Seabed friction on a grounded node (docs/theory.md, "Seabed friction"): the tangential
 // spring-damper to its anchor, split into the axial part (along the line's tangent projected on the
-// seabed) and the transverse part; each is capped at the static limit, and beyond it replaced by
-// the kinetic force opposing the motion.
+// seabed) and the transverse part; each is capped at the static limit, and beyond it scaled down
+// to the kinetic force.
 Vec3 friction_force_impl(const Environment& env, const Vec3& r, const Vec3& v, const Vec3& q,
                          const Vec3& anchor, double normal_force, double k, double c,
                          const Vec3& n) {
@@ -109,9 +109,11 @@ Vec3 friction_force_impl(const Environment& env, const Vec3& r, const Vec3& v, c
     const Vec3 stick = -(k * d + c * u);
     const double cap = env.friction_static_ratio * mu * normal_force;
     if (stick.norm() <= cap) return stick;
-    // Sliding: the kinetic force, opposing the velocity (or the spring when at rest).
-    const Vec3 dir = u.norm() > 1e-12 ? Vec3(-u / u.norm()) : Vec3(stick / stick.norm());
-    return mu * normal_force * dir;
+    // Sliding: the kinetic force along the spring-damper force it caps. Not along -v: that flips
+    // with every reversal of a slow slide, and the history then depends on the step without
+    // converging (the OrcaFlex chain under heave: by 2% of its tension range between 0.5 and
+    // 0.25 ms).
+    return stick * (mu * normal_force / stick.norm());
   };
   const Vec3 da = disp.dot(qa) * qa, va = vel.dot(qa) * qa;
   return part(da, va, env.friction_axial) + part(disp - da, vel - va, env.friction_transverse);

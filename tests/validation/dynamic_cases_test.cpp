@@ -162,12 +162,12 @@ void expect_heave_response(const HeaveRun& run, const std::string& what) {
   }
 }
 
-// Automatic steps may change the tension history by at most 2.5% of the reference's peak-to-peak at
-// any sample, half the 5% aim against OrcaFlex. Not tighter: the decks' seabed friction
-// (0.5, stick-slip) makes the fixed-step result itself depend on the step at that level without
-// converging (measured: 1 ms against 0.5 ms differs by up to 1.8% of the peak-to-peak, 2 ms against
-// 1 ms by up to 1.3%; with the friction off, 2 ms and 1 ms agree within 0.10%).
-constexpr double kAutomaticStepShareOfRange = 0.025;
+// Automatic steps (2 ms here) may change the tension history by at most 0.5% of the reference's
+// peak-to-peak at any sample, a tenth of the 5% aim against OrcaFlex (measured: within
+// 0.09%). This also checks that the seabed friction converges with the step: when the sliding
+// force opposed the velocity instead of following the spring-damper force it caps, 2 ms and 1 ms
+// differed by up to 1.3% (600 m, ZZP1_A1), and 0.5 and 0.25 ms by up to 2.1%.
+constexpr double kAutomaticStepShareOfRange = 0.005;
 
 TEST(DynamicCases, OrcaFlexChainHeaveResponses) {
   for (const ChainCase& c : kChains) {
