@@ -9,6 +9,7 @@ option(MOORSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(MOORSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOORSIM_BUILD_PYTHON "Build the Python package (pybind11 extension moorsim._moorsim)" ON)
 option(MOORSIM_LONG_VALIDATION "Build the long validation programs (time-domain runs of the reference cases; scripts/test leaves them out of its sanitizer build)" ON)
+option(MOORSIM_TEST_PCH "Compile the test programs with one shared precompiled header (tests/support/pch.hpp)" ON)
 option(MOORSIM_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (Clang only; instruments the whole build)" OFF)
 set(MOORSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter for the Python and CLI tests (Debian's, which sees the apt packages)")

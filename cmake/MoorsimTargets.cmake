@@ -35,20 +35,36 @@ function(moorsim_add_library name)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-# moorsim_add_test(NAME SOURCES ... DEPS ...): one GoogleTest program registered with CTest.
-function(moorsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+# moorsim_test_settings(NAME): the compile settings of every test program, identical across them so
+# that they can share one precompiled header (moorsim_test_pch, tests/support/CMakeLists.txt).
+function(moorsim_test_settings name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} moorsim_test_support GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE moorsim_test_support GTest::gtest fmt::fmt Eigen3::Eigen moorsim_options)
   # GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ at -O2/-O3 (GCC bug 105562), which -Werror
   # would turn into a failure of tests that check messages by pattern.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # The test code itself at -O1 in Release (the libraries it tests stay at -O3): it compiles in about three
   # quarters of the time, and the tests spend their time in the libraries.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # Under the sanitizers the test code at -O0, still instrumented (the libraries keep the build type's level):
+  # instrumented code compiles in about 60% of its -O1 time (module_test: 38 s against 62 s). Tests that compute
+  # much in their own code run slower for it (module_test's eigenvalue check: 23 s), less than the build gains.
+  if(MOORSIM_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   target_compile_definitions(${name} PRIVATE
     MOORSIM_SHARED_DIR="${MOORSIM_SHARED_DIR}" MOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# moorsim_add_test(NAME SOURCES ... DEPS ...): one GoogleTest program registered with CTest.
+function(moorsim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  moorsim_test_settings(${name})
+  if(MOORSIM_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM moorsim_test_pch)
+  endif()
   # gtest_discover_tests cannot pass a list in PROPERTIES (it splits "validation;nosan" into a label
   # and a stray property), so several labels are joined into one, "validation_nosan": ctest's -L and
   # -LE match labels as regular expressions, so "-L validation" and "-LE nosan" both still select it.

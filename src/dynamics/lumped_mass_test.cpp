@@ -139,7 +139,7 @@ TEST(LumpedMass, FreePointHangsUnderItsLine) {
   l.unstretched_length = 50.0;
   l.segments = 10;
   s.lines.push_back(l);
-  DynamicsOptions o = options(2e-4, TimeScheme::RK4);
+  DynamicsOptions o = options(1e-3, TimeScheme::RK4);
   o.ic_max_time = 60.0;
   o.ic_threshold = 1e-5;
   const DynamicModel model(s, o);

@@ -6,6 +6,7 @@
 
 #include "io/text.hpp"
 #include "moorsim/io.hpp"
+#include "support/csv.hpp"
 #include "support/pattern.hpp"
 
 namespace moorsim {
@@ -45,9 +46,9 @@ TEST(FuzzFindings, ADeviceIsNotReadForever) {
             "/dev/zero: cannot read file: it is a device, not a file");
   EXPECT_NE(input_error([] { detail::read_text_file("/dev/null"); }).find("is a device"),
             std::string::npos);
-  EXPECT_EQ(detail::read_text_file(std::string(MOORSIM_SOURCE_DIR) + "/tests/validation/README.md")
-                .substr(0, 18),
-            "# Validation tests");
+  EXPECT_EQ(
+      detail::read_text_file(testing::source_path("tests/validation/README.md")).substr(0, 18),
+      "# Validation tests");
 }
 
 // A seabed grid with more nodes than the file has rows: the reader allocated nx * ny heights

@@ -4,3 +4,14 @@ target_include_directories(moorsim_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tes
 target_link_libraries(moorsim_test_support PRIVATE moorsim_options)
 # GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ (GCC bug 105562), as in the test programs.
 target_compile_options(moorsim_test_support PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
+# The precompiled header every test program reuses (MOORSIM_TEST_PCH; tests/support/pch.hpp): built here (before
+# src/, whose unit tests reuse it) with the settings of the test programs (moorsim_test_settings).
+if(MOORSIM_TEST_PCH)
+  add_library(moorsim_test_pch OBJECT pch.cpp)
+  # The public headers' folder directly rather than through the libraries: linking them would make the header
+  # wait for the whole library build.
+  target_include_directories(moorsim_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  moorsim_test_settings(moorsim_test_pch)
+  target_precompile_headers(moorsim_test_pch PRIVATE pch.hpp)
+endif()

@@ -47,11 +47,19 @@ inline CsvTable read_csv(const std::string& path) {
 
 /// Path of a file in ../shared (the folder beside the project root).
 inline std::string shared_path(const std::string& relative) {
-  return std::string(MOORSIM_SHARED_DIR) + "/" + relative;
+  // Appended, not std::string(...) + "/" + relative: GCC 12 reports a false -Warray-bounds in that
+  // operator+ chain when the test program is compiled with the precompiled header.
+  std::string path(MOORSIM_SHARED_DIR);
+  path += '/';
+  path += relative;
+  return path;
 }
 /// Path of a file in the project.
 inline std::string source_path(const std::string& relative) {
-  return std::string(MOORSIM_SOURCE_DIR) + "/" + relative;
+  std::string path(MOORSIM_SOURCE_DIR);  // appended, as in shared_path
+  path += '/';
+  path += relative;
+  return path;
 }
 
 }  // namespace moorsim::testing

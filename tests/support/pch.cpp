@@ -1,0 +1,1 @@
+// Builds the test programs' precompiled header (tests/support/pch.hpp); no code of its own.
