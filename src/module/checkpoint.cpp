@@ -253,7 +253,6 @@ double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters&
   DynamicState& w = detail::prepare_work(p, c.u, other);
   detail::load_states(p, c.info.time, c.x, c.u, w);
   p.model->evaluate(w);
-  detail::note_evaluated(w);
   u = std::move(c.u);
   x = std::move(c.x);
   z = detail::constraint_states(p, w);

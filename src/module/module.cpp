@@ -206,16 +206,10 @@ void check_states(const Parameters& p, const ContinuousStates& x) {
   }
 }
 
-void note_evaluated(DynamicState& w) {
-  w.evaluated_coupled_.orientations = w.coupled.orientations;  // in place once sized
-}
-
 void load_states(const Parameters& p, double t, const ContinuousStates& x, const Inputs& u,
                  DynamicState& w) {
-  // The next explicit step reuses the derivative of w's last evaluation when x, t and the coupled
-  // positions and velocities are unchanged; DynamicModel does not compare the orientations, so the
-  // derivative is dropped here when they differ from that evaluation's (note_evaluated).
-  if (w.evaluated_coupled_.orientations != u.coupled.orientations) w.evaluated_ = false;
+  // The next explicit step reuses the derivative of w's last evaluation only when x, t and the
+  // coupled kinematics (orientations included) are those of that evaluation: DynamicModel checks.
   w.time = t;
   w.x = x.x;
   w.coupled = u.coupled;
@@ -226,7 +220,6 @@ void load_states(const Parameters& p, double t, const ContinuousStates& x, const
   }
   // No anchors given: every node sticks where it is (make_state's start).
   p.model->evaluate(w);
-  note_evaluated(w);
   w.friction_anchors_ = w.node_positions;
 }
 
@@ -283,7 +276,6 @@ DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& ot
   if (other.model_identity != p.model_identity || other.work.x.size() != p.model->state_size() ||
       other.work.node_positions.size() != p.model->lines().size()) {
     other.work = p.model->make_state(u.coupled);
-    note_evaluated(other.work);
     other.model_identity = p.model_identity;
   }
   other.work.external_node_forces = u.node_loads;
@@ -380,13 +372,11 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   OtherStates o;
   InitOutput result;
   o.work = m.make_state(rest, &result.initial);
-  detail::note_evaluated(o.work);
   o.model_identity = params.model_identity;
   const DynamicsOptions& opt = m.options();
   if (params.options.relax && opt.initial_condition != InitialCondition::Catenary) {
     const int straight = result.initial.lines_straight;
     result.initial = m.initialize(o.work);
-    detail::note_evaluated(o.work);
     result.initial.lines_straight = straight;
   }
   ContinuousStates x0;
@@ -496,7 +486,6 @@ void update_states(double t, int n, std::span<const Inputs> inputs,
   }
   detail::load_states(p, t, x, u0, w);
   p.model->step(w, u1.coupled, dt);
-  detail::note_evaluated(w);
   // Only once the step succeeded.
   x.x = w.x;
   z = detail::constraint_states(p, w);
@@ -513,7 +502,6 @@ void calc_output(double t, const Inputs& u, const Parameters& p, const Continuou
   DynamicState& w = detail::prepare_work(p, u, other);
   detail::load_states(p, t, x, u, w);
   p.model->evaluate(w);
-  detail::note_evaluated(w);
   detail::fill_outputs(p, w, y);
 }
 

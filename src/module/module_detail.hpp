@@ -15,14 +15,8 @@ bool has_friction(const DynamicModel& m);
 /// none), and is finite.
 void check_states(const Parameters& p, const ContinuousStates& x);
 
-/// Records the orientations of the evaluation of `w` just made (DynamicModel::evaluate or step) in
-/// w.evaluated_coupled_, which DynamicModel leaves at those of its first evaluation. Call after
-/// every evaluation of a work state.
-void note_evaluated(DynamicState& w);
-
 /// Sets the work state's time, x, coupled kinematics and friction anchors (x's, or the nodes'
-/// positions when x has none). Drops w's cached derivative when u's orientations are not those of
-/// its last evaluation.
+/// positions when x has none).
 void load_states(const Parameters& p, double t, const ContinuousStates& x, const Inputs& u,
                  DynamicState& w);
 
