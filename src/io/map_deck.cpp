@@ -29,7 +29,6 @@ namespace {
 
 using detail::iequals;
 using detail::located;
-using detail::quoted;
 using detail::require_integer;
 using detail::require_number;
 using detail::split_fields;
@@ -146,7 +145,7 @@ std::array<SectionRows, kSectionCount> split_sections(std::string_view text,
       throw InputError(where,
                        fmt::format("unknown section {} (a MAP deck has LINE DICTIONARY, NODE "
                                    "PROPERTIES, LINE PROPERTIES and SOLVER OPTIONS)",
-                                   quoted(unknown)));
+                                   detail::quoted(unknown)));
     }
     if (s >= 0) {
       if (current >= 0 && header_rows_left > 0) {
@@ -296,7 +295,7 @@ std::optional<double> read_coordinate(std::string_view token, PointKind kind, in
       throw InputError(
           where, fmt::format("node {}: column {}: a {} node's position is given, not solved for; "
                              "'#' only marks a CONNECT node's initial guess, got {}",
-                             id, column, kind_name(kind), quoted(token)));
+                             id, column, kind_name(kind), detail::quoted(token)));
     }
     token.remove_prefix(1);
     if (token.empty()) return std::nullopt;
@@ -311,7 +310,7 @@ double read_node_property(std::string_view token, int id, const SourceLocation& 
     throw InputError(
         where,
         fmt::format("node {}: column {}: solving for a point {} ('#') is not supported, got {}", id,
-                    column, column == "M" ? "mass" : "volume", quoted(token)));
+                    column, column == "M" ? "mass" : "volume", detail::quoted(token)));
   }
   return require_number(token, where, column);
 }
@@ -350,7 +349,7 @@ std::vector<Node> read_nodes(const SectionRows& section, std::vector<std::string
     } else {
       throw InputError(
           row.where, fmt::format("node {}: unknown attachment {} (expected FIX, VESSEL or CONNECT)",
-                                 p.id, quoted(f[1])));
+                                 p.id, detail::quoted(f[1])));
     }
     for (int k = 0; k < 3; ++k) {
       const std::string_view token = f[2 + k];
@@ -380,7 +379,7 @@ std::vector<Node> read_nodes(const SectionRows& section, std::vector<std::string
           throw InputError(
               row.where, fmt::format("node {}: column {}: the applied force on a CONNECT node must "
                                      "be a number, got {}",
-                                     p.id, columns[7 + k], quoted(token)));
+                                     p.id, columns[7 + k], detail::quoted(token)));
         }
         p.external_force[k] = require_number(token, row.where, columns[7 + k]);
       } else if (token.empty() || token.front() != '#') {
@@ -457,10 +456,10 @@ std::vector<Line> read_lines(const SectionRows& section, const std::vector<LineT
     if (type == types.end()) {
       std::string names;
       for (const auto& t : types)
-        names += (names.empty() ? "" : ", ") + quoted(t.name);
+        names += (names.empty() ? "" : ", ") + detail::quoted(t.name);
       throw InputError(row.where,
                        fmt::format("line {}: unknown line type {} (the LINE DICTIONARY defines {})",
-                                   line.id, quoted(f[1]), names));
+                                   line.id, detail::quoted(f[1]), names));
     }
     line.type = static_cast<int>(type - types.begin());
     if (!f[2].empty() && f[2].front() == '#') {
@@ -468,7 +467,7 @@ std::vector<Line> read_lines(const SectionRows& section, const std::vector<LineT
           row.where,
           fmt::format("line {}: column UnstrLen: solving for the unstretched length ('#') "
                       "is not supported, got {}",
-                      line.id, quoted(f[2])));
+                      line.id, detail::quoted(f[2])));
     }
     line.unstretched_length = require_number(f[2], row.where, "UnstrLen");
     line.anchor = node_index(f[3], line.id, row.where, "NodeAnch");
@@ -482,7 +481,7 @@ std::vector<Line> read_lines(const SectionRows& section, const std::vector<LineT
       const std::string flag = to_lower(f[k]);
       if (std::find(std::begin(kLineFlags), std::end(kLineFlags), flag) == std::end(kLineFlags)) {
         throw InputError(row.where, fmt::format("line {}: unknown flag {} (known flags: {})",
-                                                line.id, quoted(f[k]), known_flags()));
+                                                line.id, detail::quoted(f[k]), known_flags()));
       }
       if (flag == "omit_contact") line.omit_contact = true;
       if (flag == "linear_spring") line.linear_spring = true;
@@ -574,8 +573,8 @@ SolverSettings read_solver_options(const SectionRows& section, std::vector<std::
     const auto spec = std::find_if(std::begin(kOptions), std::end(kOptions),
                                    [&](const OptionSpec& o) { return o.name == keyword; });
     if (spec == std::end(kOptions)) {
-      throw InputError(row.where, fmt::format("unknown option {} (known options: {})", quoted(f[0]),
-                                              known_options()));
+      throw InputError(row.where, fmt::format("unknown option {} (known options: {})",
+                                              detail::quoted(f[0]), known_options()));
     }
     const int nargs = static_cast<int>(f.size()) - 1;
     if (nargs < spec->min_args || (spec->max_args >= 0 && nargs > spec->max_args)) {
@@ -588,9 +587,9 @@ SolverSettings read_solver_options(const SectionRows& section, std::vector<std::
       const auto status = detail::parse_number(f[k], v);
       if (status != detail::NumberStatus::Ok) {
         throw InputError(
-            row.where,
-            fmt::format("option '{}': argument {}: expected a {}number, got {}", keyword, k,
-                        status == detail::NumberStatus::NotFinite ? "finite " : "", quoted(f[k])));
+            row.where, fmt::format("option '{}': argument {}: expected a {}number, got {}", keyword,
+                                   k, status == detail::NumberStatus::NotFinite ? "finite " : "",
+                                   detail::quoted(f[k])));
       }
       args.push_back(v);
     }
