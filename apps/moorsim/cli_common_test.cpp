@@ -1,5 +1,6 @@
 // Tests of what the moorsim subcommands share (cli_common.hpp).
 #include "cli_common.hpp"
+#include "support/csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@
 namespace moorsim::cli {
 namespace {
 
-const std::string kData = std::string(MOORSIM_SOURCE_DIR) + "/tests/data";
+const std::string kData = moorsim::testing::source_path("tests/data");
 
 // The InputError `read` throws (fails the test when it throws none).
 template <class F>
@@ -99,7 +100,7 @@ TEST(CliInput, ReadOptionsCarryTheOverrides) {
 TEST(CliInput, DepthHintOnlyWhereTheDepthIsTheReason) {
   const std::string hint = " (this deck does not give the water depth: pass it with --depth M)";
   // The reader's message already says to pass --depth: left as it is.
-  const std::string oc3 = std::string(MOORSIM_SOURCE_DIR) + "/examples/oc3/OC3Hywind_MAP.dat";
+  const std::string oc3 = moorsim::testing::source_path("examples/oc3/OC3Hywind_MAP.dat");
   EXPECT_EQ(input_error_of([&] { read_deck_for_cli(oc3, {}); }).message(),
             "node 1 uses 'depth' but no water depth was given (pass --depth)");
   // The message is about the depth: the hint is added, at the reader's location.

@@ -15,6 +15,7 @@
 #include "moorsim/io.hpp"
 #include "moorsim/module.hpp"
 #include "moorsim/moorsim.h"
+#include "support/csv.hpp"
 
 namespace {
 
@@ -26,7 +27,7 @@ constexpr double kDt = 0.01;
 constexpr double kTolerance = 1e-9;  // relative, as the C and C++ paths may round differently
 constexpr int kSteps = 20;
 const Vec3 kRest = Vec3::Zero();
-const std::string kDeck = std::string(MOORSIM_SOURCE_DIR) + "/tests/data/moordyn/clamped_riser.dat";
+const std::string kDeck = moorsim::testing::source_path("tests/data/moordyn/clamped_riser.dat");
 
 // The vessel at time t: its point surges 3 m + 0.5 (1 - cos w t), and it rolls and pitches about
 // an axis in the horizontal plane by 0.05 + 0.05 sin(w t) rad.

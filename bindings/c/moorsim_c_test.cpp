@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "moorsim/moorsim.h"
+#include "support/csv.hpp"
 #include "support/pattern.hpp"
 
 namespace {
@@ -64,7 +65,7 @@ ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
 )";
 
 std::string oc3_deck_path() {
-  return std::string(MOORSIM_SHARED_DIR) + "/validation/oc3-hywind/lines.txt";
+  return moorsim::testing::shared_path("validation/oc3-hywind/lines.txt");
 }
 
 // A status and the message it left.
@@ -858,7 +859,7 @@ TEST(CApi, DivergenceIsASolverErrorAndLeavesTheState) {
 // ---- Vessel orientations (a clamped riser, tests/data/moordyn/clamped_riser.dat) ----------------
 
 const std::string kRiserDeck =
-    std::string(MOORSIM_SOURCE_DIR) + "/tests/data/moordyn/clamped_riser.dat";
+    moorsim::testing::source_path("tests/data/moordyn/clamped_riser.dat");
 constexpr int kRiserNodes = 31;  // 30 segments
 // The vessel point 3 m off the anchor in surge (the riser leans and bends), at rest.
 const double kRiserTop[3] = {3.0, 0.0, -1.0};

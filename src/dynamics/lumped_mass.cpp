@@ -173,8 +173,6 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
     }
   }
   state_size_ = offset;
-  (void)env;
-  // The mooring step: dtM, or a safe fraction of the stable explicit step (implicit.cpp).
   // The drag rates per unit speed, 2 D / m, of drag_step_limit (theory (D19a)).
   for (const auto& sample : env.current)
     max_current_ = std::max(max_current_, sample.second.norm());
@@ -207,6 +205,7 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
     if (drag > 0.0 && mass > 0.0)
       drag_rates_.push_back({free_offset_[i] + 3, 1, 2.0 * drag / mass});
   }
+  // The mooring step: dtM, or a safe fraction of the stable explicit step (implicit.cpp).
   mooring_step_ = initial_mooring_step();
 }
 

@@ -1,5 +1,6 @@
 // Tests of the MoorDyn driver-file reader and the motion time-series reader (moorsim/driver.hpp).
 #include "moorsim/driver.hpp"
+#include "support/csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,10 +22,10 @@ namespace fs = std::filesystem;
 // radians to a few ulps.
 constexpr double kReadTol = 1e-12;
 
-const std::string kRtest = std::string(MOORSIM_SHARED_DIR) + "/validation/rtest-moordyn";
+const std::string kRtest = moorsim::testing::shared_path("validation/rtest-moordyn");
 const std::string kZzp1 =
-    std::string(MOORSIM_SHARED_DIR) + "/validation/orcaflex-chain/QuasiStatic/ZZP1_A1.txt";
-const std::string kData = std::string(MOORSIM_SOURCE_DIR) + "/tests/data/driver";
+    moorsim::testing::shared_path("validation/orcaflex-chain/QuasiStatic/ZZP1_A1.txt");
+const std::string kData = moorsim::testing::source_path("tests/data/driver");
 
 double deg(double degrees) {
   return degrees * std::numbers::pi / 180.0;

@@ -11,6 +11,7 @@
 
 #include "io/text.hpp"
 #include "moorsim/io.hpp"
+#include "support/csv.hpp"
 #include "support/pattern.hpp"
 
 namespace moorsim {
@@ -24,7 +25,7 @@ constexpr double kReadTol = 1e-12;
 constexpr double kRotatedTol = 1e-9;
 
 const std::string kShared = MOORSIM_SHARED_DIR;
-const std::string kData = std::string(MOORSIM_SOURCE_DIR) + "/tests/data/map";
+const std::string kData = moorsim::testing::source_path("tests/data/map");
 const std::string kOc3 = kShared + "/validation/map/OC3Hywind_MAP.dat";
 const std::string kOc4 = kShared + "/validation/map/OC4DeepCwindSemi_MAP.dat";
 

@@ -12,6 +12,7 @@
 
 #include "io/text.hpp"
 #include "moorsim/io.hpp"
+#include "support/csv.hpp"
 #include "support/pattern.hpp"
 
 namespace moorsim {
@@ -19,8 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kShared = std::string(MOORSIM_SHARED_DIR) + "/validation";
-const std::string kData = std::string(MOORSIM_SOURCE_DIR) + "/tests/data/moordyn";
+const std::string kShared = moorsim::testing::shared_path("validation");
+const std::string kData = moorsim::testing::source_path("tests/data/moordyn");
 const std::string kOc3 = kShared + "/oc3-hywind/lines.txt";
 const std::string kLowe = kShared + "/lowe-langley-2006/line.txt";
 const std::string kRtest = kShared + "/rtest-moordyn";

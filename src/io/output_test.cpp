@@ -1,5 +1,6 @@
 // Tests of the output writers and the .MD.out reader (moorsim/output.hpp).
 #include "moorsim/output.hpp"
+#include "support/csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 constexpr double kPrintedRelTol = 5.000001e-8;
 constexpr double kPrintedTimeTol = 5.000001e-5;
 
-const std::string kRtest = std::string(MOORSIM_SHARED_DIR) + "/validation/rtest-moordyn";
+const std::string kRtest = moorsim::testing::shared_path("validation/rtest-moordyn");
 
 // A fresh folder for one test's files.
 fs::path scratch() {

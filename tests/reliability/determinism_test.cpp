@@ -17,15 +17,14 @@
 #include "moorsim/dynamics.hpp"
 #include "moorsim/io.hpp"
 #include "moorsim/statics.hpp"
+#include "support/csv.hpp"
 
 namespace moorsim {
 namespace {
 
-const std::string kOc3MoorDyn =
-    std::string(MOORSIM_SHARED_DIR) + "/validation/oc3-hywind/lines.txt";
-const std::string kOc3Map = std::string(MOORSIM_SOURCE_DIR) + "/examples/oc3/OC3Hywind_MAP.dat";
-const std::string kOc4Map =
-    std::string(MOORSIM_SOURCE_DIR) + "/examples/oc4/OC4DeepCwindSemi_MAP.dat";
+const std::string kOc3MoorDyn = moorsim::testing::shared_path("validation/oc3-hywind/lines.txt");
+const std::string kOc3Map = moorsim::testing::source_path("examples/oc3/OC3Hywind_MAP.dat");
+const std::string kOc4Map = moorsim::testing::source_path("examples/oc4/OC4DeepCwindSemi_MAP.dat");
 
 constexpr double kPi = 3.14159265358979323846;
 

@@ -12,7 +12,7 @@
 namespace moorsim {
 namespace {
 
-const std::string kRegressions = std::string(MOORSIM_SOURCE_DIR) + "/fuzz/regressions";
+const std::string kRegressions = moorsim::testing::source_path("fuzz/regressions");
 
 template <typename Read>
 std::string input_error(Read&& read) {

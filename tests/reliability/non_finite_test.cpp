@@ -16,14 +16,14 @@
 #include "moorsim/io.hpp"
 #include "moorsim/module.hpp"
 #include "moorsim/statics.hpp"
+#include "support/csv.hpp"
 #include "support/pattern.hpp"
 
 namespace moorsim {
 namespace {
 
-const std::string kOc3MoorDyn =
-    std::string(MOORSIM_SHARED_DIR) + "/validation/oc3-hywind/lines.txt";
-const std::string kOc3Map = std::string(MOORSIM_SOURCE_DIR) + "/examples/oc3/OC3Hywind_MAP.dat";
+const std::string kOc3MoorDyn = moorsim::testing::shared_path("validation/oc3-hywind/lines.txt");
+const std::string kOc3Map = moorsim::testing::source_path("examples/oc3/OC3Hywind_MAP.dat");
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kBad[] = {kNaN, kInf, -kInf};

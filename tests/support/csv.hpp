@@ -45,21 +45,22 @@ inline CsvTable read_csv(const std::string& path) {
   return t;
 }
 
-/// Path of a file in ../shared (the folder beside the project root).
-inline std::string shared_path(const std::string& relative) {
-  // Appended, not std::string(...) + "/" + relative: GCC 12 reports a false -Warray-bounds in that
-  // operator+ chain when the test program is compiled with the precompiled header.
-  std::string path(MOORSIM_SHARED_DIR);
+/// root/relative. Appended, not std::string(root) + "/" + relative: GCC 12 reports a false
+/// -Warray-bounds in that operator+ chain when a test program is compiled with the precompiled
+/// header.
+inline std::string joined_path(const char* root, const std::string& relative) {
+  std::string path(root);
   path += '/';
   path += relative;
   return path;
 }
+/// Path of a file in ../shared (the folder beside the project root).
+inline std::string shared_path(const std::string& relative) {
+  return joined_path(MOORSIM_SHARED_DIR, relative);
+}
 /// Path of a file in the project.
 inline std::string source_path(const std::string& relative) {
-  std::string path(MOORSIM_SOURCE_DIR);  // appended, as in shared_path
-  path += '/';
-  path += relative;
-  return path;
+  return joined_path(MOORSIM_SOURCE_DIR, relative);
 }
 
 }  // namespace moorsim::testing
