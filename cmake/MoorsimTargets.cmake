@@ -17,8 +17,17 @@ if(MOORSIM_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MOORSIM_BUILD_FUZZ needs Clang (configure with CC=clang CXX=clang++)")
   endif()
+  # Full libFuzzer coverage (edge counters, comparison and indirect-call tracing), or with
+  # MOORSIM_FUZZ_EDGES_ONLY the edge counters alone: the test suite's combined sanitizer and fuzz
+  # build, whose tests run the instrumented library too and would take about three times as long
+  # with a traced comparison in every loop.
+  if(MOORSIM_FUZZ_EDGES_ONLY)
+    set(_moorsim_coverage -fsanitize-coverage=inline-8bit-counters,pc-table)
+  else()
+    set(_moorsim_coverage -fsanitize=fuzzer-no-link)
+  endif()
   target_compile_options(moorsim_options INTERFACE
-    $<BUILD_INTERFACE:-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    $<BUILD_INTERFACE:${_moorsim_coverage} -fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer>)
   target_link_options(moorsim_options INTERFACE
     $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all>)
@@ -43,15 +52,12 @@ function(moorsim_test_settings name)
   # GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ at -O2/-O3 (GCC bug 105562), which -Werror
   # would turn into a failure of tests that check messages by pattern.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-  # The test code itself at -O1 in Release (the libraries it tests stay at -O3): it compiles in about three
-  # quarters of the time, and the tests spend their time in the libraries.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
-  # Under the sanitizers the test code at -O0, still instrumented (the libraries keep the build type's level):
-  # instrumented code compiles in about 60% of its -O1 time (module_test: 38 s against 62 s). Tests that compute
-  # much in their own code run slower for it (module_test's eigenvalue check: 23 s), less than the build gains.
-  if(MOORSIM_SANITIZE)
-    target_compile_options(${name} PRIVATE -O0)
-  endif()
+  # The test code itself at -O0, whatever the build type (the libraries it tests keep theirs: -O3 in Release,
+  # -O1 under the sanitizers, where it is still instrumented): it compiles in about 60% of its -O1 time
+  # (instrumented module_test: 38 s against 62 s), and the tests spend their time in the libraries. Tests that
+  # compute much in their own code run slower for it (module_test's eigenvalue check under the sanitizers: 23 s),
+  # less than the build gains.
+  target_compile_options(${name} PRIVATE -O0)
   target_compile_definitions(${name} PRIVATE
     MOORSIM_SHARED_DIR="${MOORSIM_SHARED_DIR}" MOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()

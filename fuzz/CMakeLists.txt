@@ -2,7 +2,7 @@
 #
 # MOORSIM_BUILD_FUZZ (Clang): libFuzzer executables over the instrumented library (coverage, ASan and
 # UBSan; see cmake/MoorsimTargets.cmake), built by the target moorsim_fuzzers and run by
-# scripts/fuzz. Otherwise, with the tests: the same targets with replay_main.cpp instead of
+# scripts/fuzz. With the tests (as well): the same targets with replay_main.cpp instead of
 # libFuzzer, run by CTest on their seed corpus (corpus/<target>/), the regression inputs of the
 # defects fuzzing found (regressions/<target>/) and the malformed-input corpus of tests/data.
 set(_moorsim_fuzz_targets)
@@ -14,7 +14,8 @@ function(moorsim_add_fuzzer name)
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     set(_moorsim_fuzz_targets ${_moorsim_fuzz_targets} ${name} PARENT_SCOPE)
-  elseif(MOORSIM_BUILD_TESTS)
+  endif()
+  if(MOORSIM_BUILD_TESTS)
     add_executable(${name}_replay ${name}.cpp replay_main.cpp)
     target_link_libraries(${name}_replay PRIVATE ${ARG_DEPS} moorsim_options)
     set(_inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})

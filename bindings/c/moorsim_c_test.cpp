@@ -1075,8 +1075,10 @@ TEST(CApiOrientations, BadRotationsAreInputErrorsThatChangeNothing) {
       {mirrored, R"(its determinant is -1, not \+1 \(a reflection\))"},
       {sheared, R"(R\^T R differs from the identity by 0\.00\d+ \(tolerance 1e-06\))"},
   };
-  for (const auto& [bad, why] : cases) {
-    const Outcome o = run([&] { return moorsim_dynamics_set_orientations(riser.h, bad.data()); });
+  for (const auto& [rotations, why] : cases) {
+    const double* bad =
+        rotations.data();  // a structured binding cannot be captured before C++20 in Clang 14
+    const Outcome o = run([&] { return moorsim_dynamics_set_orientations(riser.h, bad); });
     EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << why;
     EXPECT_EQ(o.message.rfind(head, 0), 0u) << o.message;
     EXPECT_TRUE(moorsim::testing::matches_pattern(o.message.substr(head.size()), why)) << o.message;

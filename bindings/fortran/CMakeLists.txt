@@ -16,8 +16,17 @@ enable_language(Fortran)
 set(_moorsim_fortran_flags
     $<$<Fortran_COMPILER_ID:GNU>:-std=f2018 -Wall -Wextra -pedantic -fimplicit-none>
     $<$<AND:$<Fortran_COMPILER_ID:GNU>,$<BOOL:${MOORSIM_WERROR}>>:-Werror>)
-if(MOORSIM_SANITIZE)
+# Under the sanitizers the Fortran code is instrumented too when gfortran and the C++ compiler share a
+# runtime (GCC). With Clang for C++, gfortran's objects stay uninstrumented and clang++ links the programs,
+# so that one sanitizer runtime (Clang's) serves the whole program; the C API beneath is instrumented.
+set(_moorsim_fortran_linker)
+set(_moorsim_sanitize_link)
+if(MOORSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(_moorsim_sanitize -fsanitize=address,undefined -fno-omit-frame-pointer)
+  set(_moorsim_sanitize_link ${_moorsim_sanitize})
+elseif(MOORSIM_SANITIZE OR MOORSIM_BUILD_FUZZ)
+  set(_moorsim_fortran_linker CXX)
+  set(_moorsim_sanitize_link -fsanitize=address,undefined)
 endif()
 
 add_library(moorsim_fortran STATIC moorsim.f90)
@@ -29,8 +38,11 @@ target_link_libraries(moorsim_fortran PUBLIC moorsim_c)
 
 add_executable(moorsim_example_fortran ${PROJECT_SOURCE_DIR}/examples/fortran/oc3.f90)
 target_compile_options(moorsim_example_fortran PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize})
-target_link_options(moorsim_example_fortran PRIVATE ${_moorsim_sanitize})
+target_link_options(moorsim_example_fortran PRIVATE ${_moorsim_sanitize_link})
 target_link_libraries(moorsim_example_fortran PRIVATE moorsim_fortran)
+if(_moorsim_fortran_linker)
+  set_target_properties(moorsim_example_fortran PROPERTIES LINKER_LANGUAGE ${_moorsim_fortran_linker})
+endif()
 
 # The module source, for Fortran programs built against an installed moorsim (.mod files are
 # compiler-specific).
@@ -41,8 +53,11 @@ if(MOORSIM_BUILD_TESTS)
   # The test compares reals exactly on purpose (bit-identical continuation, exact zeros).
   target_compile_options(moorsim_fortran_test PRIVATE ${_moorsim_fortran_flags} ${_moorsim_sanitize}
                          $<$<Fortran_COMPILER_ID:GNU>:-Wno-compare-reals>)
-  target_link_options(moorsim_fortran_test PRIVATE ${_moorsim_sanitize})
+  target_link_options(moorsim_fortran_test PRIVATE ${_moorsim_sanitize_link})
   target_link_libraries(moorsim_fortran_test PRIVATE moorsim_fortran)
+  if(_moorsim_fortran_linker)
+    set_target_properties(moorsim_fortran_test PROPERTIES LINKER_LANGUAGE ${_moorsim_fortran_linker})
+  endif()
   add_test(NAME fortran_binding_test
            COMMAND moorsim_fortran_test ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt
                    ${PROJECT_SOURCE_DIR}/tests/data/moordyn/clamped_riser.dat)

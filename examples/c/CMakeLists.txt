@@ -8,6 +8,10 @@ target_compile_options(moorsim_example_c PRIVATE
 if(MOORSIM_SANITIZE)
   target_compile_options(moorsim_example_c PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(moorsim_example_c PRIVATE -fsanitize=address,undefined)
+  # Clang's C driver links only the C part of UBSan's runtime, and the C API beneath is C++: clang++ links.
+  if(CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    set_target_properties(moorsim_example_c PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
 endif()
 find_library(MOORSIM_LIBM m)
 target_link_libraries(moorsim_example_c PRIVATE moorsim_c $<$<BOOL:${MOORSIM_LIBM}>:${MOORSIM_LIBM}>)
