@@ -31,4 +31,6 @@ if(MOORSIM_BUILD_TESTS)
                    ${_example_runs})
   list(APPEND _example_tests examples_agree)
   set_tests_properties(${_example_tests} PROPERTIES LABELS examples ENVIRONMENT "${_example_env}")
+  # Seconds under the sanitizers: started first by a parallel ctest without a timing history.
+  set_tests_properties(examples_agree PROPERTIES COST 33)
 endif()

@@ -565,13 +565,21 @@ TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {
   EXPECT_LE(lin.xdot_op.lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_EQ(lin.dXdu.cols(), 0);  // two fixed points: no inputs
 
-  const Eigen::EigenSolver<Eigen::MatrixXd> eig(lin.dXdx, false);
+  // dX/dx = [0 I; A B] (checked below). Undamped, B = 0 (no water, no internal damping), so its
+  // eigenvalues are the square roots of those of A: purely imaginary when A's are real and
+  // negative. A alone, a quarter of the size, is what the eigen solve (at the test code's -O0) can
+  // afford.
+  const Eigen::Index nq = 3 * (t.segments - 1);
+  const Eigen::MatrixXd a = lin.dXdx.block(nq, 0, nq, nq);
+  EXPECT_LE(lin.dXdx.block(nq, nq, nq, nq).norm(), 1e-12 * a.norm()) << "undamped: B = 0";
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(a, false);
   ASSERT_EQ(eig.info(), Eigen::Success);
   std::vector<double> f;
   for (Eigen::Index k = 0; k < eig.eigenvalues().size(); ++k) {
-    const std::complex<double> l = eig.eigenvalues()[k];
-    EXPECT_LE(std::abs(l.real()), 1e-5 * std::abs(l)) << "undamped: purely imaginary eigenvalues";
-    if (l.imag() > 0.0) f.push_back(l.imag() / (2.0 * std::numbers::pi));
+    const std::complex<double> mu = eig.eigenvalues()[k];  // lambda^2
+    EXPECT_LE(std::abs(mu.imag()), 1e-5 * std::abs(mu)) << "undamped: purely imaginary eigenvalues";
+    EXPECT_LT(mu.real(), 0.0) << "stable: purely imaginary eigenvalues";
+    f.push_back(std::sqrt(std::max(-mu.real(), 0.0)) / (2.0 * std::numbers::pi));
   }
   std::sort(f.begin(), f.end());
   ASSERT_GE(f.size(), 4u);
@@ -589,7 +597,6 @@ TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {
     }
   }
   // The position rows of dX/dx are [0 I]: d(position rate)/d(velocity) = I.
-  const Eigen::Index nq = 3 * (t.segments - 1);
   EXPECT_LE((lin.dXdx.block(0, nq, nq, nq) - Eigen::MatrixXd::Identity(nq, nq)).norm(), 1e-9);
   EXPECT_LE(lin.dXdx.block(0, 0, nq, nq).norm(), 1e-9);
   EXPECT_EQ(lin.x_names[0], "line 1 node 1 position x (m)");

@@ -35,7 +35,8 @@ if(MOORSIM_VALGRIND AND MOORSIM_BUILD_APPS AND NOT MOORSIM_SANITIZE AND NOT MOOR
                      ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt)
     list(APPEND _memcheck_tests memcheck_example_c)
   endif()
-  set_tests_properties(${_memcheck_tests} PROPERTIES LABELS "memcheck;nosan" TIMEOUT 600)
+  # COST 10: started early by a parallel ctest without a timing history (each takes 3-14 s in Release).
+  set_tests_properties(${_memcheck_tests} PROPERTIES LABELS "memcheck;nosan" TIMEOUT 600 COST 10)
 endif()
 
 moorsim_add_test(fuzz_findings_test SOURCES fuzz_findings_test.cpp DEPS moorsim_io LABELS unit)
