@@ -19,8 +19,8 @@ if(MOORSIM_BUILD_FUZZ)
   endif()
   # Full libFuzzer coverage (edge counters, comparison and indirect-call tracing), or with
   # MOORSIM_FUZZ_EDGES_ONLY the edge counters alone: the test suite's combined sanitizer and fuzz
-  # build, whose tests run the instrumented library too and would take about three times as long
-  # with a traced comparison in every loop.
+  # build, whose tests run the instrumented library too (with the full tracing, every integer
+  # comparison calls into the runtime: those tests took 262 s instead of 160 s, 2026-12-20).
   if(MOORSIM_FUZZ_EDGES_ONLY)
     set(_moorsim_coverage -fsanitize-coverage=inline-8bit-counters,pc-table)
   else()
@@ -50,7 +50,8 @@ function(moorsim_test_settings name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE moorsim_test_support GTest::gtest fmt::fmt Eigen3::Eigen moorsim_options)
   # GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ at -O2/-O3 (GCC bug 105562), which -Werror
-  # would turn into a failure of tests that check messages by pattern.
+  # would turn into a failure of tests that check messages by pattern (kept for anyone who builds the test code
+  # above the -O0 below, e.g. with extra CMAKE_CXX_FLAGS).
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # The test code itself at -O0, whatever the build type (the libraries it tests keep theirs: -O3 in Release,
   # -O1 under the sanitizers, where it is still instrumented): it compiles in about 60% of its -O1 time

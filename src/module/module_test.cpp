@@ -567,8 +567,8 @@ TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {
 
   // dX/dx = [0 I; A B] (checked below). Undamped, B = 0 (no water, no internal damping), so its
   // eigenvalues are the square roots of those of A: purely imaginary when A's are real and
-  // negative. A alone, a quarter of the size, is what the eigen solve (at the test code's -O0) can
-  // afford.
+  // negative. A has a quarter of dX/dx's entries and an eighth of its eigen solve's work, which the
+  // test code at -O0 can afford (the whole matrix took 9.2 s in Release, A takes 1.1 s).
   const Eigen::Index nq = 3 * (t.segments - 1);
   const Eigen::MatrixXd a = lin.dXdx.block(nq, 0, nq, nq);
   EXPECT_LE(lin.dXdx.block(nq, nq, nq, nq).norm(), 1e-12 * a.norm()) << "undamped: B = 0";
