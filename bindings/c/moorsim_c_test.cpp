@@ -1076,8 +1076,8 @@ TEST(CApiOrientations, BadRotationsAreInputErrorsThatChangeNothing) {
       {sheared, R"(R\^T R differs from the identity by 0\.00\d+ \(tolerance 1e-06\))"},
   };
   for (const auto& [rotations, why] : cases) {
-    const double* bad =
-        rotations.data();  // a structured binding cannot be captured before C++20 in Clang 14
+    // Not the binding itself in the lambda: C++20 allows capturing it, Clang 14 does not yet.
+    const double* bad = rotations.data();
     const Outcome o = run([&] { return moorsim_dynamics_set_orientations(riser.h, bad); });
     EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << why;
     EXPECT_EQ(o.message.rfind(head, 0), 0u) << o.message;
