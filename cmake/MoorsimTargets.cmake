@@ -49,10 +49,6 @@ endfunction()
 function(moorsim_test_settings name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE moorsim_test_support GTest::gtest fmt::fmt Eigen3::Eigen moorsim_options)
-  # GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ at -O2/-O3 (GCC bug 105562), which -Werror
-  # would turn into a failure of tests that check messages by pattern (kept for anyone who builds the test code
-  # above the -O0 below, e.g. with extra CMAKE_CXX_FLAGS).
-  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # The test code itself at -O0, whatever the build type (the libraries it tests keep theirs: -O3 in Release,
   # -O1 under the sanitizers, where it is still instrumented): it compiles in about 60% of its -O1 time
   # (instrumented module_test: 38 s against 62 s), and the tests spend their time in the libraries. Tests that

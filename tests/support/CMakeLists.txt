@@ -2,7 +2,8 @@
 add_library(moorsim_test_support STATIC pattern.cpp)
 target_include_directories(moorsim_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(moorsim_test_support PRIVATE moorsim_options)
-# GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ (GCC bug 105562), as in the test programs.
+# GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ at -O2/-O3 (GCC bug 105562), which -Werror would
+# turn into a failure. (The test programs themselves are compiled at -O0, where the warning does not run.)
 target_compile_options(moorsim_test_support PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 # The precompiled header every test program reuses (MOORSIM_TEST_PCH; tests/support/pch.hpp): built here (before
