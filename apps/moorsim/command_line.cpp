@@ -152,6 +152,12 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArguments& args) {
                   "spline (natural cubic spline: continuous velocity and acceleration)")
       ->type_name("HOW")
       ->check(CLI::IsMember({"linear", "spline"}));
+  cmd->add_option("--ramp", args.ramp,
+                  "Build-up ramp, s (>= 0, default 0: none): the coupled points are blended from "
+                  "their deck positions into the motion over the first T s of the motion file, by "
+                  "OrcaFlex's ramp r^3 (6 r^2 - 15 r + 10)")
+      ->type_name("T")
+      ->check(finite_number_check("a number >= 0", [](double v) { return v >= 0.0; }));
   cmd->add_option("--out", args.out_directory,
                   "Output directory, created if missing (default: the current directory)")
       ->type_name("DIR");

@@ -44,6 +44,7 @@ int run_simulate_command(const SimulateArguments& args) {
   settings.motion_path = args.motion;
   settings.motion_interpolation = args.interpolation == "spline" ? MotionInterpolation::CubicSpline
                                                                  : MotionInterpolation::Linear;
+  settings.ramp_duration = args.ramp;
   settings.output_path = (dir / (stem + extension)).string();
   settings.read = read_options(args.depth, args.gravity, args.water_density);
   if (args.vtk) run.vtk_directory = (dir / "vtk").string();

@@ -17,6 +17,7 @@ struct SimulateArguments {
   double dt_coupling = 0.0;              ///< --dt-coupling DT: coupling (output) step, s
   std::string motion;                    ///< --motion FILE: prescribed motion ("" : points held)
   std::string interpolation = "linear";  ///< --interpolation: "linear" or "spline" (the motion's)
+  double ramp = 0.0;                     ///< --ramp T: build-up ramp of the motion, s (0: none)
   std::string out_directory;             ///< --out DIR: where the outputs go ("" : the current one)
   std::string format = "out";            ///< --format: "out" (MoorDyn .MD.out) or "csv"
   bool vtk = false;                      ///< --vtk: VTK snapshots into <DIR>/vtk

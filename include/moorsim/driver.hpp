@@ -100,6 +100,11 @@ enum class MotionInterpolation {
   CubicSpline,
 };
 
+/// OrcaFlex's build-up ramp factor R(r) = r^3 (6 r^2 - 15 r + 10) of the ramp's completed share
+/// r, clamped to [0, 1]: it rises monotonically from R(0) = 0 to R(1) = 1 with zero first and
+/// second derivatives at both ends (docs/theory.md, (D26c)).
+double build_up_ramp(double r);
+
 /// A table of prescribed motion: time and one or more channels, e.g. the fairlead coordinates.
 struct MotionSeries {
   std::string time_name;           ///< name of the first column ("Time"); "" when unnamed
@@ -110,13 +115,26 @@ struct MotionSeries {
   /// With CubicSpline: the spline's second derivatives at the samples (rows and columns as
   /// values), filled by set_interpolation.
   Eigen::MatrixXd second_derivatives;
+  /// Build-up ramp, set by set_ramp: s from the first sample (0: none) and the channel values it
+  /// starts from.
+  double ramp_duration = 0.0;
+  Eigen::VectorXd ramp_base;
 
   /// Chooses the interpolation (for a cubic spline, solves for its second derivatives; with fewer
   /// than 3 samples it is the linear one). Call it again after changing time or values.
   void set_interpolation(MotionInterpolation how);
 
-  /// The channels at time t, interpolated between samples as `interpolation` says and held at the
-  /// first or last sample outside the range. Throws Error when t is not finite.
+  /// Blends the motion in from the values `base` (one per channel: e.g. zero offsets, or the
+  /// coupled points' initial positions) over the `duration` seconds after the first sample, as
+  /// OrcaFlex does over its build-up stage: sample(t) = base + R(r) (table(t) - base), R =
+  /// build_up_ramp, r = (t - time[0]) / duration. The sampled motion then starts at `base` at rest
+  /// and joins the table with continuous velocity and acceleration. Duration 0: no ramp. Throws
+  /// InputError for a negative or non-finite duration, or a base of another size than the channels.
+  void set_ramp(double duration, const Eigen::VectorXd& base);
+
+  /// The channels at time t, interpolated between samples as `interpolation` says, held at the
+  /// first or last sample outside the range, then ramped (set_ramp). Throws Error when t is not
+  /// finite.
   Eigen::VectorXd sample(double t) const;
   /// The same into `out` (resized when needed, no allocation otherwise).
   void sample(double t, Eigen::VectorXd& out) const;

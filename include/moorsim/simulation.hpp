@@ -63,6 +63,11 @@ struct SimulateSettings {
   /// How the motion is read between its samples (linear, as MoorDyn's driver; or a natural cubic
   /// spline, continuous in velocity and acceleration).
   MotionInterpolation motion_interpolation = MotionInterpolation::Linear;
+  /// Build-up ramp, s (0: none): over this time from the motion's first row, the coupled points
+  /// are blended from their deck positions into the motion by OrcaFlex's ramp (MotionSeries::
+  /// set_ramp), so that the run starts from the initial state at rest even when the motion's first
+  /// row does not (an OrcaFlex motion whose lead-in starts at full velocity). Needs a motion.
+  double ramp_duration = 0.0;
   std::string output_path;  ///< the time-series file to write (required)
   ReadOptions read;         ///< environment overrides for the deck
 };

@@ -295,6 +295,69 @@ TEST(MotionFile, CubicSplineInterpolation) {
   EXPECT_EQ(two.sample(0.5)[0], 2.0);
 }
 
+TEST(MotionFile, BuildUpRampFactor) {
+  EXPECT_EQ(build_up_ramp(0.0), 0.0);
+  EXPECT_EQ(build_up_ramp(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(build_up_ramp(0.5), 0.5);  // symmetric: R(1 - r) = 1 - R(r)
+  EXPECT_EQ(build_up_ramp(-3.0), 0.0);
+  EXPECT_EQ(build_up_ramp(7.0), 1.0);
+  // R'(r) = 30 r^2 (r - 1)^2 and R''(r) = 60 r (2 r - 1)(r - 1), by central differences.
+  const double h = 1e-4;
+  double previous = 0.0;
+  for (int i = 1; i < 100; ++i) {
+    const double r = i / 100.0;
+    const double slope = (build_up_ramp(r + h) - build_up_ramp(r - h)) / (2 * h);
+    const double curve =
+        (build_up_ramp(r + h) - 2 * build_up_ramp(r) + build_up_ramp(r - h)) / (h * h);
+    EXPECT_NEAR(slope, 30 * r * r * (r - 1) * (r - 1), 1e-7) << r;
+    EXPECT_NEAR(curve, 60 * r * (2 * r - 1) * (r - 1), 1e-4) << r;
+    EXPECT_GT(build_up_ramp(r), previous) << r;  // monotonic
+    previous = build_up_ramp(r);
+  }
+}
+
+TEST(MotionFile, RampBlendsTheMotionInFromItsBase) {
+  // A heave of 2 sin(2 pi t / 10) m from t = -10 s: at full velocity at its first row, like the
+  // OrcaFlex chain's ZZP1_A1. Ramped over 10 s from a base of (1, -2).
+  MotionSeries m;
+  const int n = 301;
+  m.time.resize(n);
+  m.values.resize(n, 2);
+  const double w = 2 * std::numbers::pi / 10;
+  for (int i = 0; i < n; ++i) {
+    m.time[i] = -10.0 + 0.1 * i;
+    m.values(i, 0) = 2 * std::sin(w * m.time[i]);
+    m.values(i, 1) = 5.0;
+  }
+  m.set_interpolation(MotionInterpolation::CubicSpline);
+  const MotionSeries table = m;
+  const Eigen::Vector2d base(1.0, -2.0);
+  m.set_ramp(10.0, base);
+  const double eps = 1e-5;
+  const auto velocity = [&](const MotionSeries& s, double t) {
+    return ((s.sample(t + eps) - s.sample(t - eps)) / (2 * eps)).eval();
+  };
+  // It starts at the base at rest (the table itself starts at 2 w = 1.26 m/s)...
+  EXPECT_EQ(m.sample(-10.0), base);
+  EXPECT_EQ(m.sample(-12.0), base);
+  EXPECT_LT(velocity(m, -10.0 + eps).norm(), 1e-9);
+  EXPECT_GT(velocity(table, -10.0 + eps)[0], 1.2);
+  // ... is halfway at the middle of the ramp ...
+  const Eigen::VectorXd mid = m.sample(-5.0), mid_table = table.sample(-5.0);
+  EXPECT_NEAR(mid[1], 0.5 * (base[1] + mid_table[1]), 1e-12);
+  EXPECT_NEAR(mid[0], 0.5 * (base[0] + mid_table[0]), 1e-12);
+  // ... and joins the table at t = 0 with the table's velocity, then follows it exactly.
+  EXPECT_LT((velocity(m, 0.0) - velocity(table, 0.0)).norm(), 1e-6);
+  for (const double t : {0.0, 0.05, 3.3, 19.95, 25.0})
+    EXPECT_EQ(m.sample(t), table.sample(t)) << t;
+  // No ramp again; bad arguments.
+  m.set_ramp(0.0, Eigen::VectorXd());
+  EXPECT_EQ(m.sample(-7.5), table.sample(-7.5));
+  EXPECT_THROW(m.set_ramp(-1.0, base), InputError);
+  EXPECT_THROW(m.set_ramp(std::nan(""), base), InputError);
+  EXPECT_THROW(m.set_ramp(5.0, Eigen::Vector3d::Zero()), InputError);
+}
+
 TEST(MotionFile, NamesFromAHeaderRowAndUnitsRowSkipped) {
   const MotionSeries m = read_motion_file(kData + "/motion_named_header.dat");
   // The first '#' line does not match the column count: the name row gives the names.

@@ -132,6 +132,24 @@ MotionSeries read_motion_file(const std::string& path) {
   return parse_motion_table(text, path);
 }
 
+double build_up_ramp(double r) {
+  r = std::clamp(r, 0.0, 1.0);
+  return r * r * r * (r * (6.0 * r - 15.0) + 10.0);
+}
+
+void MotionSeries::set_ramp(double duration, const Eigen::VectorXd& base) {
+  if (!std::isfinite(duration) || duration < 0.0) {
+    throw InputError(
+        fmt::format("motion ramp: the duration must be finite and >= 0 s, got {}", duration));
+  }
+  if (duration > 0.0 && base.size() != values.cols()) {
+    throw InputError(
+        fmt::format("motion ramp: {} starting values for {} channels", base.size(), values.cols()));
+  }
+  ramp_duration = duration;
+  ramp_base = duration > 0.0 ? base : Eigen::VectorXd();
+}
+
 void MotionSeries::set_interpolation(MotionInterpolation how) {
   interpolation = how;
   second_derivatives.resize(0, 0);
@@ -187,6 +205,10 @@ void MotionSeries::sample(double t, Eigen::VectorXd& out) const {
   } else {
     const double w = (t - time[next - 1]) / (time[next] - time[next - 1]);
     out = (values.row(next - 1) + w * (values.row(next) - values.row(next - 1))).transpose();
+  }
+  if (ramp_duration > 0.0 && t < time[0] + ramp_duration) {
+    const double r = build_up_ramp((t - time[0]) / ramp_duration);
+    out = ramp_base + r * (out - ramp_base);
   }
 }
 

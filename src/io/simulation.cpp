@@ -331,11 +331,24 @@ SimulationResult simulate_deck(const std::string& deck_path, const SimulateSetti
       out[k] = deck.system.points[static_cast<std::size_t>(coupled[k])].position;
     }
   };
+  if (!std::isfinite(s.ramp_duration) || s.ramp_duration < 0.0)
+    throw InputError(fmt::format("--ramp must be 0 or positive, got {}", s.ramp_duration));
+  if (s.ramp_duration > 0.0 && s.motion_path.empty())
+    throw InputError("--ramp blends a motion in: it needs --motion");
   if (!s.motion_path.empty()) {
     MotionSeries motion = read_motion_file(s.motion_path);
     motion.set_interpolation(s.motion_interpolation);
     t0 = std::min(0.0, motion.time[0]);
     const auto cols = motion.values.cols();
+    // The ramp starts from zero vessel offsets, or from the points' deck positions.
+    Eigen::VectorXd ramp_base = Eigen::VectorXd::Zero(cols);
+    if (cols == static_cast<Eigen::Index>(3 * coupled.size())) {
+      for (std::size_t k = 0; k < coupled.size(); ++k) {
+        ramp_base.segment<3>(static_cast<Eigen::Index>(3 * k)) =
+            deck.system.points[static_cast<std::size_t>(coupled[k])].position;
+      }
+    }
+    motion.set_ramp(s.ramp_duration, ramp_base);
     if (cols == static_cast<Eigen::Index>(3 * coupled.size())) {
       positions = [motion](double t, std::vector<Vec3>& out) {
         const Eigen::VectorXd v = motion.sample(t);

@@ -196,8 +196,8 @@ def test_help_lists_the_options(exe):
 
     proc = run(exe, "simulate", "--help")
     assert proc.returncode == EXIT_SUCCESS, describe(proc)
-    for option in ("DECK", "--tmax", "--dt-coupling", "--motion", "--interpolation", "--out", "--format", "--vtk",
-                   "--depth", "--gravity", "--density", "--quiet"):
+    for option in ("DECK", "--tmax", "--dt-coupling", "--motion", "--interpolation", "--ramp", "--out", "--format",
+                   "--vtk", "--depth", "--gravity", "--density", "--quiet"):
         assert option in proc.stdout, option
 
 
@@ -348,6 +348,40 @@ def test_simulate_spline_interpolation_of_a_coarse_motion(exe, oc3_deck, tmp_pat
     assert spline_error < 3e-4, spline_error
 
 
+def test_simulate_ramp_starts_a_lead_in_at_rest(exe, oc3_deck, tmp_path):
+    # Surge 2 sin(2 pi t / 4) m from t = -4 s: the motion's first row is at full velocity (3.1 m/s), as in an OrcaFlex
+    # motion whose lead-in is the build-up stage. Without a ramp the fairlead tension drops by about half at the first
+    # step (2026-12-21: 910 -> 440 kN); --ramp 4 blends the motion in from the deck positions over the lead-in, and the
+    # first row stays at the static tension (910 kN, within 10 N of the run with the points held).
+    motion = tmp_path / "lead_in.txt"
+    rows = ["Time surge sway heave roll pitch yaw"]
+    rows += [f"{-4.0 + 0.01 * k:.4f} {2.0 * math.sin(2.0 * math.pi * (-4.0 + 0.01 * k) / 4.0):.9f} 0 0 0 0 0"
+             for k in range(501)]
+    motion.write_text("\n".join(rows) + "\n", encoding="utf-8")
+
+    def fairlead_tension(name, *args):
+        out = tmp_path / name
+        proc = run(exe, "simulate", oc3_deck, "--dt-coupling", 0.01, "--out", out, "--quiet", *args)
+        assert proc.returncode == EXIT_SUCCESS, describe(proc)
+        _, _, data = read_moordyn_out(out / "lines.MD.out")
+        return data[:, 0], data[:, 1]
+
+    _, held = fairlead_tension("held", "--tmax", 0.02)
+    time, plain = fairlead_tension("plain", "--tmax", 1.0, "--motion", motion)
+    ramp_time, ramped = fairlead_tension("ramped", "--tmax", 1.0, "--motion", motion, "--ramp", 4)
+    assert time[0] == pytest.approx(-3.99) and ramp_time[0] == pytest.approx(-3.99)
+    assert abs(plain[0] - held[0]) > 0.3 * held[0], (plain[0], held[0])
+    assert abs(ramped[0] - held[0]) < 1e-5 * held[0], (ramped[0], held[0])
+    # Over the first second of the ramp the tension changes smoothly: its largest step is a tenth of the plain run's.
+    first = time < -3.0
+    assert np.abs(np.diff(ramped[first])).max() < 0.1 * np.abs(np.diff(plain[first])).max()
+
+
+def test_simulate_ramp_needs_a_motion(exe, oc3_deck, tmp_path):
+    proc = run(exe, "simulate", oc3_deck, "--tmax", 1, "--dt-coupling", 0.01, "--ramp", 2, cwd=tmp_path)
+    assert_bad_input(proc, "--ramp", "--motion")
+
+
 def test_simulate_csv_held_points(exe, oc3_deck, tmp_path):
     # No motion file: the vessel points are held; the three lines are exact rotations of each other.
     proc = run(exe, "simulate", oc3_deck, "--tmax", 0.5, "--dt-coupling", 0.05, "--format", "csv", "--quiet",
@@ -427,6 +461,8 @@ def test_simulate_diverging_keeps_the_rows(exe, oc3_deck, tmp_path):
         (["--tmax", 1, "--dt-coupling", 0], "--dt-coupling"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--format", "xml"], "--format"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--interpolation", "cubic"], "--interpolation"),
+        (["--tmax", 1, "--dt-coupling", 0.01, "--ramp", -2], "--ramp"),
+        (["--tmax", 1, "--dt-coupling", 0.01, "--ramp", "inf"], "--ramp"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--depth", -3], "--depth"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--frobnicate"], "--frobnicate"),
     ],
