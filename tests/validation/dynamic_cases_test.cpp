@@ -67,6 +67,35 @@ TEST(DynamicCases, OrcaFlexChainStaticTensions) {
   }
 }
 
+// OrcaFlex rests a line on the seabed on its outer contact diameter, 3.35 d for Orcina's studless
+// chain (use_orcina_chain_coefficients below): the grounded chain's centreline lies 3.35 d / 2 =
+// 0.23 m above the seabed, while moorsim, as MoorDyn, puts it on the seabed. Raising the seabed
+// and the anchor by that much gives OrcaFlex's static tensions within 0.1% (measured: +0.05 /
+// +0.09% in 50 m, where the decks as they stand give +1.41 / +1.63%; +0.01 / +0.03% in 200 m;
+// +0.00 / +0.01% in 600 m), so that this is the model OrcaFlex solved. For diagnosis: MoorDyn
+// decks have no contact diameter, and the check above keeps the decks as they are.
+TEST(DynamicCases, OrcaFlexChainStaticTensionsOnTheContactDiameter) {
+  for (const ChainCase& c : kChains) {
+    Deck deck = chain_deck(c);
+    const double lift = 0.5 * 3.35 * deck.system.line_types.at(0).diameter / 1.8;
+    Environment& env = deck.system.environment;
+    env.depth -= lift;
+    for (Point& p : deck.system.points)
+      p.position.z() = std::max(p.position.z(), -env.depth);
+    const DynamicModel model(deck.system, deck.dynamics);
+    const DynamicState st = static_state(model);
+    const double fair = st.node_forces[0].back().norm() / 1e3,
+                 anchor = st.node_forces[0].front().norm() / 1e3;
+    std::printf(
+        "OrcaFlex chain %s static, seabed and anchor %.3f m higher: fairlead %.1f kN (%+.2f%%), "
+        "anchor %.1f kN (%+.2f%%)\n",
+        c.name, lift, fair, 100 * (fair / c.fairlead_kN - 1), anchor,
+        100 * (anchor / c.anchor_kN - 1));
+    EXPECT_NEAR(fair, c.fairlead_kN, 0.1 * kStaticFairleadRtol * c.fairlead_kN) << c.name;
+    EXPECT_NEAR(anchor, c.anchor_kN, 0.1 * kStaticFairleadRtol * c.anchor_kN) << c.name;
+  }
+}
+
 // One heave run: the fairlead tension change from the static state at the reference's sample
 // times, kN, with OrcaFlex's beside it.
 struct HeaveRun {
@@ -77,15 +106,46 @@ struct HeaveRun {
   IntegratorLog steps;
 };
 
-HeaveRun heave_run(const ChainCase& c, const char* motion_name, bool automatic_steps,
-                   MotionInterpolation interpolation = MotionInterpolation::Linear) {
+// The chain line type of OrcaFlex (Orcina's documentation, "Chain"): a studless chain of nominal
+// bar diameter d has OD 1.8 d, mass 19.9 d^2 te/m and EA 0.854e8 d^2 kN; normal drag 2.4 on d;
+// axial drag 1.15 on the axial drag diameter d / pi, with OrcaFlex's axial drag area pi times that
+// diameter per unit length, i.e. 1.15 d; added mass 1.0 normal and 0.5 axial. The decks' chain
+// (D = 0.252 m, 390 kg/m, EA 1.674e9 N) is this line type of d = D / 1.8 = 0.14 m: its mass and
+// EA agree to 0.02%. Its coefficients in moorsim's (MoorDyn's) conventions, normal drag on D l and
+// axial drag on pi D l: Cd = 2.4 d / D = 1.333 (the decks: 1.37), CdAx = 1.15 d / (pi D) = 0.203
+// (the decks: 0.64, i.e. 1.15 d / D without the factor pi), CaAx 0.5 (the decks: 0).
+void use_orcina_chain_coefficients(LineType& t) {
+  const double d = t.diameter / 1.8;
+  EXPECT_NEAR(t.mass_per_length, 19.9e3 * d * d, 1e-3 * t.mass_per_length) << t.name;
+  EXPECT_NEAR(t.axial_stiffness, 0.854e11 * d * d, 1e-3 * t.axial_stiffness) << t.name;
+  t.drag_normal = 2.4 * d / t.diameter;
+  t.drag_axial = 1.15 * d / (std::numbers::pi * t.diameter);
+  t.added_mass_normal = 1.0;
+  t.added_mass_axial = 0.5;
+}
+
+// How a heave run is set up.
+struct HeaveSetup {
+  bool automatic_steps = false;  // the decks give no dtM: the default 1 ms, or automatic steps
+  MotionInterpolation interpolation = MotionInterpolation::Linear;
+  // OrcaFlex's build-up: ramped from the static state into the motion over the motion's rows
+  // before t = 0 (MotionSeries::set_ramp). Off: the motion's first row as it stands.
+  bool build_up = false;
+  bool orcina_chain = false;  // Orcina's chain coefficients instead of the decks' (above)
+};
+
+HeaveRun heave_run(const ChainCase& c, const char* motion_name, const HeaveSetup& setup = {}) {
   Deck deck = chain_deck(c);
-  // The decks give no dtM: the default 1 ms, or automatic steps.
-  deck.dynamics.auto_time_step = automatic_steps;
+  deck.dynamics.auto_time_step = setup.automatic_steps;
+  if (setup.orcina_chain) {
+    for (LineType& t : deck.system.line_types)
+      use_orcina_chain_coefficients(t);
+  }
   const DynamicModel model(deck.system, deck.dynamics);
   MotionSeries motion = read_motion_file(testing::shared_path(
       std::string("validation/orcaflex-chain/QuasiStatic/") + motion_name + ".txt"));
-  motion.set_interpolation(interpolation);
+  motion.set_interpolation(setup.interpolation);
+  if (setup.build_up) motion.set_ramp(-motion.time[0], Eigen::VectorXd::Zero(motion.values.cols()));
   const MotionSeries reference =
       read_motion_file(testing::shared_path(std::string("validation/orcaflex-chain/QuasiStatic/") +
                                             c.name + "_Chain_" + motion_name + ".txt"));
@@ -98,8 +158,7 @@ HeaveRun heave_run(const ChainCase& c, const char* motion_name, bool automatic_s
   const double dtc = 0.01;
   const double t_first = motion.time[0], t_last = motion.time[motion.time.size() - 1];
   const auto at = [&](double t) {
-    // Positions interpolated linearly in the table; velocity by a central difference kept
-    // inside it.
+    // Positions from the table; velocity by a central difference kept inside it.
     CoupledKinematics k;
     const double hi = std::min(t + 1e-3, t_last), lo = std::max(t - 1e-3, t_first);
     k.positions = {fair0 + motion.sample(t).head<3>()};
@@ -151,11 +210,11 @@ HeaveRun heave_run(const ChainCase& c, const char* motion_name, bool automatic_s
   return run;
 }
 
-// The checks that hold against OrcaFlex. The 5% of peak-to-peak is not met (7-11% here;
-// the amplitude runs 3-18% high, as the same deck in MoorDyn does): MOORSIM_STRICT_ORCAFLEX=1
-// checks it. What holds: the same history in phase and shape. The tension follows the fairlead's
-// velocity, so drag sets the amplitude; tests/validation/README.md records how the decks' axial
-// drag (CdAx 0.64 on pi d) compares with a chain's usual axial drag on its nominal diameter.
+// The checks that hold against OrcaFlex. The 5% of peak-to-peak is not met with the decks
+// (6.6-10.8%; the amplitude runs 3-18% high): MOORSIM_STRICT_ORCAFLEX=1 checks it. What holds: the
+// same history in phase and shape. The tension follows the fairlead's velocity, so drag sets the
+// amplitude, and the decks' axial drag is 3.15 times that of the OrcaFlex chain line type the
+// reference used (use_orcina_chain_coefficients; tests/validation/README.md).
 void expect_heave_response(const HeaveRun& run, const std::string& what) {
   EXPECT_GT(run.correlation, 0.98) << what;
   EXPECT_NEAR(run.amplitude, 1.0, 0.2) << what;
@@ -175,7 +234,7 @@ TEST(DynamicCases, OrcaFlexChainHeaveResponses) {
   for (const ChainCase& c : kChains) {
     for (const char* motion_name : {"ZZP1_A1", "ZZP1_A2"}) {
       const std::string what = std::string(c.name) + " " + motion_name;
-      const HeaveRun fixed = heave_run(c, motion_name, false);
+      const HeaveRun fixed = heave_run(c, motion_name);
       std::printf(
           "OrcaFlex chain %s %s: fairlead tension change within %.2f kN of OrcaFlex at every "
           "sample (%.2f%% of its %.1f kN peak-to-peak); correlation %.4f, amplitude ratio %.3f\n",
@@ -183,7 +242,7 @@ TEST(DynamicCases, OrcaFlexChainHeaveResponses) {
           fixed.correlation, fixed.amplitude);
       expect_heave_response(fixed, what);
       // The same with automatic steps, and against the fixed 1 ms run.
-      const HeaveRun autostep = heave_run(c, motion_name, true);
+      const HeaveRun autostep = heave_run(c, motion_name, {.automatic_steps = true});
       expect_heave_response(autostep, what + " automatic steps");
       ASSERT_EQ(autostep.ours.size(), fixed.ours.size()) << what;
       double vs_fixed = 0.0;
@@ -200,13 +259,55 @@ TEST(DynamicCases, OrcaFlexChainHeaveResponses) {
       // The motion file read as a cubic spline (as OrcaFlex recommends for vessel-motion time
       // histories; which interpolation the reference used is not known) instead of linearly, as
       // MoorDyn's driver does: no velocity jump at the samples, at which the reference is sampled.
-      const HeaveRun spline = heave_run(c, motion_name, false, MotionInterpolation::CubicSpline);
+      const HeaveRun spline =
+          heave_run(c, motion_name, {.interpolation = MotionInterpolation::CubicSpline});
       std::printf(
           "OrcaFlex chain %s %s, motion as a cubic spline: within %.2f kN of OrcaFlex at every "
           "sample (%.2f%% of the peak-to-peak); correlation %.4f, amplitude ratio %.3f\n",
           c.name, motion_name, spline.worst, 100 * spline.worst / spline.range, spline.correlation,
           spline.amplitude);
       expect_heave_response(spline, what + " cubic spline");
+    }
+  }
+}
+
+TEST(DynamicCases, OrcaFlexChainHeaveBuiltUpAndWithOrcinasChain) {
+  for (const ChainCase& c : kChains) {
+    for (const char* motion_name : {"ZZP1_A1", "ZZP1_A2"}) {
+      const std::string what = std::string(c.name) + " " + motion_name;
+      // The motion as OrcaFlex builds a time-history motion up. The motion files start at
+      // t = -10 s at full velocity; OrcaFlex's build-up stage (by default the simulation before
+      // t = 0) ramps from the static state into the time history (Orcina's documentation of
+      // vessel time-history motion and of ramping): MotionSeries::set_ramp over those 10 s.
+      const HeaveSetup built_up_setup{.interpolation = MotionInterpolation::CubicSpline,
+                                      .build_up = true};
+      const HeaveRun built_up = heave_run(c, motion_name, built_up_setup);
+      std::printf(
+          "OrcaFlex chain %s %s, motion as a spline, built up over its lead-in: within %.2f kN of "
+          "OrcaFlex at every sample (%.2f%% of the peak-to-peak); correlation %.4f, amplitude "
+          "ratio %.3f\n",
+          c.name, motion_name, built_up.worst, 100 * built_up.worst / built_up.range,
+          built_up.correlation, built_up.amplitude);
+      expect_heave_response(built_up, what + " built up");
+      // The same with the coefficients of OrcaFlex's chain line type, which the decks' chain is
+      // (use_orcina_chain_coefficients): the model OrcaFlex ran, as far as its documentation
+      // gives it (not its seabed contact diameter, 3.35 d). For diagnosis: the decks stay the
+      // reference input of the checks above.
+      HeaveSetup orcina_setup = built_up_setup;
+      orcina_setup.orcina_chain = true;
+      const HeaveRun orcina = heave_run(c, motion_name, orcina_setup);
+      std::printf(
+          "OrcaFlex chain %s %s, Orcina's chain coefficients, motion built up as above: within "
+          "%.2f kN of OrcaFlex at every sample (%.2f%% of the peak-to-peak); correlation %.4f, "
+          "amplitude ratio %.3f\n",
+          c.name, motion_name, orcina.worst, 100 * orcina.worst / orcina.range, orcina.correlation,
+          orcina.amplitude);
+      expect_heave_response(orcina, what + " Orcina's chain");
+      // What the diagnosis rests on: with OrcaFlex's own coefficients the amplitude is
+      // OrcaFlex's (with the decks' it runs 3-18% high), and every sample is closer.
+      EXPECT_NEAR(orcina.amplitude, 1.0, 0.03) << what;
+      EXPECT_GT(orcina.correlation, 0.997) << what;
+      EXPECT_LT(orcina.worst, built_up.worst) << what;
     }
   }
 }
