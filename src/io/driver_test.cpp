@@ -356,6 +356,14 @@ TEST(MotionFile, RampBlendsTheMotionInFromItsBase) {
   EXPECT_THROW(m.set_ramp(-1.0, base), InputError);
   EXPECT_THROW(m.set_ramp(std::nan(""), base), InputError);
   EXPECT_THROW(m.set_ramp(5.0, Eigen::Vector3d::Zero()), InputError);
+  // Channels changed behind the ramp's back (the spline solved again, as it must be): an error,
+  // not a mismatched blend.
+  m.set_ramp(5.0, base);
+  m.values.conservativeResize(n, 3);
+  m.values.col(2).setOnes();
+  m.set_interpolation(MotionInterpolation::CubicSpline);
+  EXPECT_THROW(m.sample(-7.5), Error);
+  EXPECT_EQ(m.sample(-3.0)[2], 1.0);  // after the ramp, nothing to blend
 }
 
 TEST(MotionFile, NamesFromAHeaderRowAndUnitsRowSkipped) {

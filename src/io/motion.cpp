@@ -207,6 +207,11 @@ void MotionSeries::sample(double t, Eigen::VectorXd& out) const {
     out = (values.row(next - 1) + w * (values.row(next) - values.row(next - 1))).transpose();
   }
   if (ramp_duration > 0.0 && t < time[0] + ramp_duration) {
+    if (ramp_base.size() != out.size()) {
+      throw Error(
+          fmt::format("MotionSeries::sample: the ramp has {} starting values for {} channels",
+                      ramp_base.size(), out.size()));
+    }
     const double r = build_up_ramp((t - time[0]) / ramp_duration);
     out = ramp_base + r * (out - ramp_base);
   }
