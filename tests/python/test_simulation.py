@@ -65,6 +65,25 @@ def test_finite_difference_velocities_match_numpy_gradient(two_seconds):
     assert v3.shape == (len(times), 3, 3)
 
 
+def test_build_up_ramp(oc3_lines):
+    r = np.linspace(-0.5, 1.5, 41)
+    clamped = np.clip(r, 0.0, 1.0)
+    np.testing.assert_allclose(moorsim.build_up_ramp(r), clamped**3 * (6 * clamped**2 - 15 * clamped + 10),
+                               rtol=1e-14, atol=1e-15)
+    assert moorsim.build_up_ramp(0.5) == pytest.approx(0.5)
+    assert moorsim.build_up_ramp(np.zeros((2, 3))).shape == (2, 3)
+    # A surge of 2 sin(2 pi t / 4) m from t = -4 s starts at full velocity (3.1 m/s); ramped over that lead-in it
+    # starts from the deck positions at rest: the first rows keep the static tension.
+    times = np.arange(-4.0, -3.5 + DT / 2, DT)
+    positions = surge_motion(oc3_lines, times, amplitude=2.0, period=4.0)
+    p0 = oc3_lines.coupled_positions().ravel()
+    ramped = p0 + moorsim.build_up_ramp((times - times[0]) / 4.0)[:, None] * (positions - p0)
+    plain, smooth = oc3_lines.simulate(times, positions), oc3_lines.simulate(times, ramped)
+    static = smooth["FAIRTEN1"][0]
+    assert abs(smooth["FAIRTEN1"][1] - static) < 1e-5 * static
+    assert abs(plain["FAIRTEN1"][1] - static) > 0.1 * static
+
+
 def test_step_by_step_equals_simulate(oc3_lines, two_seconds):
     times, positions, out = two_seconds
     velocities = moorsim.finite_difference_velocities(times, positions)

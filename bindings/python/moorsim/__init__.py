@@ -26,6 +26,7 @@ Contents:
     Module, ModuleOutputs, Linearization: the module interface (init, update_states,
         calc_output, linearize, checkpoints) for a glue code that owns the time loop.
     finite_difference_velocities: the velocities simulate() derives from positions.
+    build_up_ramp: OrcaFlex's ramp factor, to start a motion from rest.
     Error, InputError, SolverError: the exceptions (moorsim.errors).
     moorsim.plot: matplotlib drawings of lines and tension time series (imported on demand).
 """
@@ -42,6 +43,7 @@ from ._moorsim import (
     StaticsResult,
     System,
     __version__,
+    build_up_ramp,
     finite_difference_velocities,
 )
 
@@ -58,6 +60,7 @@ __all__ = [
     "StaticsResult",
     "System",
     "__version__",
+    "build_up_ramp",
     "errors",
     "finite_difference_velocities",
     "plot",

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common.hpp"
+#include "moorsim/driver.hpp"
 
 namespace moorsim::python {
 namespace {
@@ -339,6 +340,21 @@ Args:
 
 Returns:
     numpy.ndarray of the shape of positions, m/s (a new array).
+)doc");
+
+  m.def("build_up_ramp", py::vectorize(&moorsim::build_up_ramp), "r"_a, R"doc(
+OrcaFlex's build-up ramp factor R(r) = r^3 (6 r^2 - 15 r + 10), elementwise.
+
+r, the share of the ramp completed, is clamped to [0, 1]. R rises monotonically from 0 to 1 with
+zero slope and curvature at both ends, so positions p0 + R((t - t0) / T) (p(t) - p0) start at p0 at
+rest and join p(t) at t0 + T with continuous velocity and acceleration: how OrcaFlex builds a vessel
+time history up, and what `moorsim simulate --ramp T` does (docs/theory.md, (D26c)).
+
+Args:
+    r: float or array of floats.
+
+Returns:
+    float or numpy.ndarray of the shape of r.
 )doc");
 
   py::class_<SimulationOutput>(m, "SimulationOutput", R"doc(
