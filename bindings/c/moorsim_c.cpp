@@ -529,6 +529,39 @@ int moorsim_dynamics_init(moorsim_system* system, double t0, double dt_coupling,
   });
 }
 
+int moorsim_dynamics_set_option(moorsim_system* system, const char* name, double value) {
+  return guarded(__func__, [&] {
+    auto& s = need_handle(system);
+    const std::string_view option(need(name, "name"));
+    need_finite(value, "value");
+    moorsim::DynamicsOptions o = s.deck.dynamics;
+    using moorsim::detail::iequals;
+    if (iequals(option, "dtM")) {
+      // As in a deck: 0 asks for automatic steps.
+      o.auto_time_step = value == 0.0;
+      if (value != 0.0) o.time_step = value;
+    } else if (iequals(option, "TmaxIC")) {
+      o.ic_max_time = value;
+    } else if (iequals(option, "dtIC")) {
+      o.ic_check_interval = value;
+    } else if (iequals(option, "CdScaleIC")) {
+      o.ic_drag_scale = value;
+    } else if (iequals(option, "threshIC")) {
+      o.ic_threshold = value;
+    } else {
+      fail(MOORSIM_ERROR_INPUT,
+           fmt::format(
+               "unknown dynamics option '{}' (known: dtM, TmaxIC, dtIC, CdScaleIC, threshIC)",
+               option));
+    }
+    o.validate();  // InputError naming the violated constraint; the handle is unchanged
+    s.deck.dynamics = o;
+    s.model.reset();
+    s.dynamics_ready = false;
+    s.lin.reset();
+  });
+}
+
 int moorsim_dynamics_relaxation(const moorsim_system* system, int* relaxed, int* converged,
                                 double* simulated_time) {
   return guarded(__func__, [&] {

@@ -15,6 +15,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "moorsim/moorsim.h"
@@ -329,6 +330,65 @@ TEST(CApi, DynamicsStepsAndReports) {
   EXPECT_EQ(moorsim_dynamics_time(s.h, &t), MOORSIM_ERROR_INPUT);
 }
 
+TEST(CApi, DynamicsOptionsOverrideTheDeck) {
+  // The deck's own dtM set again changes nothing, bit for bit; another dtM changes the result.
+  const auto tensions_after = [](const std::vector<std::pair<const char*, double>>& options) {
+    System s;
+    for (const auto& [name, value] : options)
+      EXPECT_EQ(moorsim_dynamics_set_option(s.h, name, value), MOORSIM_OK) << moorsim_last_error();
+    init(s.h);
+    run_steps(s.h, 20);
+    int relaxed = 0, converged = 0;
+    double simulated = 0;
+    EXPECT_EQ(moorsim_dynamics_relaxation(s.h, &relaxed, &converged, &simulated), MOORSIM_OK);
+    std::vector<double> t = fairlead_tensions(s.h);
+    t.push_back(relaxed);
+    t.push_back(simulated);
+    return t;
+  };
+  const std::vector<double> deck = tensions_after({});
+  EXPECT_EQ(deck[3], 1.0) << "the deck relaxes";
+  EXPECT_TRUE(bitwise_equal(tensions_after({{"dtM", 0.002}}), deck)) << "the deck's dtM is 2 ms";
+  const std::vector<double> finer = tensions_after({{"DTM", 0.001}});
+  EXPECT_FALSE(bitwise_equal(finer, deck));
+  EXPECT_NEAR(finer[0], deck[0], 1e-3 * deck[0]);
+  // No relaxation (TmaxIC 0), and a shorter one.
+  const std::vector<double> unrelaxed = tensions_after({{"TmaxIC", 0.0}});
+  EXPECT_EQ(unrelaxed[3], 0.0);
+  const std::vector<double> short_relaxation =
+      tensions_after({{"tmaxic", 2.0}, {"dtIC", 0.5}, {"CdScaleIC", 2.0}, {"threshIC", 1e-9}});
+  EXPECT_EQ(short_relaxation[3], 1.0);
+  EXPECT_LE(short_relaxation[4], 2.0 + 1e-9);
+  // Automatic steps (dtM 0) run as well.
+  const std::vector<double> automatic = tensions_after({{"dtM", 0.0}});
+  EXPECT_NEAR(automatic[0], deck[0], 1e-2 * deck[0]);
+
+  // Bad names and values are input errors that leave the handle as it was.
+  System s;
+  init(s.h);
+  run_steps(s.h, 2);
+  for (const auto& [name, value, needle] :
+       {std::tuple{"dtM", -1.0, "dtM"}, std::tuple{"TmaxIC", -2.0, "TmaxIC"},
+        std::tuple{"threshIC", 0.0, "threshIC"},
+        std::tuple{"dtOut", 1.0, "unknown dynamics option"}, std::tuple{"dtM", kNaN, "value"}}) {
+    const Outcome o = run([&] { return moorsim_dynamics_set_option(s.h, name, value); });
+    EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << name;
+    EXPECT_NE(o.message.find(needle), std::string::npos) << o.message;
+  }
+  double t = 0;
+  EXPECT_EQ(moorsim_dynamics_time(s.h, &t), MOORSIM_OK) << "the dynamic state is kept";
+  EXPECT_NEAR(t, 2 * kDt, 1e-12);
+  // A good option discards the dynamic state until the next init.
+  EXPECT_EQ(moorsim_dynamics_set_option(s.h, "dtM", 0.001), MOORSIM_OK);
+  const Outcome o = run([&] { return moorsim_dynamics_time(s.h, &t); });
+  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+  EXPECT_NE(o.message.find("moorsim_dynamics_init"), std::string::npos) << o.message;
+  init(s.h);
+  run_steps(s.h, 20);
+  EXPECT_TRUE(
+      bitwise_equal(fairlead_tensions(s.h), std::vector<double>(finer.begin(), finer.begin() + 3)));
+}
+
 TEST(CApi, TrialCalcOutputChangesNothing) {
   System s;
   init(s.h);
@@ -567,6 +627,8 @@ TEST(CApi, EveryFunctionRefusesANullHandle) {
       {"moorsim_statics_stiffness", [&] { return moorsim_statics_stiffness(nullptr, d); }},
       {"moorsim_dynamics_init",
        [&] { return moorsim_dynamics_init(nullptr, 0.0, kDt, nullptr, nullptr); }},
+      {"moorsim_dynamics_set_option",
+       [&] { return moorsim_dynamics_set_option(nullptr, "dtM", 1e-3); }},
       {"moorsim_dynamics_relaxation",
        [&] { return moorsim_dynamics_relaxation(nullptr, &i, &j, d); }},
       {"moorsim_dynamics_step", [&] { return moorsim_dynamics_step(nullptr, 0.0, kDt, d, d, d); }},
@@ -708,6 +770,7 @@ TEST(CApi, EveryFunctionRefusesANullArgument) {
       {"checkpoint_save_file path", [&] { return moorsim_checkpoint_save_file(s.h, nullptr); }},
       {"checkpoint_restore_file path",
        [&] { return moorsim_checkpoint_restore_file(s.h, nullptr); }},
+      {"set_option name", [&] { return moorsim_dynamics_set_option(s.h, nullptr, 1.0); }},
   };
   for (const auto& [name, call] : calls) {
     const Outcome o = run(call);

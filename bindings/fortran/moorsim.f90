@@ -33,6 +33,7 @@ module moorsim
   public :: moorsim_version, moorsim_last_error, moorsim_status_string
   public :: moorsim_system_create_from_file, moorsim_system_create_from_string
   public :: moorsim_channel_name, moorsim_checkpoint_save_file, moorsim_checkpoint_restore_file
+  public :: moorsim_dynamics_set_option
   ! The other C functions, bound directly.
   public :: moorsim_system_destroy, moorsim_system_line_count, moorsim_system_point_count
   public :: moorsim_system_coupled_point_count, moorsim_system_coupled_point
@@ -104,6 +105,14 @@ module moorsim
       import :: c_ptr, c_char, c_int
       type(c_ptr), value :: handle
       character(kind=c_char), intent(in) :: path(*)
+      integer(c_int) :: status
+    end function
+    function c_moorsim_dynamics_set_option(handle, name, value) result(status) &
+        bind(c, name="moorsim_dynamics_set_option")
+      import :: c_ptr, c_char, c_double, c_int
+      type(c_ptr), value :: handle
+      character(kind=c_char), intent(in) :: name(*)
+      real(c_double), value :: value
       integer(c_int) :: status
     end function
     function c_moorsim_checkpoint_restore_file(handle, path) result(status) &
@@ -563,6 +572,16 @@ contains
       if (buffer(i) == c_null_char) exit
       name(i:i) = buffer(i)
     end do
+  end function
+
+  !> Overrides a dynamics option of the deck by its MoorDyn name (dtM, TmaxIC, dtIC, CdScaleIC,
+  !> threshIC), from the next moorsim_dynamics_init on.
+  function moorsim_dynamics_set_option(handle, name, value) result(status)
+    type(c_ptr), intent(in) :: handle
+    character(len=*), intent(in) :: name
+    real(c_double), intent(in) :: value
+    integer(c_int) :: status
+    status = c_moorsim_dynamics_set_option(handle, to_c_string(name), value)
   end function
 
   !> Saves the dynamic state to a file.

@@ -48,10 +48,16 @@ program moorsim_fortran_test
   call expect(moorsim_statics_vessel_load(h, load) == MOORSIM_OK .and. load(3) < 0, 'vessel load')
   offset(4) = nan
   call expect(moorsim_statics_solve(h, offset) == MOORSIM_ERROR_INPUT, 'NaN offset')
+  ! Dynamics options: a bad name and value are refused; 2 s of relaxation at most.
+  call expect(moorsim_dynamics_set_option(h, 'dtOut', 1.0_c_double) == MOORSIM_ERROR_INPUT, &
+              'unknown option')
+  call expect(moorsim_dynamics_set_option(h, 'TmaxIC', -1.0_c_double) == MOORSIM_ERROR_INPUT, &
+              'negative TmaxIC')
+  call expect(moorsim_dynamics_set_option(h, 'TmaxIC', 2.0_c_double) == MOORSIM_OK, 'TmaxIC')
   ! Dynamics with the optional arguments left out: the deck positions at rest.
   call expect(moorsim_dynamics_init(h, 0.0_c_double, 0.01_c_double) == MOORSIM_OK, 'init')
   call expect(moorsim_dynamics_relaxation(h, relaxed, converged, simulated) == MOORSIM_OK &
-              .and. relaxed == 1, 'relaxation')
+              .and. relaxed == 1 .and. simulated <= 2.0_c_double + 1e-9_c_double, 'relaxation')
   call expect(moorsim_dynamics_coupled_forces(h, forces) == MOORSIM_OK, 'coupled forces')
   positions = [5.2_c_double, 0.0_c_double, -70.0_c_double, -2.6_c_double, 4.5_c_double, &
                -70.0_c_double, -2.6_c_double, -4.5_c_double, -70.0_c_double]

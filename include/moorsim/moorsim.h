@@ -164,6 +164,15 @@ MOORSIM_C_API int moorsim_statics_stiffness(const moorsim_system* system, double
 MOORSIM_C_API int moorsim_dynamics_init(moorsim_system* system, double t0, double dt_coupling,
                                         const double* positions, const double* velocities);
 
+/** Overrides one of the deck's dynamics options, by its MoorDyn name (case-insensitive): "dtM"
+ * (mooring step, s; 0: automatic steps), "TmaxIC" (s of dynamic relaxation at most; 0: none),
+ * "dtIC" (s between its convergence checks), "CdScaleIC" (its drag factor) or "threshIC" (its
+ * convergence threshold). MOORSIM_ERROR_INPUT for another name or a value out of range (the handle
+ * is then unchanged). The options apply from the next moorsim_dynamics_init: any dynamic state of
+ * the handle is discarded. */
+MOORSIM_C_API int moorsim_dynamics_set_option(moorsim_system* system, const char* name,
+                                              double value);
+
 /** Relaxation summary of the last init: whether it ran, converged, and the simulated time in s. */
 MOORSIM_C_API int moorsim_dynamics_relaxation(const moorsim_system* system, int* relaxed,
                                               int* converged, double* simulated_time);

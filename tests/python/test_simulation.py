@@ -84,6 +84,23 @@ def test_build_up_ramp(oc3_lines):
     assert abs(plain["FAIRTEN1"][1] - static) > 0.1 * static
 
 
+def test_with_dynamics_replaces_the_decks_options(oc3_lines):
+    quick = oc3_lines.with_dynamics(dtM=0.001, TmaxIC=0.0)
+    assert quick.dynamics["time_step"] == 0.001 and quick.dynamics["ic_max_time"] == 0.0
+    assert oc3_lines.dynamics["time_step"] == pytest.approx(0.002), "the original is unchanged"
+    assert not moorsim.Simulation(quick).relaxation["relaxed"]
+    assert moorsim.Simulation(quick).mooring_time_step(0.01) == pytest.approx(0.001)
+    assert oc3_lines.with_dynamics(dtM=0).dynamics["auto_time_step"]
+    short = oc3_lines.with_dynamics(TmaxIC=2.0, dtIC=0.5, CdScaleIC=2.0, threshIC=1e-9)
+    relaxation = moorsim.Simulation(short).relaxation
+    assert relaxation["relaxed"] and relaxation["simulated_time"] <= 2.0 + 1e-9
+    for bad in ({"dtM": -1.0}, {"TmaxIC": float("nan")}, {"threshIC": 0.0}, {"dtIC": float("inf")}):
+        with pytest.raises(moorsim.InputError, match=next(iter(bad))):
+            oc3_lines.with_dynamics(**bad)
+    with pytest.raises(TypeError):
+        oc3_lines.with_dynamics(dtOut=1.0)
+
+
 def test_step_by_step_equals_simulate(oc3_lines, two_seconds):
     times, positions, out = two_seconds
     velocities = moorsim.finite_difference_velocities(times, positions)

@@ -459,6 +459,35 @@ Raises:
           "rho_infinity (GenAlpha), initial_condition, ic_check_interval, ic_max_time, "
           "ic_drag_scale, ic_threshold, output_interval).")
       .def(
+          "with_dynamics",
+          [](const SystemData& s, std::optional<double> dt_m, std::optional<double> tmax_ic,
+             std::optional<double> dt_ic, std::optional<double> cd_scale_ic,
+             std::optional<double> thresh_ic) {
+            auto data = std::make_shared<SystemData>(s);
+            DynamicsOptions& o = data->deck.dynamics;
+            if (dt_m) {
+              o.auto_time_step = *dt_m == 0.0;  // as in a deck: 0 asks for automatic steps
+              if (*dt_m != 0.0) o.time_step = *dt_m;
+            }
+            if (tmax_ic) o.ic_max_time = *tmax_ic;
+            if (dt_ic) o.ic_check_interval = *dt_ic;
+            if (cd_scale_ic) o.ic_drag_scale = *cd_scale_ic;
+            if (thresh_ic) o.ic_threshold = *thresh_ic;
+            o.validate();
+            return data;
+          },
+          py::kw_only(), "dtM"_a = py::none(), "TmaxIC"_a = py::none(), "dtIC"_a = py::none(),
+          "CdScaleIC"_a = py::none(), "threshIC"_a = py::none(), R"doc(
+A copy of this system with some of the deck's dynamics options replaced.
+
+Keyword arguments, by their MoorDyn names (None: the deck's): dtM, the mooring step in s (0:
+automatic steps); TmaxIC, the dynamic relaxation's longest time in s (0: none); dtIC, CdScaleIC and
+threshIC, its check interval (s), drag factor and convergence threshold. This system is unchanged.
+
+Raises:
+    moorsim.InputError: a value out of range (named in the message).
+)doc")
+      .def(
           "coupled_positions",
           [](const SystemData& s, const py::object& offset) {
             return copy_rows(coupled_positions(s.deck.system, offset_from(offset)));
