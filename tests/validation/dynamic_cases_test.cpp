@@ -49,13 +49,19 @@ DynamicState static_state(const DynamicModel& model) {
   return st;
 }
 
+// The static fairlead and anchor tensions of a deck's line, kN.
+struct EndTensions {
+  double fair = 0.0, anchor = 0.0;
+};
+EndTensions static_end_tensions_kN(const Deck& deck) {
+  const DynamicModel model(deck.system, deck.dynamics);
+  const DynamicState st = static_state(model);
+  return {st.node_forces[0].back().norm() / 1e3, st.node_forces[0].front().norm() / 1e3};
+}
+
 TEST(DynamicCases, OrcaFlexChainStaticTensions) {
   for (const ChainCase& c : kChains) {
-    const Deck deck = chain_deck(c);
-    const DynamicModel model(deck.system, deck.dynamics);
-    const DynamicState st = static_state(model);
-    const double fair = st.node_forces[0].back().norm() / 1e3,
-                 anchor = st.node_forces[0].front().norm() / 1e3;
+    const auto [fair, anchor] = static_end_tensions_kN(chain_deck(c));
     std::printf(
         "OrcaFlex chain %s static: fairlead %.1f kN (OrcaFlex %.1f, %+.2f%%), anchor %.1f kN "
         "(OrcaFlex %.1f, "
@@ -72,8 +78,9 @@ TEST(DynamicCases, OrcaFlexChainStaticTensions) {
 // 0.23 m above the seabed, while moorsim, as MoorDyn, puts it on the seabed. Raising the seabed
 // and the anchor by that much gives OrcaFlex's static tensions within 0.1% (measured: +0.05 /
 // +0.09% in 50 m, where the decks as they stand give +1.41 / +1.63%; +0.01 / +0.03% in 200 m;
-// +0.00 / +0.01% in 600 m), so that this is the model OrcaFlex solved. For diagnosis: MoorDyn
-// decks have no contact diameter, and the check above keeps the decks as they are.
+// +0.00 / +0.01% in 600 m; checked: a tenth of the 2% aim), so that this is the model OrcaFlex
+// solved. For diagnosis: MoorDyn decks have no contact diameter, and the check above keeps the
+// decks as they are.
 TEST(DynamicCases, OrcaFlexChainStaticTensionsOnTheContactDiameter) {
   for (const ChainCase& c : kChains) {
     Deck deck = chain_deck(c);
@@ -82,17 +89,15 @@ TEST(DynamicCases, OrcaFlexChainStaticTensionsOnTheContactDiameter) {
     env.depth -= lift;
     for (Point& p : deck.system.points)
       p.position.z() = std::max(p.position.z(), -env.depth);
-    const DynamicModel model(deck.system, deck.dynamics);
-    const DynamicState st = static_state(model);
-    const double fair = st.node_forces[0].back().norm() / 1e3,
-                 anchor = st.node_forces[0].front().norm() / 1e3;
+    const auto [fair, anchor] = static_end_tensions_kN(deck);
     std::printf(
         "OrcaFlex chain %s static, seabed and anchor %.3f m higher: fairlead %.1f kN (%+.2f%%), "
         "anchor %.1f kN (%+.2f%%)\n",
         c.name, lift, fair, 100 * (fair / c.fairlead_kN - 1), anchor,
         100 * (anchor / c.anchor_kN - 1));
-    EXPECT_NEAR(fair, c.fairlead_kN, 0.1 * kStaticFairleadRtol * c.fairlead_kN) << c.name;
-    EXPECT_NEAR(anchor, c.anchor_kN, 0.1 * kStaticFairleadRtol * c.anchor_kN) << c.name;
+    const double rtol = 0.1 * kStaticFairleadRtol;
+    EXPECT_NEAR(fair, c.fairlead_kN, rtol * c.fairlead_kN) << c.name;
+    EXPECT_NEAR(anchor, c.anchor_kN, rtol * c.anchor_kN) << c.name;
   }
 }
 
