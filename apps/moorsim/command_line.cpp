@@ -60,6 +60,21 @@ void add_environment_options(CLI::App* cmd, std::optional<double>& depth,
       "R", "a non-negative number", true);
 }
 
+// --dt-mooring and --tmax-ic of `run` and `simulate`: the deck's dtM and TmaxIC overridden.
+void add_dynamics_overrides(CLI::App* cmd, std::optional<double>& dt_mooring,
+                            std::optional<double>& tmax_ic) {
+  cmd->add_option_function<double>(
+         "--dt-mooring", [&dt_mooring](const double& v) { dt_mooring = v; },
+         "Mooring step dtM, s (>= 0; 0: automatic steps; overrides the deck's dtM)")
+      ->type_name("DT")
+      ->check(finite_number_check("a number >= 0", [](double v) { return v >= 0.0; }));
+  cmd->add_option_function<double>(
+         "--tmax-ic", [&tmax_ic](const double& v) { tmax_ic = v; },
+         "Longest initial dynamic relaxation, s (>= 0; 0: none; overrides the deck's TmaxIC)")
+      ->type_name("T")
+      ->check(finite_number_check("a number >= 0", [](double v) { return v >= 0.0; }));
+}
+
 }  // namespace
 
 CLI::App* add_statics_command(CLI::App& app, StaticsArguments& args) {
@@ -121,6 +136,7 @@ CLI::App* add_run_command(CLI::App& app, RunArguments& args) {
          "--vtk", args.vtk_directory,
          "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into DIR")
       ->type_name("DIR");
+  add_dynamics_overrides(cmd, args.dt_mooring, args.tmax_ic);
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");
   return cmd;
 }
@@ -169,6 +185,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArguments& args) {
                 "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into "
                 "<DIR>/vtk");
   add_environment_options(cmd, args.depth, args.gravity, args.water_density, false);
+  add_dynamics_overrides(cmd, args.dt_mooring, args.tmax_ic);
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");
   return cmd;
 }

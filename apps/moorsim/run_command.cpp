@@ -161,6 +161,8 @@ int run_run_command(const RunArguments& args) {
   RunSettings settings;
   settings.format = output_format_from_option(args.format);
   settings.vtk_directory = args.vtk_directory;
+  settings.mooring_step = args.dt_mooring;
+  settings.relaxation_time = args.tmax_ic;
   ProgressBar bar(progress_wanted(args.quiet), "moorsim run");
   bool stepped = false;  // a coupling step completed, so the output file is this run's
   settings.progress = [&bar, &stepped](double fraction) {

@@ -20,10 +20,12 @@ namespace moorsim::cli {
 
 /// The command line of `moorsim run`, as parsed.
 struct RunArguments {
-  std::string driver;          ///< path of the driver file (md_driver.inp)
-  std::string format = "out";  ///< --format: "out" (MoorDyn .MD.out) or "csv"
-  std::string vtk_directory;   ///< --vtk DIR: VTK snapshots into DIR ("" : none)
-  bool quiet = false;          ///< --quiet: no progress bar, no summary on stdout
+  std::string driver;                ///< path of the driver file (md_driver.inp)
+  std::string format = "out";        ///< --format: "out" (MoorDyn .MD.out) or "csv"
+  std::string vtk_directory;         ///< --vtk DIR: VTK snapshots into DIR ("" : none)
+  std::optional<double> dt_mooring;  ///< --dt-mooring DT: the deck's dtM overridden (0: automatic)
+  std::optional<double> tmax_ic;  ///< --tmax-ic T: the deck's TmaxIC overridden (0: no relaxation)
+  bool quiet = false;             ///< --quiet: no progress bar, no summary on stdout
 };
 
 /// Adds the `run` subcommand to `app`; parsing fills `args`. Returns the subcommand. Defined in

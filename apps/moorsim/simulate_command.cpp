@@ -34,6 +34,8 @@ fs::path output_directory(const std::string& option) {
 int run_simulate_command(const SimulateArguments& args) {
   RunSettings run;
   run.format = output_format_from_option(args.format);
+  run.mooring_step = args.dt_mooring;
+  run.relaxation_time = args.tmax_ic;
   const fs::path dir = output_directory(args.out_directory);
   const std::string stem = fs::path(args.deck).stem().string();
   const char* extension = run.format == OutputFormat::Csv ? ".MD.csv" : ".MD.out";

@@ -24,6 +24,8 @@ struct SimulateArguments {
   std::optional<double> depth;           ///< --depth M: water depth, m
   std::optional<double> gravity;         ///< --gravity G: m/s^2
   std::optional<double> water_density;   ///< --density R: kg/m^3
+  std::optional<double> dt_mooring;      ///< --dt-mooring DT: the deck's dtM (0: automatic steps)
+  std::optional<double> tmax_ic;         ///< --tmax-ic T: the deck's TmaxIC (0: no relaxation)
   bool quiet = false;                    ///< --quiet: no progress bar, no summary on stdout
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct RunSettings {
   /// Node files: one time series per line whose deck asks for node outputs (LineOutputs), beside
   /// the main output as `<root>.Line<id>.out`.
   bool node_files = true;
+  /// Overrides of the deck's dynamics options (unset: the deck's): the mooring step dtM, s (0:
+  /// automatic steps), and the longest dynamic relaxation TmaxIC, s (0: none). InputError for a
+  /// negative or non-finite value.
+  std::optional<double> mooring_step;
+  std::optional<double> relaxation_time;
 };
 
 /// What a run produced.

@@ -214,6 +214,27 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   return result;
 }
 
+// The run's overrides of the deck's dynamics options (RunSettings::mooring_step and
+// relaxation_time).
+void apply_overrides(Deck& deck, const RunSettings& settings) {
+  DynamicsOptions& o = deck.dynamics;
+  if (settings.mooring_step) {
+    const double dtm = *settings.mooring_step;
+    if (!std::isfinite(dtm) || dtm < 0.0)
+      throw InputError(fmt::format("--dt-mooring must be 0 (automatic) or positive, got {}", dtm));
+    o.auto_time_step = dtm == 0.0;
+    if (dtm > 0.0) o.time_step = dtm;
+  }
+  if (settings.relaxation_time) {
+    const double tmax = *settings.relaxation_time;
+    if (!std::isfinite(tmax) || tmax < 0.0)
+      throw InputError(
+          fmt::format("--tmax-ic must be 0 (no relaxation) or positive, got {}", tmax));
+    o.ic_max_time = tmax;
+  }
+  o.validate();
+}
+
 }  // namespace
 
 SimulationResult run_driver(const std::string& driver_path, const RunSettings& settings) {
@@ -223,6 +244,7 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
   read.gravity = drv.gravity;
   read.water_density = drv.water_density;
   Deck deck = read_deck(drv.deck_path, read);
+  apply_overrides(deck, settings);
   deck.dynamics.moordyn_straight_start = true;  // reproduce the reference driver's initial shapes
   std::vector<int> coupled;
   for (std::size_t i = 0; i < deck.system.points.size(); ++i) {
@@ -319,7 +341,8 @@ SimulationResult simulate_deck(const std::string& deck_path, const SimulateSetti
   if (!(s.dt_coupling > 0.0) || !std::isfinite(s.dt_coupling)) {
     throw InputError(fmt::format("--dt-coupling must be positive, got {}", s.dt_coupling));
   }
-  const Deck deck = read_deck(deck_path, s.read);
+  Deck deck = read_deck(deck_path, s.read);
+  apply_overrides(deck, run);
   std::vector<int> coupled;
   for (std::size_t i = 0; i < deck.system.points.size(); ++i) {
     if (deck.system.points[i].kind == PointKind::Vessel) coupled.push_back(static_cast<int>(i));

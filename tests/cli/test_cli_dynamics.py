@@ -191,13 +191,13 @@ def test_help_lists_the_options(exe):
 
     proc = run(exe, "run", "--help")
     assert proc.returncode == EXIT_SUCCESS, describe(proc)
-    for option in ("DRIVER", "--format", "--vtk", "--quiet"):
+    for option in ("DRIVER", "--format", "--vtk", "--dt-mooring", "--tmax-ic", "--quiet"):
         assert option in proc.stdout, option
 
     proc = run(exe, "simulate", "--help")
     assert proc.returncode == EXIT_SUCCESS, describe(proc)
     for option in ("DECK", "--tmax", "--dt-coupling", "--motion", "--interpolation", "--ramp", "--out", "--format",
-                   "--vtk", "--depth", "--gravity", "--density", "--quiet"):
+                   "--vtk", "--depth", "--gravity", "--density", "--dt-mooring", "--tmax-ic", "--quiet"):
         assert option in proc.stdout, option
 
 
@@ -248,6 +248,26 @@ def test_run_csv_has_the_same_numbers(exe, md_case5_short):
     np.testing.assert_allclose(csv[:, 0], out[:, 0], rtol=0, atol=5e-5)
     np.testing.assert_allclose(out[:, 1], csv[:, 1], rtol=OUT_FORMAT_RTOL, atol=0)
     assert (md_case5_short / "driver.MD.Line1.csv").is_file()
+
+
+def test_run_and_simulate_override_dtm_and_tmaxic(exe, md_case5_short, oc3_deck, tmp_path):
+    # run: the deck's dtM (md_case5: 1 ms) replaced; the summary reports the step taken.
+    proc = run(exe, "run", "md_driver.inp", cwd=md_case5_short)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    assert "mooring step dtM: 0.001 s" in proc.stdout, proc.stdout
+    _, _, deck_run = read_moordyn_out(md_case5_short / "driver.MD.out")
+    proc = run(exe, "run", "md_driver.inp", "--dt-mooring", 0.0005, cwd=md_case5_short)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    assert "mooring step dtM: 0.0005 s" in proc.stdout, proc.stdout
+    _, _, finer = read_moordyn_out(md_case5_short / "driver.MD.out")
+    assert finer.shape == deck_run.shape and not np.array_equal(finer[:, 1], deck_run[:, 1])
+    np.testing.assert_allclose(finer[:, 1], deck_run[:, 1], rtol=1e-2)
+    # simulate: OC3 relaxes for 42 s by its deck; --tmax-ic 0 starts on the catenary shapes, and
+    # --dt-mooring 0 asks for automatic steps.
+    proc = run(exe, "simulate", oc3_deck, "--tmax", 0.1, "--dt-coupling", 0.01, "--out", tmp_path / "a",
+               "--tmax-ic", 0, "--dt-mooring", 0)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    assert "no dynamic relaxation" in proc.stdout and "mooring step dtM: 0.0025 s" in proc.stdout, proc.stdout
 
 
 def test_run_vtk(exe, md_case5_short, tmp_path):
@@ -463,6 +483,8 @@ def test_simulate_diverging_keeps_the_rows(exe, oc3_deck, tmp_path):
         (["--tmax", 1, "--dt-coupling", 0.01, "--interpolation", "cubic"], "--interpolation"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--ramp", -2], "--ramp"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--ramp", "inf"], "--ramp"),
+        (["--tmax", 1, "--dt-coupling", 0.01, "--dt-mooring", -0.001], "--dt-mooring"),
+        (["--tmax", 1, "--dt-coupling", 0.01, "--tmax-ic", "nan"], "--tmax-ic"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--depth", -3], "--depth"),
         (["--tmax", 1, "--dt-coupling", 0.01, "--frobnicate"], "--frobnicate"),
     ],
@@ -478,6 +500,7 @@ def test_simulate_bad_options(exe, oc3_deck, tmp_path, args, needle):
 def test_run_bad_options(exe, md_case5):
     assert_bad_input(run(exe, "run", "md_driver.inp", "--format", "xml", cwd=md_case5), "--format")
     assert_bad_input(run(exe, "run", cwd=md_case5), "DRIVER")
+    assert_bad_input(run(exe, "run", "md_driver.inp", "--tmax-ic", -1, cwd=md_case5), "--tmax-ic")
     assert not (md_case5 / "driver.MD.out").exists()
 
 
