@@ -15,7 +15,6 @@
 #include <iterator>
 #include <limits>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "moorsim/moorsim.h"
@@ -367,13 +366,17 @@ TEST(CApi, DynamicsOptionsOverrideTheDeck) {
   System s;
   init(s.h);
   run_steps(s.h, 2);
-  for (const auto& [name, value, needle] :
-       {std::tuple{"dtM", -1.0, "dtM"}, std::tuple{"TmaxIC", -2.0, "TmaxIC"},
-        std::tuple{"threshIC", 0.0, "threshIC"},
-        std::tuple{"dtOut", 1.0, "unknown dynamics option"}, std::tuple{"dtM", kNaN, "value"}}) {
-    const Outcome o = run([&] { return moorsim_dynamics_set_option(s.h, name, value); });
-    EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << name;
-    EXPECT_NE(o.message.find(needle), std::string::npos) << o.message;
+  struct Bad {
+    const char* name;
+    double value;
+    const char* needle;
+  };
+  for (const Bad& bad :
+       {Bad{"dtM", -1.0, "dtM"}, Bad{"TmaxIC", -2.0, "TmaxIC"}, Bad{"threshIC", 0.0, "threshIC"},
+        Bad{"dtOut", 1.0, "unknown dynamics option"}, Bad{"dtM", kNaN, "value"}}) {
+    const Outcome o = run([&] { return moorsim_dynamics_set_option(s.h, bad.name, bad.value); });
+    EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT) << bad.name;
+    EXPECT_NE(o.message.find(bad.needle), std::string::npos) << o.message;
   }
   double t = 0;
   EXPECT_EQ(moorsim_dynamics_time(s.h, &t), MOORSIM_OK) << "the dynamic state is kept";
