@@ -537,9 +537,7 @@ int moorsim_dynamics_set_option(moorsim_system* system, const char* name, double
     moorsim::DynamicsOptions o = s.deck.dynamics;
     using moorsim::detail::iequals;
     if (iequals(option, "dtM")) {
-      // As in a deck: 0 asks for automatic steps.
-      o.auto_time_step = value == 0.0;
-      if (value != 0.0) o.time_step = value;
+      o.set_mooring_step(value);  // as in a deck: 0 asks for automatic steps
     } else if (iequals(option, "TmaxIC")) {
       o.ic_max_time = value;
     } else if (iequals(option, "dtIC")) {

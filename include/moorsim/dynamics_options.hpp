@@ -75,6 +75,13 @@ struct DynamicsOptions {
   int newton_max_iterations = 8;  ///< GenAlpha: Newton iterations per step before the step halves
   int max_step_halvings = 12;     ///< GenAlpha: halvings of a failing step before SolverError
 
+  /// Sets dtM as a deck gives it: 0 asks for automatic steps (auto_time_step; time_step stays the
+  /// first step GenAlpha tries), any other value is the fixed step (checked by validate()).
+  void set_mooring_step(double dtm) {
+    auto_time_step = dtm == 0.0;
+    if (!auto_time_step) time_step = dtm;
+  }
+
   /// Throws InputError naming the violated constraint.
   void validate() const;
 };

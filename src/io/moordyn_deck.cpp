@@ -945,13 +945,7 @@ void apply_option(const Row& row, std::string_view value, std::string_view name,
   DynamicsOptions& d = deck.dynamics;
   switch (spec.target) {
     case Target::TimeStep:
-      // 0: automatic step (DynamicsOptions::auto_time_step); the default dtM stays as the first
-      // step GenAlpha tries.
-      if (v == 0.0) {
-        d.auto_time_step = true;
-      } else {
-        d.time_step = v;
-      }
+      d.set_mooring_step(v);  // 0: automatic steps
       break;
     case Target::SeabedStiffness:
       require(v >= 0.0, "non-negative");

@@ -222,8 +222,7 @@ void apply_overrides(Deck& deck, const RunSettings& settings) {
     const double dtm = *settings.mooring_step;
     if (!std::isfinite(dtm) || dtm < 0.0)
       throw InputError(fmt::format("--dt-mooring must be 0 (automatic) or positive, got {}", dtm));
-    o.auto_time_step = dtm == 0.0;
-    if (dtm > 0.0) o.time_step = dtm;
+    o.set_mooring_step(dtm);
   }
   if (settings.relaxation_time) {
     const double tmax = *settings.relaxation_time;

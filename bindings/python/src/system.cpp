@@ -465,10 +465,7 @@ Raises:
              std::optional<double> thresh_ic) {
             auto data = std::make_shared<SystemData>(s);
             DynamicsOptions& o = data->deck.dynamics;
-            if (dt_m) {
-              o.auto_time_step = *dt_m == 0.0;  // as in a deck: 0 asks for automatic steps
-              if (*dt_m != 0.0) o.time_step = *dt_m;
-            }
+            if (dt_m) o.set_mooring_step(*dt_m);  // as in a deck: 0 asks for automatic steps
             if (tmax_ic) o.ic_max_time = *tmax_ic;
             if (dt_ic) o.ic_check_interval = *dt_ic;
             if (cd_scale_ic) o.ic_drag_scale = *cd_scale_ic;
