@@ -90,14 +90,7 @@ TEST(LumpedMassValidation, TautLineLongitudinalFrequency) {
 
 // A line hanging between two points 100 m apart at one height, in vacuum (no water), L = 120 m: the
 // lumped-mass static shape converges to the elastic catenary as N grows.
-testing::TautLine sag_case() {
-  testing::TautLine c;
-  c.span = 100.0;
-  c.length = 120.0;
-  c.ea = 1e9;
-  c.gravity = 9.80665;
-  return c;
-}
+const testing::TautLine kSagCase{.length = 120.0, .span = 100.0, .ea = 1e9, .gravity = 9.80665};
 
 std::string fmt_ratio(double r) {
   char buf[64];
@@ -122,7 +115,7 @@ double lumped_mass_sag(testing::TautLine c, int segments) {
 }
 
 TEST(LumpedMassValidation, VacuumCatenarySagConvergesAsNGrows) {
-  const testing::TautLine c = sag_case();
+  const testing::TautLine& c = kSagCase;
   CatenaryProblem p;
   p.horizontal_span = c.span;
   p.vertical_span = 0.0;
@@ -194,7 +187,6 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
   }
 }
 
-
 // The sloped-seabed catenary of ../shared/validation/README.md with the lumped-mass model (N = 100,
 // seabed contact normal to the plane): end forces within 0.5% of the exact figures.
 TEST(LumpedMassValidation, SlopedSeabedLine) {
@@ -241,7 +233,6 @@ TEST(LumpedMassValidation, SlopedSeabedLine) {
   EXPECT_NEAR(fa.norm(), std::hypot(670.840172, 118.287222),
               kRtol * std::hypot(670.840172, 118.287222));
 }
-
 
 // A chain lying straight on a flat seabed along x, 100 m, N = 50, no drag (to isolate the
 // friction).
@@ -358,7 +349,6 @@ TEST(LumpedMassValidation, StaticFrictionHoldsASmallerPull) {
     }
   }
 }
-
 
 // A gridded seabed that describes the same 10-degree plane gives the same static line as the plane
 // itself.

@@ -33,17 +33,10 @@ constexpr double kPairRtol = 1e-6;
 // A straight line between two fixed points, stretched by 1%, in water without gravity (1e-12 m/s^2,
 // so no sag and no buoyancy), with different normal and axial added-mass coefficients so that each
 // direction's mass per length is tested.
-testing::TautLine taut_line() {
-  testing::TautLine t;
-  t.ca = 1.0;
-  t.ca_axial = 0.5;
-  t.density = 1025.0;
-  t.segments = 50;
-  return t;
-}
+const testing::TautLine kTautLine{.ca = 1.0, .ca_axial = 0.5, .density = 1025.0, .segments = 50};
 
 TEST(ModesValidation, TautLineFrequenciesMatchEquations1And2) {
-  const testing::TautLine t = taut_line();
+  const testing::TautLine& t = kTautLine;
   DynamicsOptions o;
   o.ic_max_time = 0.0;
   const DynamicModel model(testing::taut_line_system(t), o);
@@ -109,7 +102,7 @@ TEST(ModesValidation, TautLineFrequenciesMatchEquations1And2) {
 // mu with k_n = n pi / L (L the stretched length, mu the transverse mass per stretched length).
 // EI is chosen so that bending raises f_5 by 11% over eq. 1: the test tells a beam from a string.
 TEST(ModesValidation, TautLineWithBendingStiffnessMatchesTheTensionedBeam) {
-  const testing::TautLine t = taut_line();
+  const testing::TautLine& t = kTautLine;
   constexpr double kBendingStiffness = 1.0e6;  // N m^2
   System s = testing::taut_line_system(t);
   s.line_types[0].bending_stiffness = kBendingStiffness;
