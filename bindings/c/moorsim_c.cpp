@@ -535,23 +535,7 @@ int moorsim_dynamics_set_option(moorsim_system* system, const char* name, double
     const std::string_view option(need(name, "name"));
     need_finite(value, "value");
     moorsim::DynamicsOptions o = s.deck.dynamics;
-    using moorsim::detail::iequals;
-    if (iequals(option, "dtM")) {
-      o.set_mooring_step(value);  // as in a deck: 0 asks for automatic steps
-    } else if (iequals(option, "TmaxIC")) {
-      o.ic_max_time = value;
-    } else if (iequals(option, "dtIC")) {
-      o.ic_check_interval = value;
-    } else if (iequals(option, "CdScaleIC")) {
-      o.ic_drag_scale = value;
-    } else if (iequals(option, "threshIC")) {
-      o.ic_threshold = value;
-    } else {
-      fail(MOORSIM_ERROR_INPUT,
-           fmt::format(
-               "unknown dynamics option '{}' (known: dtM, TmaxIC, dtIC, CdScaleIC, threshIC)",
-               option));
-    }
+    o.set(option, value);
     o.validate();  // InputError naming the violated constraint; the handle is unchanged
     s.deck.dynamics = o;
     s.model.reset();

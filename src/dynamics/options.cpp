@@ -1,10 +1,36 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "moorsim/dynamics_options.hpp"
 
 namespace moorsim {
+
+void DynamicsOptions::set(std::string_view moordyn_name, double value) {
+  const auto is = [moordyn_name](std::string_view name) {
+    return std::ranges::equal(moordyn_name, name, [](char a, char b) {
+      return std::tolower(static_cast<unsigned char>(a)) ==
+             std::tolower(static_cast<unsigned char>(b));
+    });
+  };
+  if (is("dtM")) {
+    set_mooring_step(value);
+  } else if (is("TmaxIC")) {
+    ic_max_time = value;
+  } else if (is("dtIC")) {
+    ic_check_interval = value;
+  } else if (is("CdScaleIC")) {
+    ic_drag_scale = value;
+  } else if (is("threshIC")) {
+    ic_threshold = value;
+  } else {
+    throw InputError(
+        fmt::format("unknown dynamics option '{}' (known: dtM, TmaxIC, dtIC, CdScaleIC, threshIC)",
+                    moordyn_name));
+  }
+}
 
 void DynamicsOptions::validate() const {
   const auto positive = [](const char* name, double v) {

@@ -218,20 +218,9 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
 // relaxation_time).
 void apply_overrides(Deck& deck, const RunSettings& settings) {
   DynamicsOptions& o = deck.dynamics;
-  if (settings.mooring_step) {
-    const double dtm = *settings.mooring_step;
-    if (!std::isfinite(dtm) || dtm < 0.0)
-      throw InputError(fmt::format("--dt-mooring must be 0 (automatic) or positive, got {}", dtm));
-    o.set_mooring_step(dtm);
-  }
-  if (settings.relaxation_time) {
-    const double tmax = *settings.relaxation_time;
-    if (!std::isfinite(tmax) || tmax < 0.0)
-      throw InputError(
-          fmt::format("--tmax-ic must be 0 (no relaxation) or positive, got {}", tmax));
-    o.ic_max_time = tmax;
-  }
-  o.validate();
+  if (settings.mooring_step) o.set_mooring_step(*settings.mooring_step);
+  if (settings.relaxation_time) o.ic_max_time = *settings.relaxation_time;
+  o.validate();  // InputError naming dtM or TmaxIC
 }
 
 }  // namespace

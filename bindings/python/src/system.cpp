@@ -465,11 +465,11 @@ Raises:
              std::optional<double> thresh_ic) {
             auto data = std::make_shared<SystemData>(s);
             DynamicsOptions& o = data->deck.dynamics;
-            if (dt_m) o.set_mooring_step(*dt_m);  // as in a deck: 0 asks for automatic steps
-            if (tmax_ic) o.ic_max_time = *tmax_ic;
-            if (dt_ic) o.ic_check_interval = *dt_ic;
-            if (cd_scale_ic) o.ic_drag_scale = *cd_scale_ic;
-            if (thresh_ic) o.ic_threshold = *thresh_ic;
+            for (const auto& [name, value] :
+                 {std::pair{"dtM", dt_m}, std::pair{"TmaxIC", tmax_ic}, std::pair{"dtIC", dt_ic},
+                  std::pair{"CdScaleIC", cd_scale_ic}, std::pair{"threshIC", thresh_ic}}) {
+              if (value) o.set(name, *value);
+            }
             o.validate();
             return data;
           },
