@@ -16,6 +16,21 @@ option(MOORSIM_FUZZ_EDGES_ONLY "With MOORSIM_BUILD_FUZZ: coverage by edge counte
 set(MOORSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter for the Python and CLI tests (Debian's, which sees the apt packages)")
 
+option(MOORSIM_CCACHE "Compile through ccache when it is installed (its cache in the user's cache directory, shared by every clone)" ON)
+if(MOORSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(MOORSIM_CCACHE_PROGRAM ccache)
+  if(MOORSIM_CCACHE_PROGRAM)
+    # base_dir: paths below the clone's parent folder are hashed relative to the build folder, so that clones at
+    # other paths (CI's fresh clone, git worktrees) hit the same cache entries. The sloppiness lets the test
+    # programs' precompiled header be cached (pch_defines, time_macros) and reused (include_file_mtime/ctime).
+    get_filename_component(_moorsim_ccache_base "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+    set(_moorsim_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${_moorsim_ccache_base}
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${MOORSIM_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${_moorsim_launcher})
+    set(CMAKE_C_COMPILER_LAUNCHER ${_moorsim_launcher})
+  endif()
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

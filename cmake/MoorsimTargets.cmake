@@ -72,8 +72,6 @@ function(moorsim_test_settings name)
   # compute much in their own code run slower for it (module_test's eigenvalue check under the sanitizers: 23 s),
   # less than the build gains.
   target_compile_options(${name} PRIVATE -O0)
-  target_compile_definitions(${name} PRIVATE
-    MOORSIM_SHARED_DIR="${MOORSIM_SHARED_DIR}" MOORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
 # moorsim_add_test(NAME SOURCES ... DEPS ...): one GoogleTest program registered with CTest.

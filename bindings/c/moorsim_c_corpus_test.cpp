@@ -9,7 +9,9 @@
 #include <fstream>
 #include <map>
 #include <string>
+
 #include <vector>
+#include "support/paths.hpp"
 
 #include "moorsim/moorsim.h"
 #include "support/pattern.hpp"
@@ -31,7 +33,7 @@ std::map<std::string, int> expected_lines(const fs::path& readme) {
 }
 
 TEST(CApiCorpus, EveryMalformedDeckGivesAnInputErrorWithFileAndLine) {
-  const fs::path data = fs::path(MOORSIM_SOURCE_DIR) / "tests" / "data";
+  const fs::path data = fs::path(moorsim::testing::source_dir()) / "tests" / "data";
   int decks = 0;
   for (const char* folder : {"map/malformed", "moordyn/malformed"}) {
     const fs::path dir = data / folder;

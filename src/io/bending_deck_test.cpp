@@ -16,6 +16,7 @@
 #include "moorsim/dynamics.hpp"
 #include "moorsim/io.hpp"
 #include "moorsim/simulation.hpp"
+#include "support/paths.hpp"
 
 namespace moorsim {
 namespace {
@@ -118,7 +119,8 @@ TEST(BendingDeck, SimulateTurnsAClampedVesselEndWithTheVesselMotion) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / "moorsim_bending_simulate";
   fs::create_directories(dir);
-  const fs::path riser = fs::path(MOORSIM_SOURCE_DIR) / "tests/data/moordyn/clamped_riser.dat";
+  const fs::path riser =
+      fs::path(moorsim::testing::source_dir()) / "tests/data/moordyn/clamped_riser.dat";
   std::string text;
   {
     std::ifstream in(riser);
@@ -175,9 +177,9 @@ TEST(BendingDeck, SimulateTurnsAClampedVesselEndWithTheVesselMotion) {
 // evaluation held the orientations of the step's start: a step that turns the vessel must give the
 // moments and forces of a fresh evaluation at its end (they lagged one step before).
 TEST(BendingDeck, GenAlphaAtRhoZeroGivesTheOutputsOfTheTurnedEnd) {
-  Deck deck =
-      read_deck((std::filesystem::path(MOORSIM_SOURCE_DIR) / "tests/data/moordyn/clamped_riser.dat")
-                    .string());
+  Deck deck = read_deck((std::filesystem::path(moorsim::testing::source_dir()) /
+                         "tests/data/moordyn/clamped_riser.dat")
+                            .string());
   deck.dynamics.scheme = TimeScheme::GenAlpha;
   deck.dynamics.rho_infinity = 0.0;
   deck.dynamics.time_step = 0.01;

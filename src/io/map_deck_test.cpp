@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 constexpr double kReadTol = 1e-12;
 constexpr double kRotatedTol = 1e-9;
 
-const std::string kShared = MOORSIM_SHARED_DIR;
+const std::string kShared = moorsim::testing::shared_dir();
 const std::string kData = moorsim::testing::source_path("tests/data/map");
 const std::string kOc3 = kShared + "/validation/map/OC3Hywind_MAP.dat";
 const std::string kOc4 = kShared + "/validation/map/OC4DeepCwindSemi_MAP.dat";

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "support/paths.hpp"
+
 namespace moorsim::testing {
 
 struct CsvTable {
@@ -56,11 +58,11 @@ inline std::string joined_path(const char* root, const std::string& relative) {
 }
 /// Path of a file in ../shared (the folder beside the project root).
 inline std::string shared_path(const std::string& relative) {
-  return joined_path(MOORSIM_SHARED_DIR, relative);
+  return joined_path(shared_dir(), relative);
 }
 /// Path of a file in the project.
 inline std::string source_path(const std::string& relative) {
-  return joined_path(MOORSIM_SOURCE_DIR, relative);
+  return joined_path(source_dir(), relative);
 }
 
 }  // namespace moorsim::testing
