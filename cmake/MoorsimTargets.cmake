@@ -74,18 +74,46 @@ function(moorsim_test_settings name)
   target_compile_options(${name} PRIVATE -O0)
 endfunction()
 
-# moorsim_add_test(NAME SOURCES ... DEPS ...): one GoogleTest program registered with CTest.
+# moorsim_add_test(NAME SOURCES ... DEPS ... LABELS ... [GROUP G]): GoogleTest sources registered with CTest. With
+# GROUP (and MOORSIM_TEST_GROUPS), the sources join one test program per group, moorsim_G_tests, rather than a
+# program of their own: fewer programs to link and to list in two builds (each link of a test program against the
+# libraries took 2-4 s), and fewer to relink after an edit of a library. Every group's sources share its labels.
+# Without GROUP (a test that replaces operator new, or needs a process of its own), NAME is its own program.
 function(moorsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
-  moorsim_test_settings(${name})
-  if(MOORSIM_TEST_PCH)
-    target_precompile_headers(${name} REUSE_FROM moorsim_test_pch)
-  endif()
+  cmake_parse_arguments(ARG "" "GROUP" "SOURCES;DEPS;LABELS" ${ARGN})
   # gtest_discover_tests cannot pass a list in PROPERTIES (it splits "validation;nosan" into a label
   # and a stray property), so several labels are joined into one, "validation_nosan": ctest's -L and
   # -LE match labels as regular expressions, so "-L validation" and "-LE nosan" both still select it.
   list(JOIN ARG_LABELS "_" _labels)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${_labels}")
+  if(ARG_GROUP AND MOORSIM_TEST_GROUPS)
+    set(_target moorsim_${ARG_GROUP}_tests)
+    if(NOT TARGET ${_target})
+      moorsim_add_test_program(${_target} "${_labels}")
+      set_property(GLOBAL PROPERTY MOORSIM_TEST_GROUP_LABELS_${ARG_GROUP} "${_labels}")
+    else()
+      get_property(_group_labels GLOBAL PROPERTY MOORSIM_TEST_GROUP_LABELS_${ARG_GROUP})
+      if(NOT _group_labels STREQUAL _labels)
+        message(FATAL_ERROR "moorsim_add_test(${name}): labels '${_labels}' differ from group ${ARG_GROUP}'s "
+                            "'${_group_labels}'")
+      endif()
+    endif()
+    list(TRANSFORM ARG_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+    target_sources(${_target} PRIVATE ${ARG_SOURCES})
+    target_link_libraries(${_target} PRIVATE ${ARG_DEPS})
+  else()
+    moorsim_add_test_program(${name} "${_labels}" ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  endif()
+endfunction()
+
+# moorsim_add_test_program(NAME LABELS SOURCES...): the test executable itself. Its test cases are listed when ctest
+# starts (DISCOVERY_MODE PRE_TEST), not by running every program at the end of its build.
+function(moorsim_add_test_program name labels)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  moorsim_test_settings(${name})
+  if(MOORSIM_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM moorsim_test_pch)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${labels}")
 endfunction()

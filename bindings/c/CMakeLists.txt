@@ -23,11 +23,11 @@ install(TARGETS moorsim_c EXPORT moorsimTargets
 
 if(MOORSIM_BUILD_TESTS)
   # GoogleTest driving the C functions through the C header only.
-  moorsim_add_test(moorsim_c_test SOURCES moorsim_c_test.cpp DEPS moorsim_c moorsim_options LABELS unit)
+  moorsim_add_test(moorsim_c_test SOURCES moorsim_c_test.cpp DEPS moorsim_c moorsim_options LABELS unit GROUP c_api)
   # The C API against the C++ API it wraps (also linked here, a second copy beside the hidden one
   # inside libmoorsim_c): vessel orientations of a clamped riser.
   moorsim_add_test(moorsim_c_orientation_test SOURCES moorsim_c_orientation_test.cpp
-                   DEPS moorsim_c moorsim_io moorsim_module moorsim_options LABELS unit)
+                   DEPS moorsim_c moorsim_io moorsim_module moorsim_options LABELS unit GROUP c_api)
   moorsim_add_test(moorsim_c_corpus_test SOURCES moorsim_c_corpus_test.cpp DEPS moorsim_c moorsim_options
-                   LABELS unit)
+                   LABELS unit GROUP c_api)
 endif()

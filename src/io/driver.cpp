@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -199,6 +200,19 @@ class DriverParser {
     return v;
   }
 
+  // Gravity and density may be 0 in a driver file, as MoorDyn's driver allows (r-test
+  // md_viscoelastic runs in vacuum without weight); the model decides what it can simulate.
+  double non_negative(const std::string& key, std::string_view display,
+                      std::string_view unit) const {
+    const ValueRow& row = require(key, display);
+    const double v = number(row, display);
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw InputError(at(row.line),
+                       fmt::format("{} must be >= 0 {} and finite, got {}", display, unit, v));
+    }
+    return v;
+  }
+
   std::string text_value(const std::string& key, std::string_view display) const {
     const ValueRow& row = require(key, display);
     if (row.value.empty()) throw InputError(at(row.line), fmt::format("{} is empty", display));
@@ -207,8 +221,8 @@ class DriverParser {
 
   void read_values(DriverFile& d) const {
     const fs::path folder = fs::path(path_).parent_path();
-    d.gravity = positive("gravity", "Gravity", "m/s^2");
-    d.water_density = positive("rhow", "rhoW", "kg/m^3");
+    d.gravity = non_negative("gravity", "Gravity", "m/s^2");
+    d.water_density = non_negative("rhow", "rhoW", "kg/m^3");
     d.depth = positive("wtrdpth", "WtrDpth", "m");
     d.deck_path = resolve(folder, text_value("mdinputfile", "MDInputFile"));
     d.out_root = text_value("outrootname", "OutRootName");

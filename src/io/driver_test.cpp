@@ -44,8 +44,11 @@ struct RealDriver {
   InputsMode mode;
   const char* inputs;  // file name of InputsFile, "" for none
   double surge;
-  double pitch;        // rad
-  bool angle_warning;  // the unit row gives neither (deg) nor (rad)
+  double pitch;                 // rad
+  bool angle_warning;           // the unit row gives neither (deg) nor (rad)
+  double gravity = 9.80665;     // m/s^2
+  double water_density = 1025;  // kg/m^3
+  const char* seastate = "";    // file name of SeaStateFile, "" for none
 };
 
 const RealDriver kRealDrivers[] = {
@@ -61,6 +64,26 @@ const RealDriver kRealDrivers[] = {
      0.0, 0.0, false},
     {"md_case5/md_driver.inp", 200.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
      0.0, 0.0, false},
+    // The cases with bodies, rods, waves, line failure, viscoelastic lines and VIV (issues 18-21):
+    // their drivers are read now, their decks when those features exist.
+    {"md_BodiesAndRods/md_driver.inp", 70.0, "moordyn.dat", "driver", 60.0, 0.0001,
+     InputsMode::Fixed, "", 0.0, 0.0, false},
+    {"md_float/md_driver.inp", 6.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
+     0.0, 0.0, false},
+    {"md_horizontal/md_driver.inp", 75.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed,
+     "", 0.0, 0.0, false},
+    {"md_vertical/md_driver.inp", 75.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
+     0.0, 0.0, false},
+    {"md_no_line/md_driver.inp", 20.0, "moordyn.dat", "driver", 60.0, 0.001, InputsMode::Fixed, "",
+     0.0, 0.0, false},
+    {"md_lineFail/md_driver.inp", 215.0, "moordyn.dat", "driver", 20.0, 0.001, InputsMode::Fixed,
+     "", 0.0, 0.0, false},
+    {"md_viscoelastic/md_driver.inp", 200.0, "moordyn.dat", "driver", 200.0, 0.01,
+     InputsMode::TimeSeries, "ptfm_motions.dat", 0.0, 0.0, false, 0.0, 0.0},
+    {"md_waterkin2/md_driver.inp", 600.0, "moordyn.dat", "driver", 6.0, 0.001, InputsMode::Fixed,
+     "", 0.0, 0.0, false, 9.80665, 1025.0, "SeaState.dat"},
+    {"md_VIV/md_driver.inp", 10.0, "moordyn.dat", "driver", 30.0, 0.001, InputsMode::Fixed, "", 0.0,
+     0.0, false, 9.80665, 1000.0},
 };
 
 TEST(MdDriver, ReadsEveryRtestDriverFile) {
@@ -72,8 +95,8 @@ TEST(MdDriver, ReadsEveryRtestDriverFile) {
     covered.insert(fs::path(path).lexically_normal().string());
     const DriverFile d = read_md_driver(path);
     EXPECT_EQ(d.path, path);
-    EXPECT_NEAR(d.gravity, 9.80665, kReadTol);
-    EXPECT_NEAR(d.water_density, 1025.0, kReadTol);
+    EXPECT_NEAR(d.gravity, r.gravity, kReadTol);
+    EXPECT_NEAR(d.water_density, r.water_density, kReadTol);
     EXPECT_NEAR(d.depth, r.depth, kReadTol);
     EXPECT_EQ(d.deck_path, (folder / r.deck).string());
     EXPECT_TRUE(fs::exists(d.deck_path)) << d.deck_path;
@@ -88,7 +111,11 @@ TEST(MdDriver, ReadsEveryRtestDriverFile) {
       EXPECT_EQ(d.inputs_path, (folder / r.inputs).string());
     }
     EXPECT_EQ(d.turbines, 0);
-    EXPECT_EQ(d.seastate_path, "");
+    if (std::string(r.seastate).empty()) {
+      EXPECT_EQ(d.seastate_path, "");
+    } else {
+      EXPECT_EQ(d.seastate_path, (folder / r.seastate).string());
+    }
     ASSERT_EQ(d.initial.size(), 1u);
     const InitialPlacement& p = d.initial[0];
     EXPECT_EQ(p.reference, Eigen::Vector2d::Zero());

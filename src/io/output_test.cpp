@@ -87,6 +87,25 @@ const Reference kReferences[] = {
      1.0114779e+06, 59.9875},
     {"md_cable/expected.MD.out.EXCERPT", false, 34, 2, "FAIRTEN1", "LINE3NAPZ", "(m)", 0.01,
      4.6538010e+04, 59.99},
+    // The cases with bodies, rods, waves, line failure, viscoelastic lines and VIV (issues 18-21).
+    {"md_BodiesAndRods/expected.MD.out", true, 599, 5, "FAIRTEN1", "BODY1PZ", "(m)", 0.1,
+     2.6653730e+03, 59.9},
+    {"md_float/expected.MD.out", true, 599, 3, "BODY1RY", "ROD1SUB", "(frac)", 0.1, 4.4494415e+01,
+     59.9},
+    {"md_horizontal/expected.MD.out", true, 599, 5, "ROD1PX", "ROD1RY", "(deg)", 0.1,
+     -5.0000000e+00, 59.9},
+    {"md_vertical/expected.MD.out", true, 599, 3, "ROD1PX", "ROD1PZ", "(m)", 0.1, -2.1692235e-20,
+     59.9},
+    {"md_no_line/expected.MD.out", true, 599, 5, "ROD1NBPX", "ROD1RY", "(deg)", 0.1, 9.2268638e+00,
+     59.9},
+    {"md_lineFail/expected.MD.out.EXCERPT", false, 1954, 4, "LINE2NBPZ", "LINE3NBPX", "(m)", 0.001,
+     -2.0011322e+01, 19.999},
+    {"md_viscoelastic/expected.MD.out.EXCERPT", false, 51, 2, "FAIRTEN1", "LINE1NBPX", "(m)", 0.0,
+     1.4348576e+08, 0.5},
+    {"md_waterkin2/expected.MD.out", true, 6000, 3, "FAIRTEN1", "ROD1SUB", "(frac)", 0.0,
+     5.5543276e+07, 5.999},
+    {"md_VIV/expected.MD.out.EXCERPT", false, 100, 1, "FAIRTEN1", "FAIRTEN1", "(N)", 0.001,
+     6.9587112e+01, 0.1},
 };
 
 TEST(ReadOutTable, ReadsEveryReferenceOutput) {

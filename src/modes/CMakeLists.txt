@@ -7,5 +7,5 @@ install(TARGETS moorsim_modes
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(MOORSIM_BUILD_TESTS)
-  moorsim_add_test(modes_test SOURCES modes_test.cpp DEPS moorsim_modes LABELS unit)
+  moorsim_add_test(modes_test SOURCES modes_test.cpp DEPS moorsim_modes LABELS unit GROUP unit)
 endif()

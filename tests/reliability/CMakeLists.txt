@@ -39,5 +39,5 @@ if(MOORSIM_VALGRIND AND MOORSIM_BUILD_APPS AND NOT MOORSIM_SANITIZE AND NOT MOOR
   set_tests_properties(${_memcheck_tests} PROPERTIES LABELS "memcheck;nosan" TIMEOUT 600 COST 10)
 endif()
 
-moorsim_add_test(fuzz_findings_test SOURCES fuzz_findings_test.cpp DEPS moorsim_io LABELS unit)
-moorsim_add_test(non_finite_test SOURCES non_finite_test.cpp DEPS moorsim_io moorsim_module LABELS unit)
+moorsim_add_test(fuzz_findings_test SOURCES fuzz_findings_test.cpp DEPS moorsim_io LABELS unit GROUP unit)
+moorsim_add_test(non_finite_test SOURCES non_finite_test.cpp DEPS moorsim_io moorsim_module LABELS unit GROUP unit)
