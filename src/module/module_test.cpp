@@ -2,15 +2,16 @@
 // checkpoints, independent instances, linearization (a taut line's transverse frequencies, eq. 1).
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
 
 #include "moorsim/module.hpp"
+#include "support/eigenvalues.hpp"
 #include "support/pattern.hpp"
 #include "support/systems.hpp"
 
@@ -536,11 +537,10 @@ TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {
   const Eigen::Index nq = 3 * (t.segments - 1);
   const Eigen::MatrixXd a = lin.dXdx.block(nq, 0, nq, nq);
   EXPECT_LE(lin.dXdx.block(nq, nq, nq, nq).norm(), 1e-12 * a.norm()) << "undamped: B = 0";
-  const Eigen::EigenSolver<Eigen::MatrixXd> eig(a, false);
-  ASSERT_EQ(eig.info(), Eigen::Success);
+  const Eigen::VectorXcd eigenvalues = moorsim::testing::general_eigenvalues(a);
   std::vector<double> f;
-  for (Eigen::Index k = 0; k < eig.eigenvalues().size(); ++k) {
-    const std::complex<double> mu = eig.eigenvalues()[k];  // lambda^2
+  for (Eigen::Index k = 0; k < eigenvalues.size(); ++k) {
+    const std::complex<double> mu = eigenvalues[k];  // lambda^2
     EXPECT_LE(std::abs(mu.imag()), 1e-5 * std::abs(mu)) << "undamped: purely imaginary eigenvalues";
     EXPECT_LT(mu.real(), 0.0) << "stable: purely imaginary eigenvalues";
     f.push_back(std::sqrt(std::max(-mu.real(), 0.0)) / (2.0 * std::numbers::pi));

@@ -1,11 +1,11 @@
 # Helpers shared by the test programs, compiled once (moorsim_add_test links them to every test).
-add_library(moorsim_test_support STATIC pattern.cpp paths.cpp)
+add_library(moorsim_test_support STATIC pattern.cpp paths.cpp eigenvalues.cpp)
 # The data folders as definitions of paths.cpp alone (support/paths.hpp), not of every test source: objects without
 # absolute paths are shared by ccache across clones at other paths.
 set_source_files_properties(paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "MOORSIM_SHARED_DIR=\"${MOORSIM_SHARED_DIR}\";MOORSIM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(moorsim_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(moorsim_test_support PRIVATE moorsim_options)
+target_link_libraries(moorsim_test_support PUBLIC Eigen3::Eigen PRIVATE moorsim_options)
 # GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ at -O2/-O3 (GCC bug 105562), which -Werror would
 # turn into a failure. (The test programs themselves are compiled at -O0, where the warning does not run.)
 target_compile_options(moorsim_test_support PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
