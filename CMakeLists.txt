@@ -24,9 +24,11 @@ if(MOORSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     # base_dir: paths below the clone's parent folder are hashed relative to the build folder, so that clones at
     # other paths (CI's fresh clone, git worktrees) hit the same cache entries. The sloppiness lets the test
     # programs' precompiled header be cached (pch_defines, time_macros) and reused (include_file_mtime/ctime).
+    # NOHASHDIR: builds with line tables (the sanitizer build) hash no working folder either.
     get_filename_component(_moorsim_ccache_base "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
     set(_moorsim_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${_moorsim_ccache_base}
-        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${MOORSIM_CCACHE_PROGRAM})
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime CCACHE_NOHASHDIR=1
+        ${MOORSIM_CCACHE_PROGRAM})
     set(CMAKE_CXX_COMPILER_LAUNCHER ${_moorsim_launcher})
     set(CMAKE_C_COMPILER_LAUNCHER ${_moorsim_launcher})
   endif()
