@@ -20,10 +20,11 @@ if(MOORSIM_VALGRIND AND MOORSIM_BUILD_APPS AND NOT MOORSIM_SANITIZE AND NOT MOOR
            COMMAND ${_memcheck} $<TARGET_FILE:moorsim_cli> statics
                    ${PROJECT_SOURCE_DIR}/examples/oc4/OC4DeepCwindSemi_MAP.dat --depth 200
                    --offset 10 0 0 0 0 0 --stiffness --json)
+  # The relaxation cut to 5 s (--tmax-ic; the deck allows 100 s): the same code under memcheck, a fifth of the time.
   add_test(NAME memcheck_simulate_oc3
            COMMAND ${_memcheck} $<TARGET_FILE:moorsim_cli> simulate
                    ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt --tmax 1 --dt-coupling 0.01
-                   --out ${_memcheck_out} --vtk --quiet)
+                   --tmax-ic 5 --out ${_memcheck_out} --vtk --quiet)
   # A bad deck must fail as bad input (exit 2), not with a valgrind error (99).
   add_test(NAME memcheck_bad_input
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh 2 ${_memcheck} $<TARGET_FILE:moorsim_cli>
