@@ -42,6 +42,24 @@ std::string plural(long long n, std::string_view singular, std::string_view plur
   return fmt::format("{} {}", n, n == 1 ? singular : plural_form);
 }
 
+std::string duration_text(double seconds) {
+  if (!(seconds >= 0.0)) seconds = 0.0;
+  if (seconds < 59.95) return fmt::format("{:.1f} s", seconds);
+  const auto whole = static_cast<long long>(std::llround(seconds));
+  if (whole < 3600) return fmt::format("{} min {:02d} s", whole / 60, whole % 60);
+  return fmt::format("{} h {:02d} min", whole / 3600, (whole % 3600) / 60);
+}
+
+std::string progress_text(std::string_view label, int width, double fraction, double elapsed,
+                          std::optional<double> remaining) {
+  fraction = std::clamp(fraction, 0.0, 1.0);
+  const int filled = static_cast<int>(std::floor(fraction * width));
+  std::string text = fmt::format("{} [{}{}] {:3.0f}%  {:.1f} s", label, std::string(filled, '#'),
+                                 std::string(width - filled, '-'), 100.0 * fraction, elapsed);
+  if (remaining) text += fmt::format(", {} left", duration_text(*remaining));
+  return text;
+}
+
 const char* kind_name(PointKind kind) {
   switch (kind) {
     case PointKind::Fixed:

@@ -33,6 +33,14 @@ std::string_view trimmed(std::string_view text);
 /// "1 row", "2 rows": `n` and the noun that goes with it.
 std::string plural(long long n, std::string_view singular, std::string_view plural_form);
 
+/// A duration for people, s: "8.2 s" below a minute, "3 min 05 s" below an hour, "2 h 07 min".
+std::string duration_text(double seconds);
+
+/// The text of a progress bar of `width` characters: "LABEL [####------]  45%  12.3 s" and, when
+/// `remaining` is given, ", 15 s left" (duration_text). `fraction` is clamped to 0..1.
+std::string progress_text(std::string_view label, int width, double fraction, double elapsed,
+                          std::optional<double> remaining);
+
 /// The names of the six vessel degrees of freedom, in the order of moorsim::Vector6d.
 inline constexpr std::array<const char*, 6> kDofNames = {"surge", "sway",  "heave",
                                                          "roll",  "pitch", "yaw"};

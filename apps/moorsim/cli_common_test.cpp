@@ -51,6 +51,25 @@ TEST(CliText, PluralFollowsTheCount) {
   EXPECT_EQ(plural(12, "continuation step", "continuation steps"), "12 continuation steps");
 }
 
+TEST(CliText, DurationsForPeople) {
+  EXPECT_EQ(duration_text(0.0), "0.0 s");
+  EXPECT_EQ(duration_text(8.24), "8.2 s");
+  EXPECT_EQ(duration_text(59.9), "59.9 s");
+  EXPECT_EQ(duration_text(59.96), "1 min 00 s");
+  EXPECT_EQ(duration_text(185.0), "3 min 05 s");
+  EXPECT_EQ(duration_text(7620.0), "2 h 07 min");
+  EXPECT_EQ(duration_text(-1.0), "0.0 s");
+  EXPECT_EQ(duration_text(std::numeric_limits<double>::quiet_NaN()), "0.0 s");
+}
+
+TEST(CliText, ProgressShowsTheTimeLeftWhenKnown) {
+  EXPECT_EQ(progress_text("run", 10, 0.45, 12.34, 15.0),
+            "run [####------]  45%  12.3 s, 15.0 s left");
+  EXPECT_EQ(progress_text("run", 10, 0.0, 0.0, std::nullopt), "run [----------]   0%  0.0 s");
+  EXPECT_EQ(progress_text("run", 10, 1.5, 61.0, std::nullopt), "run [##########] 100%  61.0 s");
+  EXPECT_EQ(progress_text("run", 4, 0.5, 1.0, 200.0), "run [##--]  50%  1.0 s, 3 min 20 s left");
+}
+
 TEST(CliText, KindNamesAndEndForces) {
   EXPECT_STREQ(kind_name(PointKind::Fixed), "fixed");
   EXPECT_STREQ(kind_name(PointKind::Vessel), "vessel");

@@ -75,6 +75,16 @@ void add_dynamics_overrides(CLI::App* cmd, std::optional<double>& dt_mooring,
       ->check(finite_number_check("a number >= 0", [](double v) { return v >= 0.0; }));
 }
 
+// --vtk-every DT of `run` and `simulate`, which needs their --vtk (`vtk`).
+void add_vtk_interval(CLI::App* cmd, double& vtk_every, CLI::Option* vtk) {
+  cmd->add_option("--vtk-every", vtk_every,
+                  "Time between VTK snapshots, s (>= 0; default 0: one per output row): one at the "
+                  "first coupling step at or after every multiple of DT")
+      ->type_name("DT")
+      ->needs(vtk)
+      ->check(finite_number_check("a number >= 0", [](double v) { return v >= 0.0; }));
+}
+
 }  // namespace
 
 CLI::App* add_statics_command(CLI::App& app, StaticsArguments& args) {
@@ -132,10 +142,12 @@ CLI::App* add_run_command(CLI::App& app, RunArguments& args) {
                   "Time-series layout: out (MoorDyn .MD.out, default) or csv")
       ->type_name("FORMAT")
       ->check(CLI::IsMember({"out", "csv"}));
-  cmd->add_option(
-         "--vtk", args.vtk_directory,
-         "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into DIR")
-      ->type_name("DIR");
+  CLI::Option* vtk =
+      cmd->add_option(
+             "--vtk", args.vtk_directory,
+             "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into DIR")
+          ->type_name("DIR");
+  add_vtk_interval(cmd, args.vtk_every, vtk);
   add_dynamics_overrides(cmd, args.dt_mooring, args.tmax_ic);
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");
   return cmd;
@@ -181,9 +193,11 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArguments& args) {
                   "Time-series layout: out (MoorDyn .MD.out, default) or csv (.MD.csv)")
       ->type_name("FORMAT")
       ->check(CLI::IsMember({"out", "csv"}));
-  cmd->add_flag("--vtk", args.vtk,
-                "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into "
-                "<DIR>/vtk");
+  CLI::Option* vtk =
+      cmd->add_flag("--vtk", args.vtk,
+                    "Also write VTK snapshots of the lines (.vtp per output row, .pvd index) into "
+                    "<DIR>/vtk");
+  add_vtk_interval(cmd, args.vtk_every, vtk);
   add_environment_options(cmd, args.depth, args.gravity, args.water_density, false);
   add_dynamics_overrides(cmd, args.dt_mooring, args.tmax_ic);
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");

@@ -61,18 +61,31 @@ ProgressBar::~ProgressBar() {
 void ProgressBar::update(double fraction) {
   if (!enabled_ || finished_) return;
   const auto now = std::chrono::steady_clock::now();
+  if (!rate_started_ && fraction > 0.0) {
+    // The rate of the run is measured from here: the initial relaxation before is not part of it.
+    rate_started_ = true;
+    rate_start_ = now;
+    rate_fraction_ = fraction;
+  }
   if (drawn_ && fraction < 1.0 && now - last_draw_ < kRedrawInterval) return;
   last_draw_ = now;
   draw(fraction);
 }
 
 void ProgressBar::draw(double fraction) {
-  fraction = std::clamp(fraction, 0.0, 1.0);
-  const int filled = static_cast<int>(std::floor(fraction * kBarWidth));
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  fmt::print(stderr, "\r{} [{}{}] {:3.0f}%  {:.1f} s", label_, std::string(filled, '#'),
-             std::string(kBarWidth - filled, '-'), 100.0 * fraction, elapsed);
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  // The time left at the rate since the first coupling step ended (none at the ends).
+  std::optional<double> remaining;
+  if (rate_started_ && fraction > rate_fraction_ && fraction < 1.0) {
+    const double seconds = std::chrono::duration<double>(now - rate_start_).count();
+    remaining = seconds / (fraction - rate_fraction_) * (1.0 - fraction);
+  }
+  std::string text = progress_text(label_, kBarWidth, fraction, elapsed, remaining);
+  const std::size_t width = text.size();
+  if (width < drawn_width_) text.append(drawn_width_ - width, ' ');  // clear the longer last one
+  drawn_width_ = width;
+  fmt::print(stderr, "\r{}", text);
   std::fflush(stderr);
   drawn_ = true;
 }
@@ -132,7 +145,7 @@ std::string run_summary(const std::string& command, const std::string& input,
   text += fmt::format("initial condition: {}\n", initial_condition_text(result.initial));
   if (!vtk_directory.empty()) {
     text += fmt::format("vtk: {} (.vtp) and a .pvd index in {}\n",
-                        plural(rows, "snapshot", "snapshots"), vtk_directory);
+                        plural(result.vtk_snapshots, "snapshot", "snapshots"), vtk_directory);
   }
   return text;
 }
@@ -161,6 +174,7 @@ int run_run_command(const RunArguments& args) {
   RunSettings settings;
   settings.format = output_format_from_option(args.format);
   settings.vtk_directory = args.vtk_directory;
+  settings.vtk_interval = args.vtk_every;
   settings.mooring_step = args.dt_mooring;
   settings.relaxation_time = args.tmax_ic;
   ProgressBar bar(progress_wanted(args.quiet), "moorsim run");

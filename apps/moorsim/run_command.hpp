@@ -23,6 +23,7 @@ struct RunArguments {
   std::string driver;                ///< path of the driver file (md_driver.inp)
   std::string format = "out";        ///< --format: "out" (MoorDyn .MD.out) or "csv"
   std::string vtk_directory;         ///< --vtk DIR: VTK snapshots into DIR ("" : none)
+  double vtk_every = 0.0;            ///< --vtk-every DT: s between snapshots (0: every row)
   std::optional<double> dt_mooring;  ///< --dt-mooring DT: the deck's dtM overridden (0: automatic)
   std::optional<double> tmax_ic;  ///< --tmax-ic T: the deck's TmaxIC overridden (0: no relaxation)
   bool quiet = false;             ///< --quiet: no progress bar, no summary on stdout
@@ -46,8 +47,9 @@ int run_run_command(const RunArguments& args);
 OutputFormat output_format_from_option(const std::string& name);
 
 /// A progress bar on stderr for RunSettings::progress: drawn only when `enabled` (stderr is a
-/// terminal and --quiet was not given), redrawn with '\r' at most every 0.1 s, ended with a newline
-/// by finish() or the destructor (so that an error message starts on a line of its own).
+/// terminal and --quiet was not given), redrawn with '\r' at most every 0.1 s with the elapsed
+/// time and the estimated time left (at the rate since the first coupling step), ended with a
+/// newline by finish() or the destructor (so that an error message starts on a line of its own).
 class ProgressBar {
  public:
   ProgressBar(bool enabled, std::string label);
@@ -70,6 +72,10 @@ class ProgressBar {
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
+  bool rate_started_ = false;  // the first fraction > 0 was drawn, at rate_start_
+  std::chrono::steady_clock::time_point rate_start_;
+  double rate_fraction_ = 0.0;
+  std::size_t drawn_width_ = 0;  // characters of the last drawing
 };
 
 /// True when the progress bar should be drawn: stderr is a terminal and not `quiet`.

@@ -50,6 +50,7 @@ int run_simulate_command(const SimulateArguments& args) {
   settings.output_path = (dir / (stem + extension)).string();
   settings.read = read_options(args.depth, args.gravity, args.water_density);
   if (args.vtk) run.vtk_directory = (dir / "vtk").string();
+  run.vtk_interval = args.vtk_every;
 
   ProgressBar bar(progress_wanted(args.quiet), "moorsim simulate");
   bool stepped = false;  // a coupling step completed, so the output file is this run's

@@ -21,6 +21,7 @@ struct SimulateArguments {
   std::string out_directory;             ///< --out DIR: where the outputs go ("" : the current one)
   std::string format = "out";            ///< --format: "out" (MoorDyn .MD.out) or "csv"
   bool vtk = false;                      ///< --vtk: VTK snapshots into <DIR>/vtk
+  double vtk_every = 0.0;                ///< --vtk-every DT: s between snapshots (0: every row)
   std::optional<double> depth;           ///< --depth M: water depth, m
   std::optional<double> gravity;         ///< --gravity G: m/s^2
   std::optional<double> water_density;   ///< --density R: kg/m^3

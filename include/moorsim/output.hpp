@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <fstream>
 #include <memory>
 #include <span>
 #include <string>
@@ -28,8 +29,9 @@ enum class OutputFormat {
   /// Lines end in LF, no trailing blanks. A name longer than 15 characters widens its field rather
   /// than being cut (Fortran would cut it).
   MoorDynOut,
-  /// Comma-separated: row 1 "Time,<names>", row 2 "(s),<units>", then the values with 17
-  /// significant digits (exact round trip); NaN and Infinity spelled so.
+  /// Comma-separated: row 1 "Time,<names>", row 2 "(s),<units>", then every number as the
+  /// shortest text that reads back as the same double (0.1, 1e-07, 5493120.7); NaN and Infinity
+  /// spelled so.
   Csv,
 };
 
@@ -132,29 +134,33 @@ void write_vtp(const std::string& path, const std::vector<std::vector<Eigen::Vec
                const std::vector<std::vector<double>>& node_tensions,
                std::span<const int> line_ids = {});
 
-/// Collects the snapshots of a run and writes the ParaView collection index (.pvd) that plays them
-/// as a time series. The index is rewritten on every add(), so it is valid if the run stops.
+/// Writes the ParaView collection index (.pvd) that plays the snapshots of a run as a time series.
+/// Each add() appends one entry in place of the closing tags and writes them again after it, so
+/// an add() costs the same however many came before, and the file on disk is a complete index
+/// after every add() (valid if the run stops or diverges). Move-only (it keeps the file open).
 class PvdWriter {
  public:
-  /// Remembers the index path; nothing is written until the first add().
+  /// Remembers the index path; nothing is written until the first add() or write().
   explicit PvdWriter(std::string path);
 
   /// Adds the snapshot `file` (a path relative to the .pvd's folder, as ParaView reads it) at time
-  /// `time` (s) and rewrites the index. Throws Error when the index cannot be written.
+  /// `time` (s) to the index on disk. Throws Error when the index cannot be written.
   void add(double time, const std::string& file);
-  /// Writes the index with the snapshots added so far (also with none). Throws Error on failure.
-  void write() const;
+  /// Makes sure the index exists on disk with the snapshots added so far (also with none). Throws
+  /// Error on failure.
+  void write();
 
   const std::string& path() const { return path_; }
-  std::size_t size() const { return entries_.size(); }
+  std::size_t size() const { return size_; }
 
  private:
-  struct Entry {
-    double time;
-    std::string file;
-  };
+  void open();
+  void put_footer();
+
   std::string path_;
-  std::vector<Entry> entries_;
+  std::ofstream out_;
+  std::streamoff footer_at_ = 0;  // where the closing tags start
+  std::size_t size_ = 0;
 };
 
 }  // namespace moorsim

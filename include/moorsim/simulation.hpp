@@ -20,8 +20,11 @@ namespace moorsim {
 /// How a run reports and what it writes besides the time series.
 struct RunSettings {
   OutputFormat format = OutputFormat::MoorDynOut;
-  /// Directory for VTK snapshots (.vtp per output row and a .pvd index); empty: none.
+  /// Directory for VTK snapshots (.vtp files and a .pvd index); empty: none.
   std::string vtk_directory;
+  /// Time between VTK snapshots, s: one at the first coupling step at or after every multiple of
+  /// it (0: one at every output row). InputError when negative or not finite.
+  double vtk_interval = 0.0;
   /// Called after every coupling step with the fraction of the run done (0..1); may be empty.
   std::function<void(double)> progress;
   /// Node files: one time series per line whose deck asks for node outputs (LineOutputs), beside
@@ -46,6 +49,7 @@ struct SimulationResult {
   IntegratorLog integrator;  ///< the mooring steps taken over the run (relaxation included)
   int coupling_steps = 0;
   std::string output_path;  ///< the time-series file written ("" if none)
+  int vtk_snapshots = 0;    ///< VTK snapshots written
   std::vector<std::string> warnings;
 };
 

@@ -82,7 +82,8 @@ void append_csv_number(fmt::memory_buffer& out, double v) {
   } else if (std::isinf(v)) {
     fmt::format_to(std::back_inserter(out), "{}", v > 0 ? "Infinity" : "-Infinity");
   } else {
-    fmt::format_to(std::back_inserter(out), "{:.17g}", v);
+    // The shortest text that reads back as the same double (0.1, not 0.10000000000000001).
+    fmt::format_to(std::back_inserter(out), "{}", v);
   }
 }
 
@@ -545,28 +546,53 @@ void write_vtp(const std::string& path, const std::vector<std::vector<Eigen::Vec
   write_vtp_arrays(path, line_nodes, {.scalars = {{"tension", node_tensions}}}, line_ids);
 }
 
+namespace {
+
+constexpr std::string_view kPvdHeader =
+    "<?xml version=\"1.0\"?>\n"
+    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    "  <Collection>\n";
+constexpr std::string_view kPvdFooter =
+    "  </Collection>\n"
+    "</VTKFile>\n";
+
+}  // namespace
+
 PvdWriter::PvdWriter(std::string path) : path_(std::move(path)) {}
 
-void PvdWriter::add(double time, const std::string& file) {
-  entries_.push_back(Entry{time, file});
-  write();
+void PvdWriter::open() {
+  if (out_.is_open()) return;
+  errno = 0;
+  out_.open(path_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw Error(fmt::format("{}: cannot open for writing: {}", path_, system_reason()));
+  out_.write(kPvdHeader.data(), static_cast<std::streamsize>(kPvdHeader.size()));
+  footer_at_ = static_cast<std::streamoff>(kPvdHeader.size());
+  put_footer();
 }
 
-void PvdWriter::write() const {
-  fmt::memory_buffer b;
-  const auto to = std::back_inserter(b);
-  fmt::format_to(to,
-                 "<?xml version=\"1.0\"?>\n"
-                 "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                 "  <Collection>\n");
-  for (const Entry& e : entries_) {
-    fmt::format_to(to, "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time,
-                   xml_escape(e.file));
-  }
-  fmt::format_to(to,
-                 "  </Collection>\n"
-                 "</VTKFile>\n");
-  write_whole_file(path_, std::string_view(b.data(), b.size()));
+void PvdWriter::put_footer() {
+  out_.write(kPvdFooter.data(), static_cast<std::streamsize>(kPvdFooter.size()));
+  out_.flush();
+  if (!out_) throw Error(fmt::format("{}: write failed: {}", path_, system_reason()));
+}
+
+void PvdWriter::add(double time, const std::string& file) {
+  open();
+  // The entry overwrites the footer, which follows it again: every add() costs the same, and the
+  // file is a complete index after each one.
+  const std::string entry = fmt::format(
+      "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", time, xml_escape(file));
+  out_.seekp(footer_at_);
+  out_.write(entry.data(), static_cast<std::streamsize>(entry.size()));
+  footer_at_ += static_cast<std::streamoff>(entry.size());
+  put_footer();
+  ++size_;
+}
+
+void PvdWriter::write() {
+  open();
+  out_.flush();
+  if (!out_) throw Error(fmt::format("{}: write failed: {}", path_, system_reason()));
 }
 
 }  // namespace moorsim

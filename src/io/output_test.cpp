@@ -2,11 +2,16 @@
 #include "moorsim/output.hpp"
 #include "support/csv.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -290,7 +295,7 @@ TEST(RoundTrip, CsvIsExact) {
   ASSERT_EQ(lines.size(), 6u);
   EXPECT_EQ(lines[0], "Time,FAIRTEN1,L1N10PX,LONG_CHANNEL_NAME_17");
   EXPECT_EQ(lines[1], "(s),(N),(m),(m/s)");
-  EXPECT_EQ(lines[2], "0.33333333333333331,1011477.9,-36.309550408280003,0");
+  EXPECT_EQ(lines[2], "0.3333333333333333,1011477.9,-36.30955040828,0");
   EXPECT_EQ(lines[5], "0.37083333333333335,NaN,Infinity,-Infinity");
   const OutTable t = read_out_table(path.string());
   EXPECT_EQ(t.names, kNames);
@@ -301,6 +306,51 @@ TEST(RoundTrip, CsvIsExact) {
     EXPECT_EQ(t.time[ri], 0.0125 * static_cast<double>(r) + 1.0 / 3.0);
     for (std::size_t c = 0; c < rows[r].size(); ++c)
       expect_same(t.values(ri, static_cast<Eigen::Index>(c)), rows[r][c], 0.0, "csv");
+  }
+}
+
+// CSV numbers are the shortest text that reads back as the same double: 0.1 is "0.1" (it was
+// "0.10000000000000001" with 17 digits), and any finite double reads back bit for bit.
+TEST(RoundTrip, CsvNumbersAreShortestAndBitExact) {
+  const fs::path path = scratch() / "short.csv";
+  const std::vector<double> special = {
+      0.1 + 0.2, 1e-7, 5e-324, -0.0, 1e300, std::numeric_limits<double>::max(), 100.0};
+  // Random bit patterns, the non-finite ones skipped: every exponent and mantissa.
+  std::mt19937_64 bits(17);
+  std::vector<std::vector<double>> rows;
+  while (rows.size() < 500) {
+    std::vector<double> row;
+    while (row.size() < special.size()) {
+      const double v = std::bit_cast<double>(bits());
+      if (std::isfinite(v)) row.push_back(v);
+    }
+    rows.push_back(std::move(row));
+  }
+  {
+    TimeSeriesWriter w(path.string(), OutputFormat::Csv, {"A", "B", "C", "D", "E", "F", "G"},
+                       std::vector<std::string>(special.size(), "(-)"));
+    w.write_row(0.1, special);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      w.write_row(0.1 * static_cast<double>(r + 2), rows[r]);
+    w.close();
+  }
+  const std::vector<std::string> lines = lines_of(slurp(path));
+  EXPECT_EQ(lines[2], "0.1,0.30000000000000004,1e-07,5e-324,-0,1e+300,1.7976931348623157e+308,100");
+  const OutTable t = read_out_table(path.string());
+  ASSERT_EQ(t.time.size(), static_cast<Eigen::Index>(rows.size() + 1));
+  const auto same_bits = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  EXPECT_TRUE(same_bits(t.time[0], 0.1));
+  for (std::size_t c = 0; c < special.size(); ++c)
+    EXPECT_TRUE(same_bits(t.values(0, static_cast<Eigen::Index>(c)), special[c])) << c;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto ri = static_cast<Eigen::Index>(r + 1);
+    EXPECT_TRUE(same_bits(t.time[ri], 0.1 * static_cast<double>(r + 2))) << r;
+    for (std::size_t c = 0; c < special.size(); ++c) {
+      EXPECT_TRUE(same_bits(t.values(ri, static_cast<Eigen::Index>(c)), rows[r][c]))
+          << "row " << r << " col " << c << ": " << lines[r + 3];
+    }
   }
 }
 
@@ -649,6 +699,41 @@ TEST(Vtk, PvdIndexListsEverySnapshot) {
             "</VTKFile>\n");
   PvdWriter bad((dir / "nope" / "x.pvd").string());
   EXPECT_THROW(bad.add(0.0, "x.vtp"), Error);
+}
+
+// The index is complete after every add() (a run that stops early leaves a valid one), write()
+// with no snapshot writes an empty collection, and add() writes only the new entry and the closing
+// tags: it does not rewrite what is on disk (which made a run's snapshots cost quadratic time).
+TEST(Vtk, PvdIndexIsAppendedInPlace) {
+  const fs::path dir = scratch();
+  const fs::path path = dir / "run.pvd";
+  const std::string header =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
+  const std::string footer = "  </Collection>\n</VTKFile>\n";
+  const auto entry = [](std::string_view time, std::string_view file) {
+    return fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", time,
+                       file);
+  };
+  PvdWriter pvd(path.string());
+  pvd.write();
+  EXPECT_EQ(slurp(path), header + footer);
+  pvd.add(0.1, "a.vtp");
+  EXPECT_EQ(slurp(path), header + entry("0.1", "a.vtp") + footer);
+  // Mark the first byte behind the writer's back: a rewrite of the whole index would restore it.
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.put('#');
+  }
+  pvd.add(0.2, "b.vtp");
+  EXPECT_EQ(slurp(path),
+            "#" + header.substr(1) + entry("0.1", "a.vtp") + entry("0.2", "b.vtp") + footer);
+  EXPECT_EQ(pvd.size(), 2u);
+  PvdWriter moved = std::move(pvd);
+  moved.add(0.30000000000000004, "c.vtp");
+  EXPECT_EQ(slurp(path), "#" + header.substr(1) + entry("0.1", "a.vtp") + entry("0.2", "b.vtp") +
+                             entry("0.30000000000000004", "c.vtp") + footer);
 }
 
 }  // namespace

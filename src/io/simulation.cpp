@@ -173,6 +173,10 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     node_files =
         open_node_files(model, (out_dir / stem).string(), settings.format, result.warnings);
   }
+  if (!(settings.vtk_interval >= 0.0) || !std::isfinite(settings.vtk_interval)) {
+    throw InputError(
+        fmt::format("vtk_interval: expected a number >= 0, got {}", settings.vtk_interval));
+  }
   std::optional<PvdWriter> pvd;
   if (!settings.vtk_directory.empty()) {
     fs::create_directories(settings.vtk_directory);
@@ -182,7 +186,13 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   const double dt_out = deck.dynamics.output_interval;
   std::vector<double> row(channels.size()), node_buffer;
   std::vector<std::vector<double>> rows;
-  int snapshot = 0;
+  // With a snapshot interval: the index of the last multiple of it reached (a snapshot is due when
+  // a step passes the next one). The tolerance keeps a step landing on a multiple from missing it
+  // by round-off.
+  const double vtk_every = settings.vtk_interval;
+  const double vtk_tolerance = 1e-9 * dt_coupling;
+  const auto vtk_period = [&](double t) { return std::floor((t + vtk_tolerance) / vtk_every); };
+  double vtk_last = vtk_every > 0.0 ? vtk_period(t0) : 0.0;
   for (int k = 1; k <= steps; ++k) {
     const double t = t0 + k * dt_coupling;
     model.step(st, kinematics(t), dt_coupling);
@@ -197,9 +207,17 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
         row[c] = model.channel_value(st, channels[c]);
       if (writer) writer->write_row(t, row);
       write_node_rows(st, node_files, node_buffer);
-      if (pvd) write_snapshot(model, st, settings.vtk_directory, stem, snapshot++, *pvd);
       result.time.push_back(t);
       rows.push_back(row);
+    }
+    bool snapshot_due = due;
+    if (vtk_every > 0.0) {
+      const double period = vtk_period(t);
+      snapshot_due = period > vtk_last;
+      if (snapshot_due) vtk_last = period;
+    }
+    if (pvd && snapshot_due) {
+      write_snapshot(model, st, settings.vtk_directory, stem, result.vtk_snapshots++, *pvd);
     }
     if (settings.progress) settings.progress(static_cast<double>(k) / steps);
   }

@@ -191,13 +191,14 @@ def test_help_lists_the_options(exe):
 
     proc = run(exe, "run", "--help")
     assert proc.returncode == EXIT_SUCCESS, describe(proc)
-    for option in ("DRIVER", "--format", "--vtk", "--dt-mooring", "--tmax-ic", "--quiet"):
+    for option in ("DRIVER", "--format", "--vtk", "--vtk-every", "--dt-mooring", "--tmax-ic", "--quiet"):
         assert option in proc.stdout, option
 
     proc = run(exe, "simulate", "--help")
     assert proc.returncode == EXIT_SUCCESS, describe(proc)
     for option in ("DECK", "--tmax", "--dt-coupling", "--motion", "--interpolation", "--ramp", "--out", "--format",
-                   "--vtk", "--depth", "--gravity", "--density", "--dt-mooring", "--tmax-ic", "--quiet"):
+                   "--vtk", "--vtk-every", "--depth", "--gravity", "--density", "--dt-mooring", "--tmax-ic",
+                   "--quiet"):
         assert option in proc.stdout, option
 
 
@@ -278,7 +279,60 @@ def test_run_vtk(exe, md_case5_short, tmp_path):
     assert len(list(vtk.glob("*.pvd"))) == 1
 
 
-def test_progress_bar_only_on_a_terminal(exe, md_case5_short):
+def pvd_times(path):
+    """The timesteps of a .pvd index, which must parse as XML, and its files."""
+    datasets = ET.parse(path).getroot().findall(".//DataSet")
+    return [float(d.get("timestep")) for d in datasets], [d.get("file") for d in datasets]
+
+
+def test_run_vtk_every(exe, md_case5_short, tmp_path):
+    # A snapshot at the first coupling step at or after every whole second: 1, 2, ..., 5 s of the run to 5.999 s.
+    vtk = tmp_path / "snapshots"
+    proc = run(exe, "run", md_case5_short / "md_driver.inp", "--vtk", vtk, "--vtk-every", 1)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    assert "vtk: 5 snapshots (.vtp)" in proc.stdout, describe(proc)
+    times, files = pvd_times(vtk / "driver.MD.pvd")
+    np.testing.assert_allclose(times, [1, 2, 3, 4, 5], rtol=0, atol=1e-9)
+    assert sorted(files) == sorted(p.name for p in vtk.glob("*.vtp"))
+
+
+def test_simulate_vtk_every(exe, oc3_deck, tmp_path):
+    # 0.25 s is not a multiple of the 0.1 s coupling step: the snapshot is at the first step at or after each multiple.
+    out = tmp_path / "out"
+    proc = run(exe, "simulate", oc3_deck, "--tmax", 1, "--dt-coupling", 0.1, "--out", out, "--vtk", "--vtk-every",
+               0.25, "--format", "csv")
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    assert "10 rows" in proc.stdout and "vtk: 4 snapshots" in proc.stdout, describe(proc)
+    times, _ = pvd_times(out / "vtk" / "lines.MD.pvd")
+    np.testing.assert_allclose(times, [0.3, 0.5, 0.8, 1.0], rtol=0, atol=1e-9)
+    assert len(list((out / "vtk").glob("*.vtp"))) == 4
+    # The CSV times are the shortest text that reads back exactly: 0.1, 0.2, 0.3 rather than 0.30000000000000004
+    # (3 * 0.1); the time is k * dtC, so 0.30000000000000004 would be a correct shortest spelling too: either way
+    # it reads back to the double written, and no field has 17 digits that a shorter one would give.
+    column = [line.split(",")[0] for line in (out / "lines.MD.csv").read_text(encoding="utf-8").splitlines()[2:]]
+    assert column[0] == "0.1" and column[1] == "0.2" and column[-1] == "1", column
+    for text in column:
+        assert repr(float(text)).removesuffix(".0") == text, text  # Python's repr is the shortest round trip too
+
+
+@pytest.mark.parametrize(
+    "command, needle",
+    [
+        (["simulate", "DECK", "--tmax", 1, "--dt-coupling", 0.1, "--vtk-every", 1], "requires --vtk"),
+        (["simulate", "DECK", "--tmax", 1, "--dt-coupling", 0.1, "--vtk", "--vtk-every", -1], "--vtk-every"),
+        (["simulate", "DECK", "--tmax", 1, "--dt-coupling", 0.1, "--vtk", "--vtk-every", "nan"], "--vtk-every"),
+        (["run", "md_driver.inp", "--vtk-every", 1], "requires --vtk"),
+    ],
+    ids=lambda v: " ".join(map(str, v)) if isinstance(v, list) else None,
+)
+def test_vtk_every_bad_use(exe, oc3_deck, md_case5_short, command, needle):
+    args = [oc3_deck if a == "DECK" else a for a in command]
+    proc = run(exe, *args, cwd=md_case5_short)
+    assert_bad_input(proc, needle)
+    assert not list(md_case5_short.glob("*.vtp")) and not (md_case5_short / "lines.MD.out").exists()
+
+
+def test_progress_bar_only_on_a_terminal(exe, md_case5_short, oc3_deck):
     pty = pytest.importorskip("pty")
 
     def stderr_on_terminal(*args):
@@ -307,6 +361,16 @@ def test_progress_bar_only_on_a_terminal(exe, md_case5_short):
     assert re.search(r"100%[^\r\n]*\r?\n", shown), "the bar ends with a new line"
     quiet = stderr_on_terminal("run", "md_driver.inp", "--quiet")
     assert "%" not in quiet, repr(quiet)
+    # A run of a few tenths of a second (seconds under the sanitizers) draws the bar several times between its ends,
+    # each with the estimated time left; the last drawing (100%) has none.
+    shown = stderr_on_terminal("simulate", oc3_deck, "--tmax", 150, "--dt-coupling", 0.1, "--tmax-ic", 0, "--out",
+                               md_case5_short / "oc3")
+    frames = [f for f in re.split(r"[\r\n]+", shown) if "%" in f]
+    middle = [f for f in frames if not re.search(r"\b(0|100)%", f)]
+    assert middle, repr(shown)
+    for frame in middle:
+        assert re.search(r"\] +\d+%  \d+\.\d s, \d+(\.\d)? (s|min \d\d s) left *$", frame), repr(frame)
+    assert "left" not in frames[-1] and "100%" in frames[-1], repr(frames[-1])
 
 
 # --- moorsim simulate: OC3-Hywind with a prescribed surge ---------------------------------------------------------
