@@ -24,7 +24,7 @@ target_link_libraries(moorsim_python PRIVATE moorsim moorsim_options)
 moorsim_unity(moorsim_python)
 
 # The pure-Python modules, copied next to the extension whenever they change.
-set(_moorsim_py_sources __init__.py errors.py plot.py)
+set(_moorsim_py_sources __init__.py errors.py plot.py progress.py)
 set(_moorsim_py_outputs)
 foreach(file IN LISTS _moorsim_py_sources)
   set(_out "${MOORSIM_PYTHON_PACKAGE_DIR}/moorsim/${file}")

@@ -37,7 +37,7 @@ def test_docstrings_everywhere():
                 text = "\n".join(l for l in doc.splitlines() if not l.startswith(member_name + "("))
                 if not text.strip():
                     missing.append(f"{name}.{member_name}")
-    for module in (moorsim, moorsim.errors, moorsim.plot):
+    for module in (moorsim, moorsim.errors, moorsim.plot, moorsim.progress):
         if not (module.__doc__ or "").strip():
             missing.append(module.__name__)
     for name in moorsim.plot.__all__:

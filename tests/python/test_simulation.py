@@ -2,6 +2,7 @@
 and the OC3 example.
 """
 
+import io
 import math
 import re
 import subprocess
@@ -249,3 +250,57 @@ def test_oc3_example_prints_the_module_run(oc3_lines):
     for k in range(1, 1001):
         sim.step(DT, *u(k * DT))
     np.testing.assert_allclose(list(printed.values()), sim.fairlead_tensions(), rtol=1e-12, atol=0)
+
+
+# --- progress ----------------------------------------------------------------------------------------------------------
+
+
+def test_simulate_reports_progress(oc3_lines, capsys):
+    times = np.arange(0.0, 0.5 + DT / 2, DT)
+    positions = surge_motion(oc3_lines, times)
+    calls = []
+    out = oc3_lines.simulate(times, positions, relax=False, progress=calls.append)
+    # The start, the first step (where the estimate of the time left starts), at most ten a second, the end.
+    assert calls[:2] == [0.0, pytest.approx(1 / (len(times) - 1))] and calls[-1] == 1.0, calls
+    assert calls == sorted(calls) and len(calls) <= len(times)
+    quiet = oc3_lines.simulate(times, positions, relax=False, progress=False)
+    np.testing.assert_array_equal(out.values, quiet.values)
+    assert capsys.readouterr().err == ""
+    oc3_lines.simulate(times, positions, relax=False)  # None: stderr is not a terminal here
+    assert capsys.readouterr().err == ""
+    oc3_lines.simulate(times, positions, relax=False, progress=True)
+    err = capsys.readouterr().err
+    assert err.startswith("\rsimulate [") and "100%" in err and err.endswith("\n") and err.count("\n") == 1, repr(err)
+
+
+def test_simulate_progress_errors(oc3_lines, capsys):
+    times = np.arange(0.0, 0.2 + DT / 2, DT)
+    positions = surge_motion(oc3_lines, times)
+
+    def stop(fraction):
+        if fraction > 0.5:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        oc3_lines.simulate(times, positions, relax=False, progress=stop)
+    with pytest.raises(TypeError, match="progress"):
+        oc3_lines.simulate(times, positions, relax=False, progress="yes")
+
+
+def test_progress_bar_estimates_the_time_left():
+    # A clock read at construction and at every call: 0 (start), then 0, 1, 3, 3.05, 4 s.
+    ticks = iter([0.0, 0.0, 1.0, 3.0, 3.05, 4.0])
+    stream = io.StringIO()
+    bar = moorsim.progress.ProgressBar("sweep", stream, clock=lambda: next(ticks))
+    for fraction in (0.0, 0.25, 0.5, 0.55, 1.0):
+        bar(fraction)
+    frames = stream.getvalue().split("\r")[1:]
+    # The rate since the first fraction above 0 (0.25 at 1 s): 0.25 in 2 s, so 0.5 left takes 4 s. The call at 3.05 s
+    # comes within 0.1 s of the last drawing and is not drawn; the end is, without an estimate, and ends the line.
+    assert frames == [
+        "sweep [------------------------------]   0%  0.0 s",
+        "sweep [#######-----------------------]  25%  1.0 s",
+        "sweep [###############---------------]  50%  3.0 s, 4.0 s left",
+        "sweep [##############################] 100%  4.0 s" + " " * len(", 4.0 s left") + "\n",
+    ], frames
+    assert moorsim.progress.duration_text(185) == "3 min 05 s"

@@ -163,3 +163,17 @@ def test_equilibrium_of_the_lumped_mass_model(oc3_lines):
     shifted = oc3_lines.equilibrium([10, 0, 0, 0, 0, 0])
     assert shifted.converged
     assert shifted.fairlead_tension[0] < eq.fairlead_tension[0] < shifted.fairlead_tension[1]
+
+
+def test_statics_sweep(oc3, capsys):
+    offsets = [[x, 0, 0, 0, 0, 0] for x in (-10.0, 0.0, 10.0)]
+    calls = []
+    results = moorsim.statics_sweep(oc3, offsets, progress=calls.append)
+    assert calls == [0.0, 1 / 3, 2 / 3, 1.0]
+    for offset, res in zip(offsets, results):
+        np.testing.assert_array_equal(res.fairlead_tension, oc3.statics(offset).fairlead_tension)
+    assert capsys.readouterr().err == ""  # None: stderr is not a terminal here
+    moorsim.statics_sweep(oc3, offsets, progress=True, max_iterations=100)
+    err = capsys.readouterr().err
+    assert err.startswith("\rstatics sweep [") and "100%" in err and err.endswith("\n"), repr(err)
+    assert moorsim.statics_sweep(oc3, [], progress=False) == []

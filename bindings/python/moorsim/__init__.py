@@ -27,12 +27,16 @@ Contents:
         calc_output, linearize, checkpoints) for a glue code that owns the time loop.
     finite_difference_velocities: the velocities simulate() derives from positions.
     build_up_ramp: OrcaFlex's ramp factor, to start a motion from rest.
+    statics_sweep: System.statics() at a list of offsets, with a progress bar.
     Error, InputError, SolverError: the exceptions (moorsim.errors).
-    moorsim.plot: matplotlib drawings of lines and tension time series (imported on demand).
+    moorsim.plot: matplotlib drawings of lines (profiles, plan, 3-D, coloured by tension), time
+        series with their statistics and animations of a run (imported on demand).
+    moorsim.progress: the progress bar of simulate() and statics_sweep() (progress=).
 """
 
-from . import errors
+from . import errors, progress
 from .errors import Error, InputError, SolverError
+from .progress import resolve as _resolve_progress
 from ._moorsim import (
     EquilibriumResult,
     Linearization,
@@ -64,7 +68,42 @@ __all__ = [
     "errors",
     "finite_difference_velocities",
     "plot",
+    "progress",
+    "statics_sweep",
 ]
+
+
+def statics_sweep(system, offsets, *, progress=None, **statics_options):
+    """System.statics() at every offset of ``offsets``, in turn.
+
+    Args:
+        system: a moorsim.System.
+        offsets: an iterable of vessel offsets (6 values each: surge, sway, heave in m; roll,
+            pitch, yaw in degrees), e.g. ``[[x, 0, 0, 0, 0, 0] for x in surges]``.
+        progress: None (a bar with the time left on stderr when it is a terminal), False (none),
+            True (the bar always) or a callable taking the fraction done (see moorsim.progress).
+        **statics_options: passed to System.statics() (force_tolerance, max_iterations).
+
+    Returns:
+        A list of StaticsResult, one per offset (check each one's converged).
+
+    Raises:
+        As System.statics().
+    """
+    offsets = list(offsets)
+    report = _resolve_progress(progress, "statics sweep")
+    results = []
+    try:
+        if report is not None:
+            report(0.0)
+        for k, offset in enumerate(offsets):
+            results.append(system.statics(offset, **statics_options))
+            if report is not None:
+                report((k + 1) / len(offsets))
+    finally:
+        if report is not None and hasattr(report, "close"):
+            report.close()
+    return results
 
 
 def __getattr__(name):

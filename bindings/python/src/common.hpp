@@ -106,7 +106,7 @@ std::vector<Eigen::Vector3d> coupled_positions(const System& system, const Vecto
 /// System.simulate() (simulation.cpp): see its docstring.
 py::object simulate(const std::shared_ptr<SystemData>& system, const py::object& times,
                     const py::object& positions, const py::object& velocities, bool relax,
-                    const py::object& orientations);
+                    const py::object& orientations, const py::object& progress);
 
 /// The registration functions of each part of the module.
 void bind_errors(py::module_& m);

@@ -2,6 +2,7 @@
 // prescribed motion (SimulationOutput) and Simulation for step-by-step use.
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "common.hpp"
@@ -277,7 +278,7 @@ py::array finite_difference_velocities(const py::object& times, const py::object
 
 py::object simulate(const std::shared_ptr<SystemData>& system, const py::object& times,
                     const py::object& positions, const py::object& velocities, bool relax,
-                    const py::object& orientations) {
+                    const py::object& orientations, const py::object& progress) {
   const Deck& deck = system->deck;
   const CArray t = check_times(times, 2);
   const auto n = static_cast<std::size_t>(t.shape(0));
@@ -300,7 +301,23 @@ py::object simulate(const std::shared_ptr<SystemData>& system, const py::object&
   out.time = Eigen::Map<const Eigen::VectorXd>(t.data(), static_cast<Eigen::Index>(n));
   out.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(channels.size()));
   out.mooring_time_step = model.substep(out.time[1] - out.time[0]);
-  {
+  // moorsim.progress turns `progress` into a callable (a bar, the caller's) or None. It is called
+  // with the GIL held: at the start (the relaxation may be long), after the first step (where the
+  // estimate of the time left starts), at most every kProgressInterval after, and at the end.
+  const py::object report =
+      py::module_::import("moorsim.progress").attr("resolve")(progress, "simulate");
+  constexpr auto kProgressInterval = std::chrono::milliseconds(100);
+  auto last_report = std::chrono::steady_clock::now();
+  const auto report_at = [&](std::size_t k) {
+    if (report.is_none()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (k > 1 && k + 1 < n && now - last_report < kProgressInterval) return;
+    last_report = now;
+    py::gil_scoped_acquire gil;
+    report(static_cast<double>(k) / static_cast<double>(n - 1));
+  };
+  try {
+    if (!report.is_none()) report(0.0);
     py::gil_scoped_release release;
     DynamicState state = start(model, deck, p[0], &v[0], relax, out.time[0], out.initial, r[0]);
     CoupledKinematics next;
@@ -318,7 +335,12 @@ py::object simulate(const std::shared_ptr<SystemData>& system, const py::object&
         out.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
             model.channel_value(state, channels[c]);
       }
+      if (k > 0) report_at(k);
     }
+  } catch (...) {
+    // End the bar's line, so that the traceback starts on a line of its own.
+    if (py::hasattr(report, "close")) report.attr("close")();
+    throw;
   }
   return py::cast(std::move(out));
 }

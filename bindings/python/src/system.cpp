@@ -569,7 +569,8 @@ Returns:
     EquilibriumResult (converged False with a message when the solve fails).
 )doc")
       .def("simulate", &simulate, "times"_a, "positions"_a, "velocities"_a = py::none(),
-           py::kw_only(), "relax"_a = true, "orientations"_a = py::none(), R"doc(
+           py::kw_only(), "relax"_a = true, "orientations"_a = py::none(),
+           "progress"_a = py::none(), R"doc(
 Runs the lumped-mass model through a prescribed motion of the coupled (vessel) points.
 
 The state starts on the lines' catenary shapes with the coupled points at positions[0] and, if
@@ -590,6 +591,9 @@ Args:
         num_coupled, 3, 3): vessel-to-world rotation matrices (see Simulation), which turn the
         line ends clamped at vessel points; inside each step those at its start are held.
         None: no rotation.
+    progress: None (a bar with the time left on stderr when it is a terminal), False (none),
+        True (the bar always) or a callable taking the fraction done, 0 to 1 (see
+        moorsim.progress).
 
 Returns:
     SimulationOutput with a row at every time, including times[0] (the relaxed state).
