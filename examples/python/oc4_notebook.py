@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """OC4-DeepCwind semisubmersible moorings, notebook style: statics, stiffness, drawings of the lines
-and a 60 s surge response, written as PNG files.
+and a 60 s surge response, written as PNG files (and a GIF of the run's profiles).
 
 Each "# %%" cell can be run on its own in an editor that understands cells (VS Code, Spyder,
 Jupytext), or the whole script at once:
@@ -60,22 +60,19 @@ print("vessel load (kN, kN m):", np.array2string(res.vessel_load / 1e3, precisio
 K = system.stiffness()
 print("stiffness diagonal (N/m, N m/rad):", np.array2string(np.diag(K), precision=5))
 
-# %% The lines in 3D, from the side and from above.
-fig = plt.figure(figsize=(8, 6))
-moorsim.plot.plot_lines_3d(res, ax=fig.add_subplot(projection="3d"))
-fig.suptitle("OC4-DeepCwind moorings at the reference position")
-save(fig, "oc4_lines_3d.png")
+# %% The lines: a report figure (profiles, plan, 3-D, coloured by tension), and the profiles of two
+# states overlaid.
+fig = moorsim.plot.plot_overview(res, title="OC4-DeepCwind moorings at the reference position")
+save(fig, "oc4_overview.png")
 
-fig, (side, plan) = plt.subplots(1, 2, figsize=(12, 5))
-moorsim.plot.plot_lines_2d(res, ax=side, plane="xz")
-moorsim.plot.plot_lines_2d(res, ax=plan, plane="xy")
-side.set_title("side view (x-z)")
-plan.set_title("plan view (x-y)")
-save(fig, "oc4_lines_2d.png")
+ax = moorsim.plot.plot_profiles(res, label="reference position")
+moorsim.plot.plot_profiles(system.statics([20, 0, 0, 0, 0, 0]), ax=ax, label="20 m surge")
+ax.set_title("profiles, each line in its own vertical plane")
+save(ax.figure, "oc4_profiles.png")
 
 # %% Quasi-static surge sweep: fairlead tensions and the restoring force against the offset.
 surges = np.linspace(-20.0, 20.0, 41)
-results = [system.statics([x, 0, 0, 0, 0, 0]) for x in surges]
+results = moorsim.statics_sweep(system, [[x, 0, 0, 0, 0, 0] for x in surges])
 assert all(r.converged for r in results)
 fig, (tensions, restoring) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
 for i, line_id in enumerate(system.line_ids):
@@ -105,15 +102,20 @@ for name in [f"FAIRTEN{i}" for i in dynamic.line_ids]:
     series = out[name]
     print(f"{name}: {series.min() / 1e3:.1f} to {series.max() / 1e3:.1f} kN")
 
-fig, (motion, response) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+fig, (motion, response) = plt.subplots(2, 1, figsize=(9, 8), sharex=True, layout="constrained")
 motion.plot(times, surge, color="k")
 motion.set_ylabel("surge (m)")
 motion.grid(True, linewidth=0.3)
-moorsim.plot.plot_tensions(out, channels=[f"FAIRTEN{i}" for i in dynamic.line_ids], ax=response)
-response.get_lines()[2].set_linestyle("--")  # line 3 mirrors line 1 in surge
-response.legend(fontsize="small")
+# The statistics after the ramp: mean, standard deviation, minimum and maximum of each channel.
+moorsim.plot.plot_time_series(out, channels=[f"FAIRTEN{i}" for i in dynamic.line_ids], ax=response,
+                              start=RAMP)
 response.set_title("fairlead tensions, lumped-mass model")
 save(fig, "oc4_surge_response.png")
+
+# %% The first 20 s of the response as an animation of the profiles, coloured by tension.
+short = times <= 20.0
+recording = moorsim.plot.record_run(dynamic, times[short], positions[short], every=40)
+written.append(moorsim.plot.animate(recording, out_dir / "oc4_surge_profiles.gif", dpi=60))
 
 # %% The files written.
 for path in written:
