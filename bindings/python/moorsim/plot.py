@@ -672,7 +672,7 @@ def plot_lines_2d(obj, ax=None, plane="xz", samples=50, offset=None, seabed=True
         raise InputError(f"plane: expected one of {sorted([*_PLANES, 'profile'])}, got {plane!r}")
     i, j = _PLANES[plane]
     return _draw_2d(obj, plane, ax, samples, offset, seabed, color_by, label, color, colorbar,
-                    legend, line_kwargs, _AXIS_LABELS[i], _AXIS_LABELS[j], None)
+                    legend, line_kwargs, _AXIS_LABELS[i], _AXIS_LABELS[j], (9, 4))
 
 
 def _best_azimuth(lines, preferred=-60.0):
