@@ -252,7 +252,7 @@ def test_oc3_example_prints_the_module_run(oc3_lines):
     np.testing.assert_allclose(list(printed.values()), sim.fairlead_tensions(), rtol=1e-12, atol=0)
 
 
-# --- progress ----------------------------------------------------------------------------------------------------------
+# --- progress ---------------------------------------------------------------------------------------------------------
 
 
 def test_simulate_reports_progress(oc3_lines, capsys):

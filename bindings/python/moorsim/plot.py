@@ -34,6 +34,7 @@ The views:
 - :func:`record_run` and :func:`animate`: a run stepped through a motion, written as GIF or MP4.
 """
 
+import importlib.util
 import math
 from dataclasses import dataclass, field
 
@@ -75,7 +76,7 @@ _SEABED_COLOR = "0.45"
 _WATER_COLOR = "tab:blue"
 
 
-# --- what is drawn ---------------------------------------------------------------------------------
+# --- what is drawn --------------------------------------------------------------------------------
 
 
 @dataclass
@@ -207,7 +208,7 @@ def line_tensions(obj, samples=50, offset=None):
     return f.tensions
 
 
-# --- helpers ---------------------------------------------------------------------------------------
+# --- helpers --------------------------------------------------------------------------------------
 
 
 def _new_axes(projection=None, figsize=None):
@@ -339,7 +340,7 @@ def _limits(ax, lows, highs, dims=2):
     return lows - pad, highs + pad
 
 
-# --- the painter: one state of the lines in one view, redrawn frame by frame ------------------------
+# --- the painter: one state of the lines in one view, redrawn frame by frame ----------------------
 
 
 class _Painter:
@@ -598,7 +599,7 @@ def _draw_2d(obj, view, ax, samples, offset, seabed, color_by, label, color, col
     return ax
 
 
-# --- drawings --------------------------------------------------------------------------------------
+# --- drawings -------------------------------------------------------------------------------------
 
 
 def plot_profiles(obj, ax=None, samples=50, offset=None, seabed=True, color_by=None, label=None,
@@ -706,7 +707,8 @@ def _setup_3d(ax, lo, hi, lines, elevation, azimuth, zoom=None):
     if zoom is None:
         zoom = 1.0 + 0.35 * (1.0 - float(aspect[2]))
     ax.set_box_aspect(tuple(aspect), zoom=zoom)
-    ax.zaxis.set_major_locator(MaxNLocator(nbins=max(2, int(round(6 * aspect[2]))), steps=[1, 2, 5, 10]))
+    ticks = max(2, int(round(6 * aspect[2])))
+    ax.zaxis.set_major_locator(MaxNLocator(nbins=ticks, steps=[1, 2, 5, 10]))
     ax.set_xlabel(_AXIS_LABELS[0])
     ax.set_ylabel(_AXIS_LABELS[1])
     ax.set_zlabel(_AXIS_LABELS[2])
@@ -804,7 +806,7 @@ def plot_overview(obj, samples=50, offset=None, color_by="tension", title=None, 
     return fig
 
 
-# --- time series -----------------------------------------------------------------------------------
+# --- time series ----------------------------------------------------------------------------------
 
 
 def _default_channels(out, channels):
@@ -937,7 +939,7 @@ def plot_tensions(out, channels=None, ax=None, scale=1e-3, **line_kwargs):
     return plot_time_series(out, channels, ax, scale, stats=False, **line_kwargs)
 
 
-# --- runs frame by frame and their animation -------------------------------------------------------
+# --- runs frame by frame and their animation ------------------------------------------------------
 
 
 def record_run(system, times, positions, velocities=None, *, every=1, relax=True,
@@ -994,14 +996,11 @@ def _writer(path, fps):
 
     suffix = str(path).lower().rsplit(".", 1)[-1] if "." in str(path) else ""
     if suffix == "gif":
-        try:
-            import PIL  # noqa: F401  (Debian: python3-pil)
-
+        if importlib.util.find_spec("PIL") is not None:  # Debian: python3-pil
             return animation.PillowWriter(fps=fps)
-        except ImportError:
-            if animation.writers.is_available("ffmpeg"):
-                return animation.FFMpegWriter(fps=fps, codec="gif")
-            raise RuntimeError("a GIF needs Pillow (python3-pil) or ffmpeg; neither is installed")
+        if animation.writers.is_available("ffmpeg"):
+            return animation.FFMpegWriter(fps=fps, codec="gif")
+        raise RuntimeError("a GIF needs Pillow (python3-pil) or ffmpeg; neither is installed")
     if suffix == "mp4":
         if not animation.writers.is_available("ffmpeg"):
             raise RuntimeError("an MP4 needs ffmpeg (Debian: apt-get install ffmpeg); write a .gif "
