@@ -19,12 +19,29 @@ enum class InputsMode {
   TimeSeries = 1,  ///< moved by the time series of InputsFile
 };
 
+/// The rotation the reference driver makes of small rotation angles (roll, pitch, yaw) in rad,
+/// the convention of OpenFAST's SmllRotTrans: the orthonormal matrix closest (Frobenius norm) to
+/// the small-angle matrix I + [theta]x, which is the rotation by atan(|theta|) about the axis
+/// theta / |theta|. Not Pose::rotation_matrix(), the exact Rz(yaw) Ry(pitch) Rx(roll): for one
+/// angle theta the two turn by atan(theta) and theta, 1.2e-5 rad apart at 1.9 degrees (0.5 mm at
+/// 40 m), and with several angles the order of the rotations does not matter here. Returns the
+/// vessel-to-world rotation (the transpose of SmllRotTrans' world-to-vessel matrix).
+Eigen::Matrix3d small_angle_rotation(const Eigen::Vector3d& angles);
+
 /// One turbine's entry of the driver's Initial Positions table.
 struct InitialPlacement {
   /// (ref_X, ref_Y): the turbine's reference point in the farm, m (zero outside FAST.Farm).
   Eigen::Vector2d reference = Eigen::Vector2d::Zero();
   /// (surge, sway, heave) in m and (roll, pitch, yaw) in rad, whatever unit the file used.
   Pose pose;
+
+  /// The vessel-to-world rotation of the initial angles as the reference driver makes it
+  /// (small_angle_rotation(pose.rotation), not pose.rotation_matrix()).
+  Eigen::Matrix3d rotation_matrix() const;
+  /// The world position of a deck point fixed to this turbine's vessel: (ref_X, ref_Y, 0) +
+  /// (surge, sway, heave) + rotation_matrix() * point, as the reference places coupled points
+  /// at the start.
+  Eigen::Vector3d to_world(const Eigen::Vector3d& vessel_point) const;
 };
 
 /// An OpenFAST MoorDyn driver file (md_driver.inp), read by read_md_driver().
@@ -53,11 +70,17 @@ struct InitialPlacement {
 ///   output row only when t is a multiple of dtOut (every coupling step when dtOut is 0). In the
 ///   reference outputs, md_5MW_OC4Semi (v2.0.0, no dtOut) has a t = 0 row and 4800 rows to
 ///   59.9875 s; the cases with dtOut > 0 start at t = dtOut.
-/// - With InputsMode 1 the motion is interpolated linearly at t = (i-1) dtC, then smoothed by a
-///   forward-backward first-order filter (0.1 new + 0.9 previous); velocities and accelerations are
-///   central differences of the smoothed series, smoothed again (0.1/0.9, then 0.2/0.8). Columns
-///   are the coupled objects' DOFs in deck order: 6 per coupled body or rod, 3 per coupled point,
-///   in world coordinates (absolute positions, not offsets).
+/// - With InputsMode 1 the motion is interpolated linearly at t = (i-1) dtC, i = 1..nt, then
+///   smoothed by a forward-backward first-order filter (0.1 new + 0.9 previous) over those nt
+///   samples; velocities and accelerations are central differences of the smoothed series,
+///   smoothed again (0.1/0.9, then 0.2/0.8). Sample i (taken at (i-1) dtC) is the input at the end
+///   of step i, t = i dtC: the coupled objects follow the file one coupling step late, and the
+///   first step holds them at sample 1. Columns are the coupled objects' DOFs in deck order: 6 per
+///   coupled body or rod, 3 per coupled point, in world coordinates (absolute positions, not
+///   offsets, no rotation applied).
+/// - MoorDyn places the coupled points for its initial shapes and relaxation at the Initial
+///   Positions row (InitialPlacement::to_world, OpenFAST's small-angle rotation); with InputsMode 1
+///   the driver then moves them to sample 1 at t = 0.
 struct DriverFile {
   std::string path;             ///< the driver file as given to read_md_driver()
   double gravity = 9.80665;     ///< [Gravity] m/s^2

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -358,6 +360,24 @@ class DriverParser {
 };
 
 }  // namespace
+
+Eigen::Matrix3d small_angle_rotation(const Eigen::Vector3d& angles) {
+  const double size = angles.norm();
+  if (size == 0.0) return Eigen::Matrix3d::Identity();
+  // I + [theta]x is normal with eigenvalues 1 and 1 +- i|theta| = sqrt(1 + |theta|^2)
+  // exp(+-i atan|theta|) on the axis theta/|theta| and its normal plane; its orthonormal polar
+  // factor keeps the eigenvectors and the phases.
+  return Eigen::AngleAxisd(std::atan(size), angles / size).toRotationMatrix();
+}
+
+Eigen::Matrix3d InitialPlacement::rotation_matrix() const {
+  return small_angle_rotation(pose.rotation);
+}
+
+Eigen::Vector3d InitialPlacement::to_world(const Eigen::Vector3d& vessel_point) const {
+  const Eigen::Vector3d origin(reference.x(), reference.y(), 0.0);
+  return origin + pose.translation + rotation_matrix() * vessel_point;
+}
 
 std::string DriverFile::output_path() const {
   const fs::path root(out_root + ".MD.out");

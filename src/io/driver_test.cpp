@@ -1,11 +1,16 @@
 // Tests of the MoorDyn driver-file reader and the motion time-series reader (moorsim/driver.hpp).
 #include "moorsim/driver.hpp"
+#include "moorsim/simulation.hpp"
 #include "support/csv.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <set>
 #include <string>
@@ -148,6 +153,103 @@ TEST(MdDriver, PitchInDegreesBecomesRadians) {
   const DriverFile d = read_md_driver(kRtest + "/md_5MW_OC4Semi/md_driver.inp");
   EXPECT_DOUBLE_EQ(d.initial[0].pose.rotation.y(), 1.9 * std::numbers::pi / 180.0);
   EXPECT_NEAR(d.initial[0].pose.rotation.y(), 0.0331612557878923, 1e-15);
+}
+
+// The reference driver's rotation of the initial angles (OpenFAST's SmllRotTrans): the rotation
+// closest to I + [theta]x, checked against the polar factor U V^T of that matrix's SVD.
+TEST(SmallAngleRotation, IsTheOrthonormalMatrixClosestToTheSmallAngleOne) {
+  EXPECT_EQ(small_angle_rotation(Eigen::Vector3d::Zero()), Eigen::Matrix3d::Identity());
+  for (const Eigen::Vector3d& theta :
+       {Eigen::Vector3d(0.0, deg(1.9), 0.0), Eigen::Vector3d(0.02, -0.05, 0.3),
+        Eigen::Vector3d(-0.4, 0.1, 0.2)}) {
+    Eigen::Matrix3d skew;
+    skew << 0.0, -theta.z(), theta.y(), theta.z(), 0.0, -theta.x(), -theta.y(), theta.x(), 0.0;
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Eigen::Matrix3d::Identity() + skew,
+                                                Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Matrix3d polar = svd.matrixU() * svd.matrixV().transpose();
+    const Eigen::Matrix3d r = small_angle_rotation(theta);
+    EXPECT_LE((r - polar).cwiseAbs().maxCoeff(), 1e-14) << theta.transpose();
+    EXPECT_LE((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_NEAR(r.determinant(), 1.0, 1e-15);
+  }
+  // One angle: a turn by atan(theta) about its axis, not by theta (Pose's exact Euler angles).
+  const double pitch = deg(1.9);
+  const Eigen::Matrix3d r = small_angle_rotation(Eigen::Vector3d(0.0, pitch, 0.0));
+  EXPECT_NEAR(r(0, 2), std::sin(std::atan(pitch)), 1e-15);
+  EXPECT_NEAR(r(2, 0), -std::sin(std::atan(pitch)), 1e-15);
+  EXPECT_NEAR(r(0, 0), 1.0 / std::sqrt(1.0 + pitch * pitch), 1e-15);
+  Pose euler;
+  euler.rotation.y() = pitch;
+  EXPECT_NEAR(euler.rotation_matrix()(0, 2) - r(0, 2), 1.2e-5, 0.05e-5);
+}
+
+// md_5MW_OC4Semi: the reference placed its fairleads at the Initial Positions row (surge 5 m, pitch
+// 1.9 deg) with that rotation; the motion file's first row is those positions to its 13 decimals,
+// where Pose's Euler angles are 0.5 mm away.
+TEST(MdDriver, InitialPlacementIsTheReferencesFairleadPositions) {
+  const DriverFile d = read_md_driver(kRtest + "/md_5MW_OC4Semi/md_driver.inp");
+  const MotionSeries m = read_motion_file(kRtest + "/md_5MW_OC4Semi/ptfm_motion_first20s.dat");
+  const Eigen::Vector3d deck[3] = {
+      {20.434, 35.393, -14.0}, {-40.868, 0.0, -14.0}, {20.434, -35.393, -14.0}};  // points 4-6
+  double euler_gap = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d first = m.values.row(0).segment<3>(3 * k).transpose();
+    EXPECT_LE((d.initial[0].to_world(deck[k]) - first).cwiseAbs().maxCoeff(), 1e-12) << k;
+    euler_gap = std::max(euler_gap, (d.initial[0].pose.to_world(deck[k]) - first).norm());
+  }
+  EXPECT_GT(euler_gap, 4e-4);
+  // The farm reference point (ref_X, ref_Y) shifts the placement.
+  InitialPlacement shifted = d.initial[0];
+  shifted.reference = Eigen::Vector2d(100.0, -50.0);
+  EXPECT_LE((shifted.to_world(deck[1]) - d.initial[0].to_world(deck[1]) -
+             Eigen::Vector3d(100.0, -50.0, 0.0))
+                .norm(),
+            1e-12);
+}
+
+// run_driver follows the reference driver's timing (MoorDyn_Driver.f90): the motion sampled at
+// t = (i-1) dtC and smoothed forward and backward is the input at the end of coupling step i, at
+// t = i dtC, so the driven fairlead at t = k dtC is the smoothed sample k-1 (sample 0 at the first
+// step). The md_5MW_OC4Semi deck and motion for a quarter of a second, without relaxation.
+TEST(MdDriver, RunAppliesEachMotionSampleAtTheEndOfItsCouplingStep) {
+  const std::string folder = kRtest + "/md_5MW_OC4Semi";
+  const fs::path dir = fs::temp_directory_path() / "moorsim_driver_test_timing";
+  fs::create_directories(dir);
+  const std::string driver = (dir / "md_driver.inp").string();
+  std::ofstream(driver)
+      << "timing of the motion input\n---\n9.80665 Gravity\n1025.0 rhoW\n"
+      << "200.0 WtrDpth\n---\n\"" << folder << "/moordyn.dat\" MDInputFile\n\""
+      << (dir / "driver").string() << "\" OutRootName\n0.25 TMax\n"
+      << "0.0125 dtC\n1 InputsMode\n\"" << folder
+      << "/ptfm_motion_first20s.dat\" InputsFile\n0 NumTurbines\n"
+      << "--- Initial Positions ---\nref_X ref_Y surge sway heave roll pitch yaw\n"
+      << "(m) (m) (m) (m) (m) (deg) (deg) (deg)\n0 0 5 0 0 0 1.9 0\nEND\n";
+  RunSettings settings;
+  settings.relaxation_time = 0.0;
+  const SimulationResult r = run_driver(driver, settings);
+  // int(0.25 / 0.0125 - 1) = 19 steps; the smoothed motion has one sample per step.
+  ASSERT_EQ(r.time.size(), 19u);
+  const MotionSeries m = read_motion_file(folder + "/ptfm_motion_first20s.dat");
+  const int nt = 19;
+  std::vector<double> x(nt), forward(nt);
+  for (int i = 0; i < nt; ++i)
+    x[i] = m.values(i, 0);  // CON4PX; the file's samples are the coupling times
+  forward[0] = x[0];
+  for (int i = 1; i < nt; ++i)
+    forward[i] = 0.1 * x[i] + 0.9 * forward[i - 1];
+  std::vector<double> smooth(forward);
+  for (int i = nt - 2; i >= 0; --i)
+    smooth[i] = 0.1 * forward[i] + 0.9 * smooth[i + 1];
+  const auto column = std::find(r.names.begin(), r.names.end(), "P4PX") - r.names.begin();
+  ASSERT_LT(column, static_cast<long>(r.names.size()));
+  double lag_matters = 0.0;
+  for (int k = 1; k <= nt; ++k) {
+    EXPECT_NEAR(r.time[k - 1], k * 0.0125, 1e-12);
+    EXPECT_NEAR(r.values(k - 1, column), smooth[k - 1], 1e-12) << "t = " << r.time[k - 1];
+    if (k < nt) lag_matters = std::max(lag_matters, std::abs(smooth[k] - smooth[k - 1]));
+  }
+  EXPECT_GT(lag_matters, 1e-5);  // one step later is told apart
+  fs::remove_all(dir);
 }
 
 TEST(MdDriver, ReadsReorderedValuesExtraRowsAndSeveralTurbines) {

@@ -129,16 +129,18 @@ void write_snapshot(const DynamicModel& model, const DynamicState& st, const fs:
   pvd.add(st.time, name);
 }
 
-// The common loop: relaxation at the first pose, then `steps` coupling steps from t0, writing a row
-// whenever the time is a multiple of dt_out (every step when dt_out is 0).
+// The common loop: the initial shapes and relaxation at `relax_at` (when given; else at the pose of
+// t0, at rest), the coupled points then set to their kinematics at t0, and `steps` coupling steps
+// from t0, writing a row whenever the time is a multiple of dt_out (every step when dt_out is 0).
 SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, double t0, int steps,
                           double dt_coupling, const std::string& output_path,
-                          const RunSettings& settings) {
+                          const RunSettings& settings,
+                          const CoupledKinematics* relax_at = nullptr) {
   SimulationResult result;
   const DynamicModel model(deck.system, deck.dynamics);
   const std::size_t nc = model.coupled_points().size();
   (void)kinematics_at;
-  CoupledKinematics start = kinematics(t0);
+  CoupledKinematics start = relax_at ? *relax_at : kinematics(t0);
   if (start.positions.size() != nc)
     throw InputError("coupled kinematics do not match the deck's coupled points");
   for (auto& v : start.velocities)
@@ -149,6 +151,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     result.initial = model.initialize(st);
     result.initial.lines_straight = straight;
   }
+  if (relax_at) st.coupled = kinematics(t0);
   st.time = t0;
   model.evaluate(st);
   result.mooring_step = model.substep(dt_coupling);
@@ -256,18 +259,19 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
   for (std::size_t i = 0; i < deck.system.points.size(); ++i) {
     if (deck.system.points[i].kind == PointKind::Vessel) coupled.push_back(static_cast<int>(i));
   }
+  // The coupled points at the start: the Initial Positions row, turned as the reference driver
+  // turns it (InitialPlacement::to_world: OpenFAST's small-angle rotation, not Pose's Euler
+  // angles).
   const InitialPlacement place = drv.initial.empty() ? InitialPlacement{} : drv.initial.front();
-  Pose pose = place.pose;
-  pose.translation.head<2>() += place.reference;
+  CoupledKinematics placed;
+  for (const int c : coupled) {
+    placed.positions.push_back(
+        place.to_world(deck.system.points[static_cast<std::size_t>(c)].position));
+  }
+  placed.velocities.assign(coupled.size(), Vec3::Zero());
   double tmax = drv.tmax;
   PositionsAt positions;
-  if (drv.inputs_mode == InputsMode::Fixed) {
-    positions = [&deck, coupled, pose](double, std::vector<Vec3>& out) {
-      for (std::size_t k = 0; k < coupled.size(); ++k) {
-        out[k] = pose.to_world(deck.system.points[static_cast<std::size_t>(coupled[k])].position);
-      }
-    };
-  } else {
+  if (drv.inputs_mode == InputsMode::TimeSeries) {
     const MotionSeries motion = read_motion_file(drv.inputs_path);
     if (motion.values.cols() != static_cast<Eigen::Index>(3 * coupled.size())) {
       throw InputError(
@@ -288,22 +292,17 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
   const int steps = static_cast<int>(tmax / drv.dt_coupling - 1.0 + 1e-9);
   const double dtc = drv.dt_coupling;
   KinematicsAt kinematics;
+  const CoupledKinematics* relax_at = nullptr;
   if (drv.inputs_mode == InputsMode::Fixed) {
-    // The initial pose's rotation turns clamped ends at vessel points, as the positions turn.
-    kinematics = [positions, n = coupled.size(), rotation = pose.rotation_matrix()](double t) {
-      CoupledKinematics k;
-      k.positions.resize(n);
-      k.velocities.assign(n, Vec3::Zero());
-      k.orientations.assign(n, rotation);
-      positions(t, k.positions);
-      return k;
-    };
+    // The initial rotation turns clamped ends at vessel points, as it turns the positions.
+    placed.orientations.assign(coupled.size(), place.rotation_matrix());
+    kinematics = [placed](double) { return placed; };
   } else {
     // The reference driver's input processing: the series sampled at the coupling steps, smoothed
     // by a forward-backward first-order filter (0.1 new, 0.9 previous), velocities as central
     // differences of the smoothed positions, smoothed the same way.
     const std::size_t n = coupled.size();
-    const auto samples = static_cast<std::size_t>(steps) + 2;
+    const auto samples = static_cast<std::size_t>(std::max(steps, 1));
     std::vector<std::vector<Vec3>> pos(samples, std::vector<Vec3>(n)),
         vel(samples, std::vector<Vec3>(n));
     for (std::size_t i = 0; i < samples; ++i)
@@ -327,14 +326,16 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
     smooth(vel);
     kinematics = [pos, vel, dtc, samples](double t) {
       const auto i =
-          std::min(static_cast<std::size_t>(std::max(std::lround(t / dtc), 0L)), samples - 1);
+          std::min(static_cast<std::size_t>(std::max(std::lround(t / dtc) - 1L, 0L)), samples - 1);
       CoupledKinematics k;
       k.positions = pos[i];
       k.velocities = vel[i];
       return k;
     };
+    relax_at = &placed;
   }
-  SimulationResult r = run_core(deck, kinematics, 0.0, steps, dtc, drv.output_path(), settings);
+  SimulationResult r =
+      run_core(deck, kinematics, 0.0, steps, dtc, drv.output_path(), settings, relax_at);
   r.warnings.insert(r.warnings.begin(), drv.warnings.begin(), drv.warnings.end());
   r.warnings.insert(r.warnings.begin(), deck.system.warnings.begin(), deck.system.warnings.end());
   return r;

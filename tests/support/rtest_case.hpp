@@ -1,6 +1,6 @@
 // Test helper: a writable copy of an OpenFAST MoorDyn r-test case folder of
 // ../shared/validation/rtest-moordyn (the driver writes its output beside itself), optionally with
-// the deck's dtM and tScheme and the driver's dtC replaced.
+// the deck's dtM and tScheme and the driver's dtC and TMax replaced.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -28,6 +28,7 @@ struct CaseEdits {
   std::string dtm;     // the deck's dtM ("0": automatic steps); empty: as the deck gives it
   std::string scheme;  // a tScheme row inserted after dtM; empty: none
   std::string dtc;     // the driver files' dtC; empty: as they give it
+  std::string tmax;    // the driver files' TMax; empty: as they give it
 };
 
 // A copy of case folder `name` in the temporary directory (`tag` tells copies apart), every file as
@@ -53,6 +54,8 @@ inline std::filesystem::path rtest_case_copy(const std::string& name, const std:
     }
     if (e.path().extension() == ".inp" && !edits.dtc.empty())
       replace_value(s, "dtC", edits.dtc, name);
+    if (e.path().extension() == ".inp" && !edits.tmax.empty())
+      replace_value(s, "TMax", edits.tmax, name);
     std::ofstream(to / e.path().filename(), std::ios::binary) << s;
   }
   return to;

@@ -124,7 +124,7 @@ int column_of(const OutTable& t, const std::string& name) {
 // dtC) replaced.
 fs::path edited_case(const std::string& name, const std::string& tag, const std::string& dtm,
                      const std::string& scheme, const std::string& dtc) {
-  return testing::rtest_case_copy(name, "implicit_" + tag, {dtm, scheme, dtc});
+  return testing::rtest_case_copy(name, "implicit_" + tag, {dtm, scheme, dtc, ""});
 }
 
 // Mean of each channel over [from, to].

@@ -30,6 +30,7 @@ struct ChannelComparison {
   int rows = 0, passing = 0;
   double mean_expected = 0, mean_ours = 0;  // over [mean_from, mean_to]
   double worst = 0;  // largest |ours - expected| / (atol + rtol |expected|): <= 1 passes
+  double largest_difference = 0;  // largest |ours - expected|
   double share() const { return rows == 0 ? 0.0 : static_cast<double>(passing) / rows; }
 };
 
@@ -42,10 +43,10 @@ int column_of(const OutTable& t, const std::string& name) {
   return -1;
 }
 
-// Rows before rows_from are left out of the row counts.
+// Rows before rows_from or after rows_to are left out of the row counts.
 std::vector<ChannelComparison> compare(const OutTable& expected, const OutTable& ours,
-                                       double mean_from, double mean_to,
-                                       double rows_from = -1e300) {
+                                       double mean_from, double mean_to, double rows_from = -1e300,
+                                       double rows_to = 1e300) {
   std::vector<ChannelComparison> out;
   for (std::size_t c = 0; c < expected.names.size(); ++c) {
     ChannelComparison cc;
@@ -65,10 +66,11 @@ std::vector<ChannelComparison> compare(const OutTable& expected, const OutTable&
         ++k;
       if (k == ours.time.size() || std::abs(ours.time[k] - expected.time[r]) > 1e-6) continue;
       const double a = ours.values(k, j), b = e[r];
-      if (expected.time[r] < rows_from - 1e-9) continue;
+      if (expected.time[r] < rows_from - 1e-9 || expected.time[r] > rows_to + 1e-9) continue;
       ++cc.rows;
       if (std::abs(a - b) <= atol + 1e-2 * std::abs(b)) ++cc.passing;
       cc.worst = std::max(cc.worst, std::abs(a - b) / (atol + 1e-2 * std::abs(b)));
+      cc.largest_difference = std::max(cc.largest_difference, std::abs(a - b));
       if (expected.time[r] >= mean_from - 1e-9 && expected.time[r] <= mean_to + 1e-9) {
         cc.mean_expected += b;
         cc.mean_ours += a;
@@ -88,9 +90,9 @@ void print_comparison(const std::string& name, const std::vector<ChannelComparis
                       double mean_from, double mean_to) {
   for (const auto& c : cmp) {
     std::printf(
-        "%-18s %-10s rows %5d passing %6.2f%%  mean %g..%g s: reference %.6g, moorsim %.6g "
-        "(%+.3f%%)\n",
-        name.c_str(), c.name.c_str(), c.rows, 100.0 * c.share(), mean_from, mean_to,
+        "%-18s %-10s rows %5d passing %6.2f%% (worst %.3g of the tolerance)  mean %g..%g s: "
+        "reference %.6g, moorsim %.6g (%+.3f%%)\n",
+        name.c_str(), c.name.c_str(), c.rows, 100.0 * c.share(), c.worst, mean_from, mean_to,
         c.mean_expected, c.mean_ours,
         c.mean_expected != 0 ? 100.0 * (c.mean_ours / c.mean_expected - 1.0) : 0.0);
   }
@@ -98,7 +100,7 @@ void print_comparison(const std::string& name, const std::vector<ChannelComparis
 
 struct CaseComparison {
   std::vector<ChannelComparison> channels;  // against the reference
-  OutTable ours;
+  OutTable expected, ours;
   SimulationResult result;
 };
 
@@ -107,15 +109,15 @@ struct CaseComparison {
 CaseComparison run_and_compare(const std::string& name, const std::string& driver,
                                const std::string& expected_file, double mean_from, double mean_to,
                                const testing::CaseEdits& edits = {}) {
-  const fs::path dir =
-      testing::rtest_case_copy(name, "validation" + edits.dtm + edits.scheme + edits.dtc, edits);
+  const fs::path dir = testing::rtest_case_copy(
+      name, "validation" + edits.dtm + edits.scheme + edits.dtc + edits.tmax, edits);
   CaseComparison out;
   out.result = run_driver((dir / driver).string());
   out.ours = read_out_table(out.result.output_path);
   EXPECT_TRUE(out.ours.values.allFinite()) << name;
   EXPECT_GT(out.ours.time.size(), 30) << name;
-  const OutTable expected = read_out_table((dir / expected_file).string());
-  out.channels = compare(expected, out.ours, mean_from, mean_to);
+  out.expected = read_out_table((dir / expected_file).string());
+  out.channels = compare(out.expected, out.ours, mean_from, mean_to);
   const std::string scheme = edits.scheme.empty() ? "RK2" : edits.scheme;
   print_comparison(name + (edits.dtm == "0" ? " auto " + scheme : ""), out.channels, mean_from,
                    mean_to);
@@ -153,23 +155,69 @@ void check_cable(const std::vector<ChannelComparison>& cable) {
   expect_means_within(cable, 0.01);
 }
 
-// md_5MW_OC4Semi, first 20 s: more than 80% of the rows of every channel pass OpenFAST's criterion
-// (the inputs pass through the reference driver's smoothing, reproduced by run_driver) and the
-// means over 10-20 s agree within 1%.
-void check_oc4(const std::vector<ChannelComparison>& oc4) {
-  ASSERT_GE(oc4.size(), 30u);
-  for (const auto& c : oc4) {
-    EXPECT_GT(c.share(), 0.8) << c.name;
-    if (std::abs(c.mean_expected) > 1.0) {
-      EXPECT_NEAR(c.mean_ours, c.mean_expected, 0.01 * std::abs(c.mean_expected)) << c.name;
+// md_5MW_OC4Semi, first 20 s. The expected output is the start of the reference's 60 s run, and the
+// reference driver smooths the motion forward and backward over the whole run (run_driver does the
+// same): with the excerpt driver's TMax of 20 s the backward pass would start at 19.975 s and move
+// the last 0.5 s of every channel (FAIRTEN2 by 2.0 times OpenFAST's tolerance at 19.99 s, the
+// fairleads by up to 21 mm). The run goes to the end of the motion excerpt instead (TMax 21, cut to
+// its last time, 20.925 s, as the reference driver cuts it), so that 0.9 s of motion follows the
+// last compared row (the end effect there weighs 0.9^74 = 4e-4) and rows to kOc4End are compared.
+const testing::CaseEdits kOc4ToTheMotionsEnd{"", "", "", "21"};
+constexpr double kOc4End = 20.0;  // s: the last row compared
+// s: the reference's initial transient is over (issue 16); its relaxation stops when the fairlead
+// tensions change by less than threshIC = 1% per dtIC, so its t = 0 state is not moorsim's (line 2
+// 1.2% apart), and the difference decays over the first 5 s.
+constexpr double kOc4Settled = 6.0;
+// s: P5FY (a lateral force of 0-130 N on a 1.5 MN line; OpenFAST's tolerance 2.2-2.6 N) settles
+// later: rows from 6 s to 9.35 s differ by up to 1.38 times the tolerance, later rows pass. Not
+// explained yet (neither the motion nor moorsim's relaxation: a fully relaxed start moves it by
+// 0.2 of the tolerance); held from here on.
+constexpr double kOc4LateralSettled = 9.5;
+// m: the driven fairlead positions (P4-6P*) against the reference's, which print 8 digits (5e-7 m
+// at 25 m); 1.1e-5 m at 20 s is the end effect above.
+constexpr double kDrivenPositionTolerance = 2e-5;
+
+// The OC4 comparison: every row of every channel from kOc4Settled (P5FY from kOc4LateralSettled)
+// to kOc4End within OpenFAST's criterion, the driven positions on every row within
+// kDrivenPositionTolerance (the reference driver applies the motion sampled at the start of each
+// coupling step at its end, and places the fairleads with OpenFAST's small-angle rotation before
+// the relaxation) and the means over 10-20 s within 1%.
+void check_oc4(const CaseComparison& oc4, const std::string& what) {
+  ASSERT_GE(oc4.channels.size(), 30u);
+  const auto settled = compare(oc4.expected, oc4.ours, 10, 20, kOc4Settled, kOc4End);
+  const auto lateral = compare(oc4.expected, oc4.ours, 10, 20, kOc4LateralSettled, kOc4End);
+  const auto all_rows = compare(oc4.expected, oc4.ours, 10, 20, -1e300, kOc4End);
+  ASSERT_EQ(settled.size(), oc4.channels.size());
+  for (std::size_t c = 0; c < settled.size(); ++c) {
+    const ChannelComparison& s = settled[c];
+    std::printf(
+        "%s %-8s rows to %g s: worst %.3f of OpenFAST's tolerance, %.2f%% passing; from %g s: "
+        "worst %.3f, %.2f%% of %d rows passing; largest difference %.3g\n",
+        what.c_str(), s.name.c_str(), kOc4End, all_rows[c].worst, 100.0 * all_rows[c].share(),
+        kOc4Settled, s.worst, 100.0 * s.share(), s.rows, all_rows[c].largest_difference);
+    EXPECT_GT(s.rows, 1100) << s.name;
+    const bool position = s.name.size() == 4 && s.name[0] == 'P' && s.name[2] == 'P';
+    if (position) {
+      EXPECT_LE(all_rows[c].largest_difference, kDrivenPositionTolerance) << what << " " << s.name;
+    }
+    if (s.name == "P5FY") {
+      std::printf("%s P5FY from %g s: worst %.3f, %.2f%% passing\n", what.c_str(),
+                  kOc4LateralSettled, lateral[c].worst, 100.0 * lateral[c].share());
+      EXPECT_EQ(lateral[c].passing, lateral[c].rows) << what << " P5FY";
+    } else {
+      EXPECT_EQ(s.passing, s.rows) << what << " " << s.name;
+    }
+    if (std::abs(s.mean_expected) > 1.0) {
+      const ChannelComparison& m = oc4.channels[c];
+      EXPECT_NEAR(m.mean_ours, m.mean_expected, 0.01 * std::abs(m.mean_expected)) << s.name;
     }
   }
 }
 
 TEST(MoorDynValidation, Oc4SemiFirst20s) {
   check_oc4(run_and_compare("md_5MW_OC4Semi", "md_driver_first20s.inp", "expected_first20s.MD.out",
-                            10, 20)
-                .channels);
+                            10, 20, kOc4ToTheMotionsEnd),
+            "md_5MW_OC4Semi");
 }
 
 // ---- Automatic mooring steps (dtM 0) instead of the deck's dtM ----
@@ -216,7 +264,7 @@ TEST(MoorDynValidation, CableWithTheDecksAndAutomaticSteps) {
   // drag of nodes thrown at up to 110 m/s asks for less and the steps follow drag_step_limit
   // (without it the run diverges at t = 0.008 s). Every row must pass OpenFAST's criterion against
   // the run with the deck's dtM.
-  const CaseComparison rk2 = run_and_compare(cable, driver, excerpt, 40, 60, {"0", "", "0.01"});
+  const CaseComparison rk2 = run_and_compare(cable, driver, excerpt, 40, 60, {"0", "", "0.01", ""});
   check_cable(rk2.channels);
   expect_same_as_fixed("md_cable automatic RK2 (dtC 0.01 s)", fixed, rk2, 0.0);
   print_steps(cable + " (dtC 0.01 s)", "RK2", rk2.result);
@@ -229,7 +277,7 @@ TEST(MoorDynValidation, CableWithTheDecksAndAutomaticSteps) {
   // its numerical damping at rho_infinity 0.5 are not RK2's); those rows are reported, and the
   // means are held to the excerpt's.
   const CaseComparison ga =
-      run_and_compare(cable, driver, excerpt, 40, 60, {"0", "GenAlpha", "0.01"});
+      run_and_compare(cable, driver, excerpt, 40, 60, {"0", "GenAlpha", "0.01", ""});
   check_cable(ga.channels);
   expect_same_as_fixed("md_cable automatic GenAlpha (dtC 0.01 s)", fixed, ga, 1.0);
   print_steps(cable + " (dtC 0.01 s)", "GenAlpha", ga.result);
@@ -239,8 +287,8 @@ TEST(MoorDynValidation, CableWithTheDecksAndAutomaticSteps) {
 TEST(MoorDynValidation, Oc4SemiFirst20sWithAutomaticSteps) {
   const CaseComparison autostep =
       run_and_compare("md_5MW_OC4Semi", "md_driver_first20s.inp", "expected_first20s.MD.out", 10,
-                      20, {"0", "", ""});
-  check_oc4(autostep.channels);
+                      20, {"0", "", "", kOc4ToTheMotionsEnd.tmax});
+  check_oc4(autostep, "md_5MW_OC4Semi auto RK2");
   print_steps("md_5MW_OC4Semi (first 20 s)", "RK2", autostep.result);
 }
 
