@@ -495,13 +495,26 @@ TEST(CApi, CheckpointErrors) {
   Outcome o = run([&] { return moorsim_checkpoint_save(s.h, small, sizeof small, &size); });
   EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
   EXPECT_EQ(size, bytes.size()) << "the size needed is reported";
-  // Another deck (other segment counts) is another model.
+  // Another deck (other segment counts) is another model, and so is the same deck with automatic
+  // steps (which the model identity once missed, moorsim issue 16): the refusal names the field.
   std::string other = kDeck;
   other.replace(other.find("902.2     10"), 12, "902.2     12");
   System different(other.c_str());
-  o = run([&] { return moorsim_checkpoint_restore(different.h, bytes.data(), bytes.size()); });
-  EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
-  EXPECT_NE(o.message.find("another model"), std::string::npos) << o.message;
+  System automatic;
+  ASSERT_EQ(moorsim_dynamics_set_option(automatic.h, "dtM", 0.0), MOORSIM_OK);
+  struct Foreign {
+    moorsim_system* h;
+    const char* message;
+  };
+  const Foreign foreign[] = {
+      {different.h, "another model: lines[0].segments is 10 in the checkpoint, 12 in this model"},
+      {automatic.h,
+       "another model: options.auto_time_step is off in the checkpoint, on in this model"}};
+  for (const Foreign& f : foreign) {
+    o = run([&] { return moorsim_checkpoint_restore(f.h, bytes.data(), bytes.size()); });
+    EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
+    EXPECT_NE(o.message.find(f.message), std::string::npos) << o.message;
+  }
   std::vector<unsigned char> corrupt = bytes;
   corrupt[corrupt.size() / 2] ^= 0x10;
   o = run([&] { return moorsim_checkpoint_restore(s.h, corrupt.data(), corrupt.size()); });

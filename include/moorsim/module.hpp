@@ -160,9 +160,12 @@ inline constexpr double kOrientationTolerance = 1e-6;
 /// from the identity by 0.21 (tolerance 1e-06)".
 bool is_rotation(const Eigen::Matrix3d& r, std::string* why = nullptr);
 
-/// Hash (64-bit FNV-1a over the values' bytes) of the model's environment (seabed grid and friction
-/// included), line types, points, lines and dynamics options - everything that affects the motion,
-/// not names, sources or output flags. Two models with equal identities give the same trajectories.
+/// Hash (64-bit FNV-1a) of the model's canonical description: every field of its system
+/// (environment with current, slope, seabed grid and friction; line types; points; lines with their
+/// end conditions) and of its dynamics options, each field listed once for this and for the
+/// checkpoints (src/model/fields.hpp, src/dynamics/options_fields.hpp). Left out, on purpose, are
+/// only the fields that cannot change a trajectory: names, source locations, warnings, output
+/// flags and the output interval. Two models with equal identities give the same trajectories.
 std::uint64_t model_identity(const DynamicModel& model);
 
 /// Builds the parameters of an instance without initial states (for restore_checkpoint into a new
@@ -247,9 +250,10 @@ Eigen::VectorXd pack_inputs(const Parameters& p, const Inputs& u);
 Inputs unpack_inputs(const Parameters& p, const Eigen::VectorXd& flat, bool with_node_loads);
 Eigen::VectorXd pack_outputs(const Outputs& y);
 
-/// The checkpoint format version written by save_checkpoint(). Version 3 added the inputs'
-/// orientations; restore_checkpoint() also reads version 2 (no orientations).
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+/// The checkpoint format version written and read by save_checkpoint() and restore_checkpoint().
+/// Version 3 added the inputs' orientations, version 4 the model's description (whose hash is the
+/// model identity, which before missed some fields: versions 2 and 3 are refused).
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 /// What a checkpoint's header says.
 struct CheckpointInfo {
@@ -263,8 +267,8 @@ struct CheckpointInfo {
 
 /// Saves the complete state of a run at time t: the inputs u at t (the start of the next
 /// update_states; their orientations included), x (with its friction anchors) and z, with the
-/// format version, the model identity and the coupling step, as little-endian bytes ending in a
-/// checksum. Throws InputError when the sizes do not match p.
+/// format version, the model identity, the coupling step and the model's description, as
+/// little-endian bytes ending in a checksum. Throws InputError when the sizes do not match p.
 std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Parameters& p,
                                           const ContinuousStates& x, const ConstraintStates& z);
 
@@ -272,9 +276,10 @@ std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Param
 CheckpointInfo read_checkpoint_info(std::span<const std::uint8_t> bytes);
 
 /// Restores a checkpoint: verifies its format, version, checksum and that it was written for a
-/// model with p's identity; sets u, x and z, rebuilds `other` (evaluated at the restored state) and
-/// returns t. Continuing from it with the same inputs is bit-identical to the uninterrupted run.
-/// Throws InputError (leaving the arguments unchanged).
+/// model with p's identity (otherwise the message names the first field that differs, e.g.
+/// "options.bending is off in the checkpoint, on in this model"); sets u, x and z, rebuilds `other`
+/// (evaluated at the restored state) and returns t. Continuing from it with the same inputs is
+/// bit-identical to the uninterrupted run. Throws InputError (leaving the arguments unchanged).
 double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters& p, Inputs& u,
                           ContinuousStates& x, ConstraintStates& z, OtherStates& other);
 

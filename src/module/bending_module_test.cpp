@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -16,6 +17,7 @@
 
 #include "moorsim/error.hpp"
 #include "moorsim/module.hpp"
+#include "support/errors.hpp"
 #include "support/pattern.hpp"
 
 namespace moorsim::module {
@@ -24,8 +26,10 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 
 // A 60 m vertical riser (EI 2e5 N m^2) from an anchor clamped upward on the seabed (end A) to a
-// vessel point (end B, pinned or clamped vertically), the vessel offset 3 m in surge.
-std::shared_ptr<const DynamicModel> riser(bool clamp_top) {
+// vessel point (end B, pinned or clamped vertically), the vessel offset 3 m in surge; `change`
+// edits the system and the options before the model is built.
+std::shared_ptr<const DynamicModel> riser(
+    bool clamp_top, const std::function<void(System&, DynamicsOptions&)>& change = {}) {
   System s;
   s.environment.depth = 60.0;
   LineType t;
@@ -62,6 +66,7 @@ std::shared_ptr<const DynamicModel> riser(bool clamp_top) {
   DynamicsOptions o;
   o.time_step = 2e-4;
   o.initial_condition = InitialCondition::Static;
+  if (change) change(s, o);
   return std::make_shared<const DynamicModel>(s, o);
 }
 
@@ -221,7 +226,7 @@ TEST(ModuleBending, CheckpointsKeepTheOrientation) {
   for (int k = 0; k < 3; ++k)
     first.step(0.01 * k);
   const std::vector<std::uint8_t> bytes = save_checkpoint(0.03, first.u, first.p, first.x, first.z);
-  EXPECT_EQ(read_checkpoint_info(bytes).version, 3u);
+  EXPECT_EQ(read_checkpoint_info(bytes).version, kCheckpointVersion);
   Riser second(true);  // another instance, unrotated until the restore
   const double t = restore_checkpoint(bytes, second.p, second.u, second.x, second.z, second.other);
   ASSERT_EQ(second.u.coupled.orientations.size(), 1u);
@@ -243,44 +248,81 @@ std::vector<std::uint8_t> sealed(std::vector<std::uint8_t> body) {
   return body;
 }
 
-// A version-3 checkpoint without orientations rewritten as format version `version` without the
-// orientation block (version 2's layout).
-std::vector<std::uint8_t> without_orientation_block(std::vector<std::uint8_t> v3,
-                                                    std::uint8_t version) {
-  EXPECT_EQ(v3[v3.size() - 9], 0u) << "expected a checkpoint without orientations";
-  v3.erase(v3.end() - 9, v3.end());  // the orientation flag and the checksum
-  v3[8] = version;                   // the low byte of the u32 after the 8 magic bytes
-  return sealed(std::move(v3));
+// `bytes` (a sealed checkpoint) with byte `at` set to `value`, sealed again.
+std::vector<std::uint8_t> edited(std::vector<std::uint8_t> bytes, std::size_t at,
+                                 std::uint8_t value) {
+  bytes.resize(bytes.size() - 8);
+  bytes[at] = value;
+  return sealed(std::move(bytes));
 }
 
-TEST(ModuleBending, Version2CheckpointsAreStillRead) {
+TEST(ModuleBending, OlderAndNewerCheckpointFormatsAreRefused) {
   Riser m(true);
-  m.u.coupled.orientations.clear();
-  const std::vector<std::uint8_t> v3 = save_checkpoint(0.0, m.u, m.p, m.x, m.z);
-  const std::vector<std::uint8_t> v2 = without_orientation_block(v3, 2);
-  EXPECT_EQ(read_checkpoint_info(v2).version, 2u);
-  Inputs u;
-  ContinuousStates x;
-  ConstraintStates z;
-  OtherStates other;
-  EXPECT_EQ(restore_checkpoint(v2, m.p, u, x, z, other), 0.0);
-  EXPECT_TRUE(u.coupled.orientations.empty());
-  EXPECT_EQ(x.x, m.x.x);
-  // Versions before 2 and after 3 are refused, and so is a version-3 checkpoint cut short.
-  for (const std::uint8_t version : {1, 4}) {
+  const std::vector<std::uint8_t> bytes = save_checkpoint(0.0, m.u, m.p, m.x, m.z);
+  ASSERT_EQ(kCheckpointVersion, 4u);
+  // Versions 2 and 3 identified the model by a hash that missed fields (moorsim issue 16).
+  for (const std::uint8_t version : {2, 3}) {
+    // The version is the low byte of the u32 after the 8 magic bytes.
+    const std::string message = moorsim::testing::input_error_message(
+        [&] { (void)read_checkpoint_info(edited(bytes, 8, version)); });
+    EXPECT_TRUE(moorsim::testing::contains_pattern(
+        message, fmt::format("checkpoint format version {} is not supported: it identifies the "
+                             "model by a hash that missed some of its fields",
+                             version)))
+        << message;
+  }
+  for (const std::uint8_t version : {1, 5}) {
+    EXPECT_EQ(moorsim::testing::input_error_message(
+                  [&] { (void)read_checkpoint_info(edited(bytes, 8, version)); }),
+              fmt::format("checkpoint format version {} is not supported (this reads 4)", version));
+  }
+  // The model description is the identity's source: an edited one (the last byte of the options'
+  // last record) is corrupt, even resealed.
+  EXPECT_EQ(moorsim::testing::input_error_message(
+                [&] { (void)read_checkpoint_info(edited(bytes, bytes.size() - 9, 0x55)); }),
+            "checkpoint is corrupt: its model identity is not that of its description");
+  std::vector<std::uint8_t> cut = bytes;
+  cut.erase(cut.end() - 12, cut.end());
+  EXPECT_THROW((void)read_checkpoint_info(sealed(cut)), InputError);
+}
+
+// Models that differ from the riser in one setting that changes its motion and that the model
+// identity once missed (moorsim issue 16): each has another identity, and a checkpoint of the
+// riser is refused by it with a message naming the setting.
+TEST(ModuleBending, CheckpointsRefuseAModelThatDiffersInOneSetting) {
+  struct Case {
+    std::function<void(System&, DynamicsOptions&)> change;
+    const char* message;
+  };
+  const Case cases[] = {
+      {[](System&, DynamicsOptions& o) { o.bending = false; },
+       "options.bending is on in the checkpoint, off in this model"},
+      {[](System&, DynamicsOptions& o) { o.rho_infinity = 0.9; },
+       "options.rho_infinity is 0.5 in the checkpoint, 0.9 in this model"},
+      {[](System&, DynamicsOptions& o) { o.auto_time_step = true; },
+       "options.auto_time_step is off in the checkpoint, on in this model"},
+      {[](System& s, DynamicsOptions&) { s.lines[0].end_b.condition = EndCondition::Pinned; },
+       "lines[0].end_b.condition is Clamped in the checkpoint, Pinned in this model"},
+  };
+  Riser m(true);
+  m.step(0.0);
+  const std::vector<std::uint8_t> bytes = save_checkpoint(0.01, m.u, m.p, m.x, m.z);
+  for (const Case& c : cases) {
+    const Parameters other = make_parameters(riser(true, c.change), m.p.options);
+    EXPECT_NE(other.model_identity, m.p.model_identity) << c.message;
+    Inputs u;
+    ContinuousStates x;
+    ConstraintStates z;
+    OtherStates o;
     try {
-      (void)read_checkpoint_info(without_orientation_block(v3, version));
-      ADD_FAILURE() << "version " << int{version} << " accepted";
+      (void)restore_checkpoint(bytes, other, u, x, z, o);
+      ADD_FAILURE() << "restored into the model where " << c.message;
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()),
-                fmt::format("checkpoint format version {} is not supported (this reads 2 to 3)",
-                            version));
+      EXPECT_NE(std::string(e.what()).find(std::string("written for another model: ") + c.message),
+                std::string::npos)
+          << e.what();
     }
   }
-  std::vector<std::uint8_t> cut = v2;
-  cut[8] = 3;
-  cut.erase(cut.end() - 8, cut.end());
-  EXPECT_THROW((void)read_checkpoint_info(sealed(cut)), InputError);
 }
 
 TEST(ModuleBending, LinearizationHoldsTheOrientation) {

@@ -1,5 +1,6 @@
-// Checkpoints of a module instance: (t, u, x, z) with the format version, the model identity and
-// the coupling step, as little-endian bytes ending in a 64-bit FNV-1a checksum.
+// Checkpoints of a module instance: (t, u, x, z) with the format version, the model identity, the
+// coupling step and the model's description, as little-endian bytes ending in a 64-bit FNV-1a
+// checksum; and the model description itself, whose hash is the model identity.
 //
 // Layout (u64/f64 little-endian):
 //   "MOORSIMC" | u32 version | u64 model identity | f64 time | f64 coupling step
@@ -7,9 +8,20 @@
 //   | per line: u64 nodes, nodes x 3 f64 | u64 nz (0: no constraint states yet)
 //   | u64 nc | nc x 3 f64 positions | nc x 3 f64 velocities
 //   | u8 has node loads | [u64 lines | per line: u64 nodes, nodes x 3 f64]
-//   | u8 has orientations | [nc x 9 f64: each vessel-to-world rotation row by row]  (version 3)
+//   | u8 has orientations | [nc x 9 f64: each vessel-to-world rotation row by row]
+//   | u64 description bytes | the model description (below)
 //   | u64 checksum of everything before it
-// Version 2 is version 3 without the orientations; it is still read.
+// Versions 2 and 3 (before the description; 2 also without the orientations) identified the model
+// by a hash of a hand-picked list of fields, which missed some (bending, rho_infinity, automatic
+// steps, the line ends' conditions): they are refused, their identities being meaningless now.
+//
+// The model description: one record per field that FieldList<System> and FieldList<DynamicsOptions>
+// (src/model/fields.hpp, src/dynamics/options_fields.hpp) visit, in their order (a list's length
+// before its items, an optional's presence before its fields):
+//   u64 path bytes | path ("lines[1].end_a.condition", "options.bending") | u8 kind | value
+// with the value of kind 1 (real) an f64, 2 (integer) a u64 holding an i64, 3 (flag) a u8 0/1,
+// 4 (choice) u64 bytes and the enumerator's name, 5 (reals) a u64 count and its f64s, 6 (count) a
+// u64, 7 (presence) a u8 0/1.
 #include <fmt/format.h>
 
 #include <bit>
@@ -18,8 +30,11 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <string_view>
 #include <system_error>
 
+#include "dynamics/options_fields.hpp"
+#include "model/fields.hpp"
 #include "module/module_detail.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/module.hpp"
@@ -28,16 +43,7 @@ namespace moorsim::module {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'O', 'O', 'R', 'S', 'I', 'M', 'C'};
-constexpr std::uint32_t kOldestReadableVersion = 2;
-
-std::uint64_t fnv1a(std::span<const std::uint8_t> bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::uint8_t b : bytes) {
-    h ^= b;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
+constexpr std::uint32_t kOldestReadableVersion = 4;
 
 class Writer {
  public:
@@ -48,6 +54,13 @@ class Writer {
   void vec3(const Eigen::Vector3d& v) {
     for (int k = 0; k < 3; ++k)
       f64(v[k]);
+  }
+  void text(std::string_view s) {
+    u64(s.size());
+    out_.insert(out_.end(), s.begin(), s.end());
+  }
+  void append(std::span<const std::uint8_t> bytes) {
+    out_.insert(out_.end(), bytes.begin(), bytes.end());
   }
   std::vector<std::uint8_t>& bytes() { return out_; }
 
@@ -83,6 +96,19 @@ class Reader {
     }
     return static_cast<std::size_t>(n);
   }
+  std::string text(const char* what) {
+    const std::size_t n = count(1, what);
+    std::string s(reinterpret_cast<const char*>(bytes_.data() + pos_), n);
+    pos_ += n;
+    return s;
+  }
+  std::span<const std::uint8_t> take(std::size_t n) {
+    need(n);
+    const auto part = bytes_.subspan(pos_, n);
+    pos_ += n;
+    return part;
+  }
+  bool done() const { return pos_ == bytes_.size(); }
   std::size_t position() const { return pos_; }
 
  private:
@@ -100,22 +126,180 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
+// The kinds of the model description's records.
+enum class Kind : std::uint8_t {
+  Real = 1,
+  Integer = 2,
+  Flag = 3,
+  Choice = 4,
+  Reals = 5,
+  Count = 6,
+  Presence = 7
+};
+
+// Writes the model description's records: the one serialization of the fields that FieldList
+// visits, which both the checkpoints and the model identity use.
+class Describer : public moorsim::detail::FieldPath<Describer> {
+ public:
+  explicit Describer(Writer& w) : w_(w) {}
+  void value(const std::string& path, double v) {
+    head(path, Kind::Real);
+    w_.f64(v);
+  }
+  void value(const std::string& path, int v) {
+    head(path, Kind::Integer);
+    w_.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(v)));
+  }
+  void value(const std::string& path, bool v) {
+    head(path, Kind::Flag);
+    w_.u8(v ? 1 : 0);
+  }
+  void value(const std::string& path, const Eigen::Vector2d& v) { reals(path, {v.data(), 2}); }
+  void value(const std::string& path, const Eigen::Vector3d& v) { reals(path, {v.data(), 3}); }
+  void value(const std::string& path, const std::vector<double>& v) { reals(path, v); }
+  template <class E>
+  void value(const std::string& path, E v, std::span<const std::string_view> names) {
+    head(path, Kind::Choice);
+    const auto k = static_cast<std::size_t>(v);
+    w_.text(k < names.size() ? std::string(names[k]) : std::to_string(k));
+  }
+  template <class L>
+  void count(const std::string& path, const L& items) {
+    head(path, Kind::Count);
+    w_.u64(items.size());
+  }
+  template <class P>
+  void presence(const std::string& path, const P& pointer) {
+    head(path, Kind::Presence);
+    w_.u8(pointer ? 1 : 0);
+  }
+
+ private:
+  void head(const std::string& path, Kind kind) {
+    w_.text(path);
+    w_.u8(static_cast<std::uint8_t>(kind));
+  }
+  void reals(const std::string& path, std::span<const double> values) {
+    head(path, Kind::Reals);
+    w_.u64(values.size());
+    for (const double v : values)
+      w_.f64(v);
+  }
+  Writer& w_;
+};
+
+// One record of a model description, read back.
+struct Described {
+  std::string path;
+  Kind kind = Kind::Real;
+  std::vector<std::uint64_t> values;  // the bits of the reals, the integer, flag or count
+  std::string name;                   // a choice's enumerator
+};
+
+std::vector<Described> read_description(std::span<const std::uint8_t> bytes) {
+  Reader r(bytes);
+  std::vector<Described> fields;
+  while (!r.done()) {
+    Described d;
+    d.path = r.text("model description path");
+    const std::uint8_t kind = r.u8();
+    d.kind = static_cast<Kind>(kind);
+    switch (d.kind) {
+      case Kind::Real:
+      case Kind::Integer:
+      case Kind::Count:
+        d.values.push_back(r.u64());
+        break;
+      case Kind::Flag:
+      case Kind::Presence:
+        d.values.push_back(r.u8());
+        break;
+      case Kind::Choice:
+        d.name = r.text("model description name");
+        break;
+      case Kind::Reals:
+        d.values.resize(r.count(8, "model description value"));
+        for (std::uint64_t& v : d.values)
+          v = r.u64();
+        break;
+      default:
+        throw InputError(fmt::format(
+            "checkpoint is corrupt: model description field {} has unknown kind {}", d.path, kind));
+    }
+    fields.push_back(std::move(d));
+  }
+  return fields;
+}
+
+// One value of a record as text.
+std::string value_text(Kind kind, std::uint64_t bits) {
+  switch (kind) {
+    case Kind::Real:
+    case Kind::Reals:
+      return fmt::format("{}", std::bit_cast<double>(bits));
+    case Kind::Integer:
+      return fmt::format("{}", static_cast<std::int64_t>(bits));
+    case Kind::Flag:
+      return bits != 0 ? "on" : "off";
+    case Kind::Presence:
+      return bits != 0 ? "given" : "absent";
+    default:
+      return fmt::format("{}", bits);
+  }
+}
+
+// "PATH is A in the checkpoint, B in this model" for the first difference of two records with one
+// path and kind, or "" when they are equal.
+std::string record_difference(const Described& theirs, const Described& ours) {
+  const auto differ = [&](const std::string& path, const std::string& a, const std::string& b) {
+    return fmt::format("{} is {} in the checkpoint, {} in this model", path, a, b);
+  };
+  if (ours.kind == Kind::Choice) {
+    return theirs.name == ours.name ? "" : differ(ours.path, theirs.name, ours.name);
+  }
+  if (ours.kind == Kind::Count && theirs.values != ours.values) {
+    return fmt::format("{} has {} entries in the checkpoint, {} in this model", ours.path,
+                       theirs.values[0], ours.values[0]);
+  }
+  if (ours.kind != Kind::Reals) {
+    return theirs.values == ours.values ? ""
+                                        : differ(ours.path, value_text(ours.kind, theirs.values[0]),
+                                                 value_text(ours.kind, ours.values[0]));
+  }
+  if (theirs.values.size() != ours.values.size()) {
+    return fmt::format("{} has {} values in the checkpoint, {} in this model", ours.path,
+                       theirs.values.size(), ours.values.size());
+  }
+  for (std::size_t k = 0; k < ours.values.size(); ++k) {
+    if (theirs.values[k] != ours.values[k]) {
+      return differ(fmt::format("{}[{}]", ours.path, k), value_text(Kind::Reals, theirs.values[k]),
+                    value_text(Kind::Reals, ours.values[k]));
+    }
+  }
+  return "";
+}
+
 // Verifies the magic, the checksum and the version, and reads the header.
 CheckpointInfo read_header(Reader& r, std::span<const std::uint8_t> bytes) {
   if (bytes.size() < sizeof(kMagic) + 8 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     throw InputError("not a moorsim checkpoint (wrong magic bytes)");
   Reader tail(bytes.subspan(bytes.size() - 8));
   const std::uint64_t stored = tail.u64();
-  if (stored != fnv1a(bytes.first(bytes.size() - 8)))
+  if (stored != detail::fnv1a(bytes.first(bytes.size() - 8)))
     throw InputError("checkpoint is corrupt: checksum mismatch");
   for (std::size_t k = 0; k < sizeof(kMagic); ++k)
     r.u8();
   CheckpointInfo info;
   info.version = r.u32();
+  if (info.version >= 2 && info.version < kOldestReadableVersion) {
+    throw InputError(fmt::format(
+        "checkpoint format version {} is not supported: it identifies the model by a hash that "
+        "missed some of its fields; save the checkpoint again with this version (format {})",
+        info.version, kCheckpointVersion));
+  }
   if (info.version < kOldestReadableVersion || info.version > kCheckpointVersion) {
-    throw InputError(
-        fmt::format("checkpoint format version {} is not supported (this reads {} to {})",
-                    info.version, kOldestReadableVersion, kCheckpointVersion));
+    throw InputError(fmt::format("checkpoint format version {} is not supported (this reads {})",
+                                 info.version, kCheckpointVersion));
   }
   info.model_identity = r.u64();
   info.time = r.f64();
@@ -127,6 +311,7 @@ struct Contents {
   CheckpointInfo info;
   Inputs u;
   ContinuousStates x;
+  std::span<const std::uint8_t> description;  // the model description (within the bytes read)
 };
 
 Contents read_all(std::span<const std::uint8_t> bytes) {
@@ -165,25 +350,71 @@ Contents read_all(std::span<const std::uint8_t> bytes) {
         f = r.vec3();
     }
   }
-  if (c.info.version >= 3) {
-    const std::uint8_t oriented = r.u8();
-    if (oriented > 1) throw InputError("checkpoint is corrupt: bad orientation flag");
-    if (oriented == 1) {
-      c.u.coupled.orientations.resize(nc);
-      for (auto& m : c.u.coupled.orientations) {
-        for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 3; ++j)
-            m(i, j) = r.f64();
-        }
+  const std::uint8_t oriented = r.u8();
+  if (oriented > 1) throw InputError("checkpoint is corrupt: bad orientation flag");
+  if (oriented == 1) {
+    c.u.coupled.orientations.resize(nc);
+    for (auto& m : c.u.coupled.orientations) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j)
+          m(i, j) = r.f64();
       }
     }
   }
+  c.description = r.take(r.count(1, "model description byte"));
+  if (detail::fnv1a(c.description) != c.info.model_identity)
+    throw InputError("checkpoint is corrupt: its model identity is not that of its description");
   if (r.position() + 8 != bytes.size())
     throw InputError("checkpoint is corrupt: unexpected bytes after the data");
   return c;
 }
 
 }  // namespace
+
+namespace detail {
+
+std::uint64_t fnv1a(std::span<const std::uint8_t> bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const std::uint8_t b : bytes) {
+    h ^= b;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::vector<std::uint8_t> model_description(const System& system, const DynamicsOptions& options) {
+  Writer w;
+  Describer d(w);
+  moorsim::detail::visit_fields(d, system);
+  d.object("options", options);
+  return std::move(w.bytes());
+}
+
+std::string description_difference(std::span<const std::uint8_t> theirs,
+                                   std::span<const std::uint8_t> ours) {
+  const std::vector<Described> a = read_description(theirs);
+  const std::vector<Described> b = read_description(ours);
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    if (a[k].path != b[k].path || a[k].kind != b[k].kind) {
+      return fmt::format("the checkpoint describes {} where this model has {}", a[k].path,
+                         b[k].path);
+    }
+    std::string difference = record_difference(a[k], b[k]);
+    if (!difference.empty()) return difference;
+  }
+  if (a.size() < b.size())
+    return fmt::format("the checkpoint's description ends before {}", b[a.size()].path);
+  if (a.size() > b.size())
+    return fmt::format("the checkpoint describes {} after this model's last field",
+                       a[b.size()].path);
+  return "";
+}
+
+}  // namespace detail
+
+std::uint64_t model_identity(const DynamicModel& model) {
+  return detail::fnv1a(detail::model_description(model.system(), model.options()));
+}
 
 std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Parameters& p,
                                           const ContinuousStates& x, const ConstraintStates& z) {
@@ -230,7 +461,11 @@ std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Param
         w.f64(m(i, j));
     }
   }
-  w.u64(fnv1a(w.bytes()));
+  const std::vector<std::uint8_t> description =
+      detail::model_description(p.model->system(), p.model->options());
+  w.u64(description.size());
+  w.append(description);
+  w.u64(detail::fnv1a(w.bytes()));
   return std::move(w.bytes());
 }
 
@@ -243,9 +478,12 @@ double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters&
   detail::check_parameters(p);
   Contents c = read_all(bytes);
   if (c.info.model_identity != p.model_identity) {
+    // Name the first field that differs (the description is the identity's source).
+    const std::string difference = detail::description_difference(
+        c.description, detail::model_description(p.model->system(), p.model->options()));
     throw InputError(fmt::format(
-        "checkpoint was written for another model (identity {:016x}, this model is {:016x})",
-        c.info.model_identity, p.model_identity));
+        "checkpoint was written for another model{}{} (identity {:016x}, this model is {:016x})",
+        difference.empty() ? "" : ": ", difference, c.info.model_identity, p.model_identity));
   }
   if (!std::isfinite(c.info.time)) throw InputError("checkpoint is corrupt: non-finite time");
   detail::check_states(p, c.x);

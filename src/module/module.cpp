@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -18,29 +17,6 @@ namespace moorsim::module {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-
-// 64-bit FNV-1a over little-endian bytes.
-class Hasher {
- public:
-  void bytes(std::uint64_t v, int count) {
-    for (int k = 0; k < count; ++k) {
-      hash_ ^= (v >> (8 * k)) & 0xffu;
-      hash_ *= 0x100000001b3ull;
-    }
-  }
-  void add(std::uint64_t v) { bytes(v, 8); }
-  void add(int v) { add(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
-  void add(bool v) { bytes(v ? 1u : 0u, 1); }
-  void add(double v) { add(std::bit_cast<std::uint64_t>(v)); }
-  void add(const Vec3& v) {
-    for (int k = 0; k < 3; ++k)
-      add(v[k]);
-  }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ull;
-};
 
 bool finite(const Vec3& v) {
   return v.allFinite();
@@ -76,80 +52,6 @@ void ModuleOptions::validate() const {
     throw InputError(
         fmt::format("module coupling step must be positive and finite, got {}", coupling_step));
   }
-}
-
-std::uint64_t model_identity(const DynamicModel& model) {
-  Hasher h;
-  const System& s = model.system();
-  const Environment& e = s.environment;
-  h.add(e.gravity);
-  h.add(e.water_density);
-  h.add(e.depth);
-  h.add(e.seabed_stiffness);
-  h.add(e.seabed_damping);
-  h.add(e.seabed_gradient.x());
-  h.add(e.seabed_gradient.y());
-  h.add(e.friction_transverse);
-  h.add(e.friction_axial);
-  h.add(e.friction_static_ratio);
-  h.add(e.seabed_grid != nullptr);
-  if (e.seabed_grid) {
-    for (const std::vector<double>* v : {&e.seabed_grid->x, &e.seabed_grid->y, &e.seabed_grid->z}) {
-      h.add(static_cast<std::uint64_t>(v->size()));
-      for (const double value : *v)
-        h.add(value);
-    }
-  }
-  h.add(static_cast<std::uint64_t>(e.current.size()));
-  for (const auto& [z, v] : e.current) {
-    h.add(z);
-    h.add(v);
-  }
-  h.add(static_cast<std::uint64_t>(s.line_types.size()));
-  for (const LineType& t : s.line_types) {
-    for (const double v : {t.diameter, t.mass_per_length, t.axial_stiffness, t.seabed_friction,
-                           t.internal_damping, t.added_mass_normal, t.added_mass_axial,
-                           t.drag_normal, t.drag_axial, t.bending_stiffness}) {
-      h.add(v);
-    }
-    h.add(static_cast<std::uint64_t>(t.tension_curve.size()));
-    for (const TensionStrainPoint& p : t.tension_curve) {
-      h.add(p.strain);
-      h.add(p.tension);
-    }
-  }
-  h.add(static_cast<std::uint64_t>(s.points.size()));
-  for (const Point& p : s.points) {
-    h.add(p.id);
-    h.add(static_cast<int>(p.kind));
-    h.add(p.position);
-    h.add(p.mass);
-    h.add(p.volume);
-    h.add(p.external_force);
-    h.add(p.drag_area);
-    h.add(p.added_mass);
-  }
-  h.add(static_cast<std::uint64_t>(s.lines.size()));
-  for (const Line& l : s.lines) {
-    h.add(l.id);
-    h.add(l.type);
-    h.add(l.unstretched_length);
-    h.add(l.anchor);
-    h.add(l.fairlead);
-    h.add(l.segments);
-    h.add(l.omit_contact);
-    h.add(l.linear_spring);
-  }
-  const DynamicsOptions& o = model.options();
-  h.add(o.time_step);
-  h.add(static_cast<int>(o.scheme));
-  h.add(static_cast<int>(o.initial_condition));
-  h.add(o.ic_check_interval);
-  h.add(o.ic_max_time);
-  h.add(o.ic_drag_scale);
-  h.add(o.ic_threshold);
-  h.add(o.moordyn_straight_start);
-  return h.value();
 }
 
 Parameters make_parameters(std::shared_ptr<const DynamicModel> model, const ModuleOptions& options,

@@ -1,9 +1,29 @@
 // Internals shared by the module sources (not installed).
 #pragma once
 
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
 #include "moorsim/module.hpp"
 
 namespace moorsim::module::detail {
+
+/// 64-bit FNV-1a of `bytes`: the checkpoints' checksum and the model identity's hash.
+std::uint64_t fnv1a(std::span<const std::uint8_t> bytes);
+
+/// The canonical description of a model: a record (path, kind, value) for every field that
+/// FieldList<System> and FieldList<DynamicsOptions> visit (src/model/fields.hpp,
+/// src/dynamics/options_fields.hpp; the options under "options."), in their order. Checkpoints
+/// carry it; model_identity() is its fnv1a. Layout: src/module/checkpoint.cpp.
+std::vector<std::uint8_t> model_description(const System& system, const DynamicsOptions& options);
+
+/// The first difference between a checkpoint's model description and this model's, e.g.
+/// "options.bending is off in the checkpoint, on in this model"; "" when they are equal. Throws
+/// InputError when `theirs` is malformed.
+std::string description_difference(std::span<const std::uint8_t> theirs,
+                                   std::span<const std::uint8_t> ours);
 
 /// Throws InputError unless p has a model, valid options and an identity.
 void check_parameters(const Parameters& p);

@@ -2,16 +2,28 @@
 // checkpoints, independent instances, linearization (a taut line's transverse frequencies, eq. 1).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <numbers>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
+#include "dynamics/options_fields.hpp"
+#include "model/fields.hpp"
+#include "module/module_detail.hpp"
 #include "moorsim/module.hpp"
 #include "support/eigenvalues.hpp"
+#include "support/errors.hpp"
 #include "support/pattern.hpp"
 #include "support/systems.hpp"
 
@@ -292,17 +304,6 @@ TEST(Module, CheckpointRestoreContinueIsBitwise) {
   std::filesystem::remove(path);
 }
 
-// Runs `f` and returns the InputError message it throws ("" if none).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(Module, CheckpointRejectsCorruptAndForeignData) {
   Instance a(oc3_model());
   a.step();
@@ -312,7 +313,7 @@ TEST(Module, CheckpointRejectsCorruptAndForeignData) {
   ConstraintStates z;
   OtherStates other;
   const auto restore = [&](const std::vector<std::uint8_t>& b, const Parameters& p) {
-    return input_error([&] { restore_checkpoint(b, p, u, x, z, other); });
+    return moorsim::testing::input_error_message([&] { restore_checkpoint(b, p, u, x, z, other); });
   };
   std::vector<std::uint8_t> flipped = bytes;
   flipped[40] ^= 0x01;
@@ -327,8 +328,205 @@ TEST(Module, CheckpointRejectsCorruptAndForeignData) {
   EXPECT_TRUE(moorsim::testing::contains_pattern(restore(bytes, other_model), "another model"));
   EXPECT_TRUE(bitwise_equal(x.x, a.x.x)) << "a failed restore leaves the states unchanged";
   EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { restore_checkpoint_file("/nonexistent/dir/x.ckpt", a.p, u, x, z, other); }),
+      moorsim::testing::input_error_message(
+          [&] { restore_checkpoint_file("/nonexistent/dir/x.ckpt", a.p, u, x, z, other); }),
       "/nonexistent/dir/x.ckpt"));
+}
+
+// The identity's field coverage (moorsim issue 16): every field of the model and of the dynamics
+// options is listed by its FieldList (src/model/fields.hpp, src/dynamics/options_fields.hpp), and
+// changing any listed one changes the description, the identity and names the field.
+
+// Converts to anything: T{AnyField...} with as many as T has fields is T's aggregate
+// initialization (no brace elision, since AnyField converts to a member of aggregate type too).
+struct AnyField {
+  template <class T>
+  operator T() const;  // declared only: used in unevaluated requirements
+};
+
+template <class T, std::size_t... I>
+constexpr bool initializable_with(std::index_sequence<I...>) {
+  return requires {
+    T{(void(I), AnyField{})...};
+  };
+}
+
+// The number of fields of the aggregate T (at most 40), counted from above so that no
+// initialization with missing members is tried.
+template <class T, std::size_t N = 40>
+constexpr std::size_t aggregate_fields() {
+  if constexpr (N == 0 || initializable_with<T>(std::make_index_sequence<N>{}))
+    return N;
+  else
+    return aggregate_fields<T, N - 1>();
+}
+
+// Counts the calls FieldList<T>::visit makes for T's own fields (skipped ones included), not
+// descending into nested structs.
+struct FieldCounter {
+  std::size_t calls = 0;
+  template <class... A>
+  void field(A&&...) {
+    ++calls;
+  }
+  template <class... A>
+  void choice(A&&...) {
+    ++calls;
+  }
+  template <class... A>
+  void object(A&&...) {
+    ++calls;
+  }
+  template <class... A>
+  void list(A&&...) {
+    ++calls;
+  }
+  template <class... A>
+  void optional(A&&...) {
+    ++calls;
+  }
+  template <class... A>
+  void skip(A&&...) {
+    ++calls;
+  }
+};
+
+template <class T>
+std::size_t listed_fields() {
+  FieldCounter c;
+  const T item{};
+  moorsim::detail::visit_fields(c, item);
+  return c.calls;
+}
+
+TEST(ModelIdentity, EveryFieldOfEveryStructIsListed) {
+  // A field added to one of these structs and not to its FieldList fails here.
+  EXPECT_EQ(listed_fields<SeabedGrid>(), aggregate_fields<SeabedGrid>());
+  EXPECT_EQ(listed_fields<Environment>(), aggregate_fields<Environment>());
+  EXPECT_EQ(listed_fields<TensionStrainPoint>(), aggregate_fields<TensionStrainPoint>());
+  EXPECT_EQ(listed_fields<LineType>(), aggregate_fields<LineType>());
+  EXPECT_EQ(listed_fields<Point>(), aggregate_fields<Point>());
+  EXPECT_EQ(listed_fields<LineEnd>(), aggregate_fields<LineEnd>());
+  EXPECT_EQ(listed_fields<Line>(), aggregate_fields<Line>());
+  EXPECT_EQ(listed_fields<System>(), aggregate_fields<System>());
+  EXPECT_EQ(listed_fields<DynamicsOptions>(), aggregate_fields<DynamicsOptions>());
+  // The counter itself (a struct's fields are not all alike).
+  EXPECT_EQ(aggregate_fields<Environment>(), 11u);
+  EXPECT_EQ(aggregate_fields<DynamicsOptions>(), 17u);
+}
+
+// Changes the `target`-th changeable value of what it visits and records its path: each number
+// (each element of a vector separately), flag and enum; a list by dropping its last item, an
+// optional by removing it.
+class Perturbation : public moorsim::detail::FieldPath<Perturbation> {
+ public:
+  explicit Perturbation(std::size_t target) : target_(target) {}
+
+  void value(const std::string& path, double& v) {
+    if (hit(path)) v = 1.001 * v + 0.001;
+  }
+  void value(const std::string& path, int& v) {
+    if (hit(path)) ++v;
+  }
+  void value(const std::string& path, bool& v) {
+    if (hit(path)) v = !v;
+  }
+  void value(const std::string& path, Eigen::Vector2d& v) { elements(path, v.data(), 2); }
+  void value(const std::string& path, Vec3& v) { elements(path, v.data(), 3); }
+  void value(const std::string& path, std::vector<double>& v) {
+    elements(path, v.data(), v.size());
+  }
+  template <class E>
+  void value(const std::string& path, E& v, std::span<const std::string_view> names) {
+    if (hit(path)) v = static_cast<E>((static_cast<std::size_t>(v) + 1) % names.size());
+  }
+  template <class L>
+  void count(const std::string& path, L& items) {
+    if (!items.empty() && hit(path)) items.pop_back();
+  }
+  // The base's optional() visits the pointee, which is const: a copy is visited and kept instead.
+  template <class T>
+  void optional(std::string_view name, std::shared_ptr<const T>& pointer) {
+    if (pointer && hit(path(name))) pointer.reset();
+    if (!pointer) return;
+    auto copy = std::make_shared<T>(*pointer);
+    object(name, *copy);
+    pointer = std::move(copy);
+  }
+
+  std::size_t visited() const { return index_; }
+  const std::string& changed() const { return changed_; }
+
+ private:
+  bool hit(const std::string& path) {
+    if (index_++ != target_) return false;
+    changed_ = path;
+    return true;
+  }
+  void elements(const std::string& path, double* v, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (hit(fmt::format("{}[{}]", path, k))) v[k] = 1.001 * v[k] + 0.001;
+    }
+  }
+  std::size_t target_;
+  std::size_t index_ = 0;
+  std::string changed_;
+};
+
+// OC3 with every list and optional of the model filled: current, slope, seabed grid, friction, a
+// second line type with a tension curve, a clamped end.
+System every_part_filled() {
+  System s = oc3_dynamic(10);
+  Environment& e = s.environment;
+  e.current = {{-320.0, Vec3(0.1, 0.0, 0.0)}, {0.0, Vec3(0.5, 0.2, 0.0)}};
+  e.seabed_gradient = {0.01, -0.02};
+  e.friction_transverse = 0.5;
+  e.friction_axial = 0.3;
+  e.friction_static_ratio = 1.2;
+  auto grid = std::make_shared<SeabedGrid>();
+  grid->x = {-1000.0, 1000.0};
+  grid->y = {-1000.0, 1000.0};
+  grid->z = {-320.0, -321.0, -322.0, -323.0};
+  e.seabed_grid = grid;
+  LineType rope = s.line_types[0];
+  rope.bending_stiffness = 1e4;
+  rope.tension_curve = {{0.01, 1e6}, {0.02, 3e6}};
+  s.line_types.push_back(rope);
+  s.lines[1].type = 1;
+  s.lines[1].end_a.condition = EndCondition::Clamped;
+  s.lines[1].end_a.direction = Vec3(0.6, 0.0, 0.8);
+  return s;
+}
+
+TEST(ModelIdentity, ChangingAnyFieldChangesTheIdentityAndIsNamed) {
+  using moorsim::module::detail::description_difference;
+  using moorsim::module::detail::fnv1a;
+  using moorsim::module::detail::model_description;
+  const System base = every_part_filled();
+  DynamicsOptions options;
+  options.scheme = TimeScheme::GenAlpha;
+  const std::vector<std::uint8_t> reference = model_description(base, options);
+  EXPECT_EQ(description_difference(reference, reference), "");
+  std::size_t changed = 0;
+  for (std::size_t target = 0;; ++target) {
+    System s = base;
+    DynamicsOptions o = options;
+    Perturbation change(target);
+    moorsim::detail::visit_fields(change, s);
+    change.object("options", o);
+    if (target >= change.visited()) break;
+    const std::vector<std::uint8_t> d = model_description(s, o);
+    EXPECT_NE(fnv1a(d), fnv1a(reference)) << change.changed();
+    const std::string difference = description_difference(reference, d);
+    EXPECT_TRUE(difference.starts_with(change.changed() + " "))
+        << change.changed() << ": " << difference;
+    ++changed;
+  }
+  // Every line, point and type has its share (OC3: 3 lines, 6 points; 2 types here).
+  EXPECT_GT(changed, 150u);
+  // A model's identity is the hash of its description.
+  const DynamicModel m(oc3_dynamic(10), options);
+  EXPECT_EQ(model_identity(m), fnv1a(model_description(m.system(), m.options())));
 }
 
 TEST(Module, TwoInstancesInterleavedMatchEachAlone) {
@@ -468,27 +666,32 @@ TEST(Module, RejectsInvalidArguments) {
   Outputs y;
   InitOutput out;
   EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { init(in, p, u, x, z, other, y, out); }), "null"));
+      moorsim::testing::input_error_message([&] { init(in, p, u, x, z, other, y, out); }), "null"));
   in.model = model;
   in.options.coupling_step = -1.0;
   EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { init(in, p, u, x, z, other, y, out); }), "coupling step"));
+      moorsim::testing::input_error_message([&] { init(in, p, u, x, z, other, y, out); }),
+      "coupling step"));
   // Functions on parameters that were never initialised.
   EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { calc_output(0.0, a.u, p, a.x, z, other, y); }), "init"));
+      moorsim::testing::input_error_message([&] { calc_output(0.0, a.u, p, a.x, z, other, y); }),
+      "init"));
   // Wrong sizes and non-finite values.
   ContinuousStates short_x;
   short_x.x = a.x.x.head(5);
-  EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { calc_output(0.0, a.u, a.p, short_x, z, other, y); }), "size"));
+  EXPECT_TRUE(moorsim::testing::contains_pattern(moorsim::testing::input_error_message([&] {
+                                                   calc_output(0.0, a.u, a.p, short_x, z, other, y);
+                                                 }),
+                                                 "size"));
   ContinuousStates nan_x = a.x;
   nan_x.x[3] = std::nan("");
   EXPECT_THROW(calc_output(0.0, a.u, a.p, nan_x, z, other, y), InputError);
   Inputs nan_u = a.u;
   nan_u.coupled.velocities[1].z() = std::numeric_limits<double>::infinity();
-  EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { calc_output(0.0, nan_u, a.p, a.x, z, other, y); }),
-      "coupled point 4: non-finite"));
+  EXPECT_TRUE(moorsim::testing::contains_pattern(moorsim::testing::input_error_message([&] {
+                                                   calc_output(0.0, nan_u, a.p, a.x, z, other, y);
+                                                 }),
+                                                 "coupled point 4: non-finite"));
   const Inputs inputs[1] = {nan_u};
   const double times[1] = {0.0};
   ContinuousStates kept = a.x;
@@ -500,7 +703,8 @@ TEST(Module, RejectsInvalidArguments) {
   c.object = ChannelObject::LineNode;
   c.id = 9;
   EXPECT_TRUE(moorsim::testing::contains_pattern(
-      input_error([&] { make_parameters(model, {}, {c}); }), "L9N0T: no line 9"));
+      moorsim::testing::input_error_message([&] { make_parameters(model, {}, {c}); }),
+      "L9N0T: no line 9"));
   LinearizationOptions lo;
   lo.relative_step = 0.0;
   EXPECT_THROW(linearize(0.0, a.u, a.p, a.x, a.z, a.other, lo), InputError);

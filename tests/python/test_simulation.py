@@ -206,6 +206,13 @@ def test_module_checkpoint_round_trip(oc3_lines, tmp_path):
     np.testing.assert_array_equal(run(20, 20), first)
     with pytest.raises(moorsim.InputError):
         module.restore_checkpoint(saved[:-1] + bytes([saved[-1] ^ 1]))
+    # The same lines with automatic steps are another model, and the refusal names the setting.
+    automatic = moorsim.Module(oc3_lines.with_dynamics(dtM=0), coupling_step=DT, relax=False)
+    with pytest.raises(
+        moorsim.InputError,
+        match=r"another model: options\.auto_time_step is off in the checkpoint, on in this model",
+    ):
+        automatic.restore_checkpoint(saved)
     module.end()
     with pytest.raises(moorsim.Error, match="ended"):
         module.states
