@@ -8,13 +8,19 @@
 // checksum and header checks); odd, edits of the genuine checkpoint follow, resealed unless bit 1
 // is set. Each edit is an opcode byte, a 2-byte little-endian offset (modulo the body's size) and
 // its operands: 0 sets a byte, 1 writes one of a table of awkward doubles, 2 writes the 8 bytes
-// that follow as a u64, 3 cuts the body at the offset, 4 appends the byte that follows.
+// that follow as a u64, 3 cuts the body at the offset, 4 appends the byte that follows. With bit 2
+// set as well, the header's model identity is recomputed from the (edited) model description at
+// its place in the genuine checkpoint, which the reader otherwise refuses at once as corrupt, and
+// the result is restored into the same deck with another mooring step: another model, whose
+// refusal parses the description to name the field that differs.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 #include "fuzz_c_support.hpp"
@@ -56,7 +62,9 @@ END
 
 struct Fixture {
   moorsim_system* system = nullptr;
+  moorsim_system* other = nullptr;  // the deck with another dtM: another model
   std::vector<unsigned char> body;  // the genuine checkpoint without its checksum
+  std::size_t description_at = 0;   // where the model description starts in `body`
   double positions[3] = {-10.0, 0.0, -5.0};
   double velocities[3] = {0.0, 0.0, 0.0};
 };
@@ -85,16 +93,39 @@ Fixture make_fixture() {
   f.body.resize(size);
   if (moorsim_checkpoint_save(f.system, f.body.data(), size, &size) != MOORSIM_OK) std::abort();
   f.body.resize(size - 8);
+  // The description starts with its first record, the path "environment.gravity" after its u64
+  // length (src/module/checkpoint.cpp).
+  const std::string_view first = "environment.gravity";
+  const auto at = std::search(f.body.begin(), f.body.end(), first.begin(), first.end());
+  if (at == f.body.end()) std::abort();
+  f.description_at = static_cast<std::size_t>(at - f.body.begin()) - 8;
+  if (moorsim_system_create_from_string(kDeck, "fuzz_checkpoint.dat", std::nan(""), &f.other) !=
+          MOORSIM_OK ||
+      moorsim_dynamics_set_option(f.other, "dtM", 0.001) != MOORSIM_OK)
+    std::abort();
   return f;
 }
 
-// 64-bit FNV-1a, the checkpoint's checksum (src/module/checkpoint.cpp).
-void seal(std::vector<unsigned char>& bytes) {
+// 64-bit FNV-1a, the checkpoint's checksum and the model identity's hash
+// (src/module/checkpoint.cpp).
+std::uint64_t fnv1a(const unsigned char* bytes, std::size_t size) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char b : bytes) {
-    h ^= b;
+  for (std::size_t k = 0; k < size; ++k) {
+    h ^= bytes[k];
     h *= 0x100000001b3ull;
   }
+  return h;
+}
+
+// Writes `v` little-endian at bytes[at...at + 7] (when they exist).
+void put_u64(std::vector<unsigned char>& bytes, std::size_t at, std::uint64_t v) {
+  for (std::size_t k = 0; k < 8 && at + k < bytes.size(); ++k)
+    bytes[at + k] = static_cast<unsigned char>((v >> (8 * k)) & 0xffu);
+}
+
+// Appends the checksum.
+void seal(std::vector<unsigned char>& bytes) {
+  const std::uint64_t h = fnv1a(bytes.data(), bytes.size());
   for (int k = 0; k < 8; ++k)
     bytes.push_back(static_cast<unsigned char>((h >> (8 * k)) & 0xffu));
 }
@@ -145,7 +176,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
     }
+    if ((data[0] & 4) != 0) {
+      // The identity (the u64 after the magic and the u32 version) of the description's bytes.
+      const std::size_t from = fixture.description_at;
+      if (from <= bytes.size()) put_u64(bytes, 12, fnv1a(bytes.data() + from, bytes.size() - from));
+    }
     if ((data[0] & 2) == 0) seal(bytes);
+    if ((data[0] & 4) != 0) {
+      check_status(moorsim_checkpoint_restore(fixture.other, bytes.data(), bytes.size()));
+      return 0;
+    }
   }
   const int restored = moorsim_checkpoint_restore(fixture.system, bytes.data(), bytes.size());
   check_status(restored);
