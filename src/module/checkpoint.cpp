@@ -24,6 +24,7 @@
 // u64, 7 (presence) a u8 0/1.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cmath>
@@ -423,11 +424,13 @@ std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Param
   if (!std::isfinite(t)) throw InputError(fmt::format("save_checkpoint: non-finite time {}", t));
   detail::check_states(p, x);
   detail::check_inputs(p, u, "save_checkpoint: inputs");
+  const std::vector<std::uint8_t> description =
+      detail::model_description(p.model->system(), p.model->options());
   Writer w;
   for (const char c : kMagic)
     w.u8(static_cast<std::uint8_t>(c));
   w.u32(kCheckpointVersion);
-  w.u64(p.model_identity);
+  w.u64(detail::fnv1a(description));  // p.model_identity when p came from make_parameters
   w.f64(t);
   w.f64(p.options.coupling_step);
   w.u64(static_cast<std::uint64_t>(x.x.size()));
@@ -461,8 +464,6 @@ std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Param
         w.f64(m(i, j));
     }
   }
-  const std::vector<std::uint8_t> description =
-      detail::model_description(p.model->system(), p.model->options());
   w.u64(description.size());
   w.append(description);
   w.u64(detail::fnv1a(w.bytes()));
