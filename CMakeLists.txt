@@ -30,6 +30,8 @@ if(MOORSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
         CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime CCACHE_NOHASHDIR=1
         ${MOORSIM_CCACHE_PROGRAM})
     set(CMAKE_CXX_COMPILER_LAUNCHER ${_moorsim_launcher})
+    # The test programs' precompiled header goes through ccache's depend mode (tests/support/CMakeLists.txt).
+    set(MOORSIM_CCACHE_DEPEND_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_DEPEND=1 ${_moorsim_launcher})
     set(CMAKE_C_COMPILER_LAUNCHER ${_moorsim_launcher})
   endif()
 endif()

@@ -19,4 +19,15 @@ if(MOORSIM_TEST_PCH)
   target_include_directories(moorsim_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/include)
   moorsim_test_settings(moorsim_test_pch)
   target_precompile_headers(moorsim_test_pch PRIVATE pch.hpp)
+  # With ccache (MOORSIM_CCACHE): a precompiled header records the size and checksum (GCC) or size and time (Clang)
+  # of every header in it, and a TU whose header no longer matches silently re-includes it (GCC: "redefinition"
+  # errors) or stops (Clang: "modified since the precompiled header was built"). ccache's preprocessor mode would
+  # hand back a precompiled header built from a header that differs only in a comment, so this one compile uses its
+  # depend mode, keyed on the headers' contents; Clang's header records no times, which would differ in every clone.
+  if(MOORSIM_CCACHE_DEPEND_LAUNCHER)
+    set_target_properties(moorsim_test_pch PROPERTIES CXX_COMPILER_LAUNCHER "${MOORSIM_CCACHE_DEPEND_LAUNCHER}")
+  endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(moorsim_test_pch PRIVATE -Xclang -fno-pch-timestamp)
+  endif()
 endif()
