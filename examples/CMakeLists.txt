@@ -1,19 +1,19 @@
 # Examples: the OC3-Hywind system stepped 10 s under a prescribed surge through the C++, C, Fortran
-# and Python interfaces, each printing the fairlead tensions at t = 10 s. The test suite
-# runs each on ../shared/validation/oc3-hywind/lines.txt and checks that they print the same numbers.
+# and Python interfaces, each printing the fairlead tensions at t = 10 s. The test suite runs each with
+# no argument from the source folder, as a user runs them from the repository root (their default deck is
+# the bundled examples/oc3/lines.txt), and checks that they print the same numbers.
 add_executable(moorsim_example_cpp cpp/oc3.cpp)
 target_link_libraries(moorsim_example_cpp PRIVATE moorsim::moorsim moorsim_options)
 
 add_subdirectory(c)
 
 if(MOORSIM_BUILD_TESTS)
-  set(_oc3_deck ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt)
   set(_example_tests example_cpp example_c)
-  add_test(NAME example_cpp COMMAND moorsim_example_cpp ${_oc3_deck})
-  add_test(NAME example_c COMMAND moorsim_example_c ${_oc3_deck})
+  add_test(NAME example_cpp COMMAND moorsim_example_cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME example_c COMMAND moorsim_example_c WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set(_example_runs --run "$<TARGET_FILE:moorsim_example_cpp>" --run "$<TARGET_FILE:moorsim_example_c>")
   if(TARGET moorsim_example_fortran)
-    add_test(NAME example_fortran COMMAND moorsim_example_fortran ${_oc3_deck})
+    add_test(NAME example_fortran COMMAND moorsim_example_fortran WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     list(APPEND _example_tests example_fortran)
     list(APPEND _example_runs --run "$<TARGET_FILE:moorsim_example_fortran>")
   endif()
@@ -27,8 +27,8 @@ if(MOORSIM_BUILD_TESTS)
   endif()
   # Every example prints the same fairlead tensions (bit for bit: they run the same library code).
   add_test(NAME examples_agree
-           COMMAND ${MOORSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_tensions.py --deck ${_oc3_deck}
-                   ${_example_runs})
+           COMMAND ${MOORSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_tensions.py ${_example_runs}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   list(APPEND _example_tests examples_agree)
   set_tests_properties(${_example_tests} PROPERTIES LABELS examples ENVIRONMENT "${_example_env}")
   # Seconds under the sanitizers: started first by a parallel ctest without a timing history.

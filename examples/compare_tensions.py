@@ -4,7 +4,10 @@
 Each example prints lines "FAIRTEN<id> <value>". By default the values must be identical (the
 examples run the same library code on the same doubles); --rtol allows a relative difference.
 
-    compare_tensions.py --deck lines.txt --run ./moorsim_example_cpp --run "python3 oc3.py" ...
+    compare_tensions.py [--deck lines.txt] --run ./moorsim_example_cpp --run "python3 oc3.py" ...
+
+Without --deck the examples run with no argument: on their default deck, examples/oc3/lines.txt, when run from
+the repository root.
 """
 import argparse
 import shlex
@@ -13,7 +16,7 @@ import sys
 
 
 def tensions(command, deck):
-    proc = subprocess.run(shlex.split(command) + [deck], capture_output=True, text=True, timeout=900)
+    proc = subprocess.run(shlex.split(command) + ([deck] if deck else []), capture_output=True, text=True, timeout=900)
     if proc.returncode != 0:
         sys.exit(f"{command}: exit status {proc.returncode}\n{proc.stdout}{proc.stderr}")
     values = {}
@@ -28,7 +31,7 @@ def tensions(command, deck):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--deck", required=True)
+    parser.add_argument("--deck", help="the deck given to every example (default: none, their own default)")
     parser.add_argument("--run", action="append", required=True, help="an example's command")
     parser.add_argument("--rtol", type=float, default=0.0, help="relative tolerance (default 0)")
     args = parser.parse_args()

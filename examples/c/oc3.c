@@ -1,11 +1,12 @@
 /* OC3-Hywind under a prescribed surge, through the C API (moorsim/moorsim.h).
  *
- * Reads the MoorDyn deck given on the command line, finds the initial state by dynamic relaxation
- * (the deck's TmaxIC, CdScaleIC, threshIC), steps 10 s with coupling step 0.01 s while every vessel
- * point surges as x(t) = 5 sin(2 pi t / 20) m, and prints each line's fairlead tension at t = 10 s
- * with 17 significant digits, as examples/cpp/oc3.cpp does.
+ * Reads the MoorDyn deck given on the command line (default examples/oc3/lines.txt, the bundled
+ * deck, relative to the repository root), finds the initial state by dynamic relaxation (the deck's
+ * TmaxIC, CdScaleIC, threshIC), steps 10 s with coupling step 0.01 s while every vessel point
+ * surges as x(t) = 5 sin(2 pi t / 20) m, and prints each line's fairlead tension at t = 10 s with
+ * 17 significant digits, as examples/cpp/oc3.cpp does.
  *
- *   moorsim_example_c ../shared/validation/oc3-hywind/lines.txt
+ *   build/user/examples/c/moorsim_example_c [MOORDYN_DECK]
  */
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +19,7 @@ static const double kAmplitude = 5.0; /* m */
 static const double kPeriod = 20.0;   /* s */
 static const double kDt = 0.01;       /* coupling step, s */
 static const int kSteps = 1000;       /* 10 s */
+static const char* const kDefaultDeck = "examples/oc3/lines.txt";
 
 /* Reports a failed call; returns nonzero when `status` is not MOORSIM_OK. */
 static int failed(int status, const char* what) {
@@ -46,12 +48,14 @@ int main(int argc, char** argv) {
   moorsim_system* system = NULL;
   double *r0 = NULL, *positions = NULL, *velocities = NULL, *forces = NULL;
   int coupled = 0, lines = 0, k, result = 1;
-  if (argc != 2) {
-    fprintf(stderr, "usage: %s MOORDYN_DECK\n", argv[0]);
+  if (argc > 2) {
+    fprintf(stderr, "usage: %s [MOORDYN_DECK]\n", argv[0]);
     return 2;
   }
   /* NAN: the water depth of the deck. */
-  if (failed(moorsim_system_create_from_file(argv[1], NAN, &system), "reading the deck")) return 1;
+  if (failed(moorsim_system_create_from_file(argc == 2 ? argv[1] : kDefaultDeck, NAN, &system),
+             "reading the deck"))
+    return 1;
   if (failed(moorsim_system_coupled_point_count(system, &coupled), "counting coupled points") ||
       failed(moorsim_system_line_count(system, &lines), "counting lines"))
     goto done;

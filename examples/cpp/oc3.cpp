@@ -1,12 +1,13 @@
 // OC3-Hywind under a prescribed surge, through the C++ module interface (moorsim/module.hpp).
 //
-// Reads the MoorDyn deck given on the command line, finds the initial state by dynamic relaxation
-// (the deck's TmaxIC, CdScaleIC, threshIC), steps 10 s with coupling step 0.01 s while every vessel
-// point surges as x(t) = 5 sin(2 pi t / 20) m, and prints each line's fairlead tension at t = 10 s
-// with 17 significant digits. examples/c, examples/fortran (and examples/python) do the same
-// through their interfaces and print the same numbers.
+// Reads the MoorDyn deck given on the command line (default examples/oc3/lines.txt, the bundled
+// deck, relative to the repository root), finds the initial state by dynamic relaxation (the deck's
+// TmaxIC, CdScaleIC, threshIC), steps 10 s with coupling step 0.01 s while every vessel point
+// surges as x(t) = 5 sin(2 pi t / 20) m, and prints each line's fairlead tension at t = 10 s with
+// 17 significant digits. examples/c, examples/fortran (and examples/python) do the same through
+// their interfaces and print the same numbers.
 //
-//   moorsim_example_cpp ../shared/validation/oc3-hywind/lines.txt
+//   build/user/examples/moorsim_example_cpp [MOORDYN_DECK]
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -23,6 +24,7 @@ constexpr double kAmplitude = 5.0;  // m
 constexpr double kPeriod = 20.0;    // s
 constexpr double kDt = 0.01;        // coupling step, s
 constexpr int kSteps = 1000;        // 10 s
+constexpr const char* kDefaultDeck = "examples/oc3/lines.txt";
 
 // The coupled points' kinematics at time t: the deck positions r0 moved by the surge.
 moorsim::module::Inputs surge(const std::vector<Eigen::Vector3d>& r0, double t) {
@@ -41,13 +43,13 @@ moorsim::module::Inputs surge(const std::vector<Eigen::Vector3d>& r0, double t) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s MOORDYN_DECK\n", argv[0]);
+  if (argc > 2) {
+    std::fprintf(stderr, "usage: %s [MOORDYN_DECK]\n", argv[0]);
     return 2;
   }
   namespace mm = moorsim::module;
   try {
-    const moorsim::Deck deck = moorsim::read_deck(argv[1]);
+    const moorsim::Deck deck = moorsim::read_deck(argc == 2 ? argv[1] : kDefaultDeck);
     auto model = std::make_shared<const moorsim::DynamicModel>(deck.system, deck.dynamics);
     std::vector<Eigen::Vector3d> r0;
     for (const int i : model->coupled_points())

@@ -1,11 +1,12 @@
 !> OC3-Hywind under a prescribed surge, through the Fortran module `moorsim` (over the C API).
 !>
-!> Reads the MoorDyn deck given on the command line, finds the initial state by dynamic relaxation
+!> Reads the MoorDyn deck given on the command line (default examples/oc3/lines.txt, the bundled deck, relative
+!> to the repository root), finds the initial state by dynamic relaxation
 !> (the deck's TmaxIC, CdScaleIC, threshIC), steps 10 s with coupling step 0.01 s while every vessel
 !> point surges as x(t) = 5 sin(2 pi t / 20) m, and prints each line's fairlead tension at t = 10 s
 !> with 17 significant digits, as examples/cpp/oc3.cpp and examples/c/oc3.c do.
 !>
-!>   moorsim_example_fortran ../shared/validation/oc3-hywind/lines.txt
+!>   build/user/bindings/fortran/moorsim_example_fortran [MOORDYN_DECK]
 program oc3
   use, intrinsic :: iso_c_binding, only: c_int, c_double, c_ptr, c_null_ptr, c_associated
   use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_quiet_nan
@@ -24,11 +25,12 @@ program oc3
   real(c_double), allocatable :: r0(:), positions(:), velocities(:), forces(:)
   real(c_double) :: tension
 
-  if (command_argument_count() /= 1) then
-    write (*, '(a)') 'usage: moorsim_example_fortran MOORDYN_DECK'
+  if (command_argument_count() > 1) then
+    write (*, '(a)') 'usage: moorsim_example_fortran [MOORDYN_DECK]'
     stop 2
   end if
-  call get_command_argument(1, deck)
+  deck = 'examples/oc3/lines.txt'
+  if (command_argument_count() == 1) call get_command_argument(1, deck)
 
   ! NaN depth: the water depth of the deck.
   call check(moorsim_system_create_from_file(trim(deck), ieee_value(0.0_c_double, ieee_quiet_nan), &

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """OC3-Hywind under a prescribed surge, through the Python binding of the module interface.
 
-Reads the MoorDyn deck given on the command line (default ../shared/validation/oc3-hywind/lines.txt),
+Reads the MoorDyn deck given on the command line (default examples/oc3/lines.txt, the bundled deck),
 finds the initial state by dynamic relaxation (the deck's TmaxIC, CdScaleIC, threshIC), steps 10 s
 with coupling step 0.01 s while every vessel point surges as x(t) = 5 sin(2 pi t / 20) m, and prints
 each line's fairlead tension at t = 10 s with 17 significant digits ("FAIRTEN<id> <value>"), as
@@ -12,7 +12,10 @@ The loop is the loose coupling of the module interface: the inputs (positions an
 coupled points) at t_n = (n - 1) dt and t_n+1 = n dt go to update_states(), then calc_output() at
 t_n+1 gives the outputs.
 
-    PYTHONPATH=build/release/bindings/python python3 examples/python/oc3.py lines.txt
+    /usr/bin/python3 examples/python/oc3.py [MOORDYN_DECK]
+
+(after `bash scripts/build`, which installs the package; from a build tree, with
+PYTHONPATH=build/release/bindings/python).
 """
 
 import math
@@ -26,7 +29,7 @@ PERIOD = 20.0  # s
 DT = 0.01  # coupling step, s
 STEPS = 1000  # 10 s
 
-DEFAULT_DECK = Path(__file__).resolve().parents[2].parent / "shared" / "validation" / "oc3-hywind" / "lines.txt"
+DEFAULT_DECK = Path(__file__).resolve().parents[1] / "oc3" / "lines.txt"
 
 
 def surge(r0, t):

@@ -5,12 +5,15 @@ and a 60 s surge response, written as PNG files (and a GIF of the run's profiles
 Each "# %%" cell can be run on its own in an editor that understands cells (VS Code, Spyder,
 Jupytext), or the whole script at once:
 
-    PYTHONPATH=build/release/bindings/python python3 examples/python/oc4_notebook.py OUTPUT_DIR
+    /usr/bin/python3 examples/python/oc4_notebook.py [OUTPUT_DIR]
 
-Data (../shared/validation, read in place):
-- map/OC4DeepCwindSemi_MAP.dat: the MAP deck of the three catenary chains, in 200 m of water
+(after `bash scripts/build`, which installs the package; from a build tree, with
+PYTHONPATH=build/release/bindings/python). OUTPUT_DIR defaults to ./oc4_notebook_output.
+
+Data (bundled in examples/oc4, see examples/README.md):
+- OC4DeepCwindSemi_MAP.dat: the MAP deck of the three catenary chains, in 200 m of water
   (MAP decks carry no depth, hence depth=200). It has no dynamic properties, so
-- rtest-moordyn/md_5MW_OC4Semi/moordyn.dat, the MoorDyn deck of the same system (OpenFAST r-test),
+- moordyn.dat, the MoorDyn deck of the same system (OpenFAST r-test md_5MW_OC4Semi),
   is used for the surge response.
 """
 
@@ -28,9 +31,9 @@ import numpy as np  # noqa: E402
 import moorsim  # noqa: E402
 import moorsim.plot  # noqa: E402
 
-SHARED = Path(__file__).resolve().parents[2].parent / "shared" / "validation"
-MAP_DECK = SHARED / "map" / "OC4DeepCwindSemi_MAP.dat"
-MOORDYN_DECK = SHARED / "rtest-moordyn" / "md_5MW_OC4Semi" / "moordyn.dat"
+DATA = Path(__file__).resolve().parents[1] / "oc4"
+MAP_DECK = DATA / "OC4DeepCwindSemi_MAP.dat"
+MOORDYN_DECK = DATA / "moordyn.dat"
 DEPTH = 200.0  # m
 
 out_dir = Path(sys.argv[1] if len(sys.argv) > 1 else "oc4_notebook_output")

@@ -12,10 +12,10 @@ set_tests_properties(python_tests PROPERTIES LABELS "python;nosan"
                      ENVIRONMENT "${_moorsim_python_env};MOORSIM_C_LIBRARY=$<TARGET_FILE:moorsim_c>")
 
 # examples/python/oc3.py: the OC3 surge run printed with %.17g (compared with the C, C++ and Fortran
-# examples' output elsewhere).
+# examples' output elsewhere), with no argument: its default deck, the bundled examples/oc3/lines.txt.
 add_test(NAME example_python_oc3
          COMMAND ${MOORSIM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/oc3.py
-                 ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt)
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(example_python_oc3 PROPERTIES LABELS "python;example;nosan"
                      ENVIRONMENT "${_moorsim_python_env}")
 
