@@ -95,7 +95,10 @@ CLI::App* add_statics_command(CLI::App& app, StaticsArguments& args) {
       "Forces are those the lines apply to the point or vessel (V < 0: the line pulls the "
       "point down). SI units; angles in degrees. Exit status: 0 converged, 2 bad input, "
       "3 no convergence, 1 internal error.");
-  cmd->add_option("DECK", args.deck, "Input deck (MAP format)")->required()->type_name("PATH");
+  cmd->add_option("DECK", args.deck,
+                  "Input deck (MAP or MoorDyn layout, told apart by its content)")
+      ->required()
+      ->type_name("PATH");
   add_environment_options(cmd, args.depth, args.gravity, args.water_density, true);
   cmd->add_option("--offset", args.offset,
                   "Vessel offset X Y Z RX RY RZ: surge, sway, heave (m) of the reference "

@@ -150,6 +150,8 @@ def test_help(exe):
     assert proc.returncode == EXIT_SUCCESS, describe(proc)
     for option in ("DECK", "--depth", "--gravity", "--density", "--offset", "--stiffness", "--json"):
         assert option in proc.stdout, option
+    # statics reads MoorDyn decks too (read_deck tells the layouts apart), and its help says so.
+    assert "MAP or MoorDyn" in proc.stdout, describe(proc)
 
 
 # --- OC3-Hywind against REFERENCE.md -----------------------------------------------------------------------------
