@@ -52,7 +52,7 @@ RELATIVE_FLOOR = 1e-12
 MARKER = re.compile(r"^\s*<!--\s*doc-test:\s*(\w+)\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^(\s*)```(\S*)\s*$")
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?(?![\w.])")
-RUN_LANGUAGES = {"text", "console", "sh", "python", "output", "json", "c"}
+KNOWN_LANGUAGES = {"text", "console", "sh", "python", "output", "json", "c"}
 
 
 class Block:
@@ -60,7 +60,8 @@ class Block:
         self.path, self.line, self.language, self.body, self.marker = path, line, language, body, marker
 
     def where(self):
-        return f"{self.path.relative_to(SOURCE)}:{self.line}"
+        path = self.path.relative_to(SOURCE) if self.path.is_relative_to(SOURCE) else self.path
+        return f"{path}:{self.line}"
 
 
 def blocks(path):
@@ -283,9 +284,9 @@ def check_file(path, tmp_path):
         if block.marker and block.marker[0] not in ("skip", "command"):
             problems.append(f"{block.where()}: unknown doc-test marker '{block.marker[0]}'")
             continue
-        if block.language not in RUN_LANGUAGES:
+        if block.language not in KNOWN_LANGUAGES:
             problems.append(f"{block.where()}: block language '{block.language}' is not one the doc tests know "
-                            f"({', '.join(sorted(RUN_LANGUAGES))}); add one, or a skip marker")
+                            f"({', '.join(sorted(KNOWN_LANGUAGES))}); add one, or a skip marker")
             continue
         following = found[k + 1] if k + 1 < len(found) else None
         if block.language == "console":
@@ -339,3 +340,46 @@ def test_json_subset():
     assert json_mismatch(shown, {"a": [{"id": 1, "T": 5.0}, {"id": 2, "T": 9.04}], "r": 2.34e-6, "x": 1}) is None
     assert json_mismatch(shown, {"a": [{"id": 1, "T": 5.0}, {"id": 2, "T": 9.06}], "r": 2.3e-6}) is not None
     assert json_mismatch(shown, {"a": [{"id": 2, "T": 9.0}], "r": 2.4e-6}) is not None
+
+
+# The harness on Markdown written here: a wrong output, an unknown language and a failing command fail; a skipped
+# block and a complete C program run as they should.
+
+
+def check_markdown(tmp_path, text):
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    page = tmp_path / "page.md"
+    page.write_text(text)
+    (tmp_path / "run").mkdir()
+    check_file(page, tmp_path / "run")
+
+
+def test_harness_catches_wrong_output(tmp_path):
+    assert EXE and C_LIBRARY, "run through ctest"
+    version = run([EXE, "--version"], tmp_path, environment(tmp_path)).stdout.strip()
+    check_markdown(tmp_path, f"```console\n$ moorsim --version\n{version}\n```\n")
+    with pytest.raises(AssertionError, match="shown line 1 not found"):
+        check_markdown(tmp_path / "wrong", "```console\n$ moorsim --version\nmoorsim 99.0.0\n```\n")
+
+
+def test_harness_catches_unknown_languages_and_failures(tmp_path):
+    assert EXE, "run through ctest"
+    with pytest.raises(AssertionError, match="block language '' is not one"):
+        check_markdown(tmp_path / "a", "```\nmoorsim --version\n```\n")
+    with pytest.raises(AssertionError, match="exit 2"):
+        check_markdown(tmp_path / "b", "```sh\nmoorsim statics missing.dat\n```\n")
+    check_markdown(tmp_path / "c", "<!-- doc-test: skip too long -->\n```sh\nexit 1\n```\n")
+
+
+def test_harness_runs_a_complete_c_program(tmp_path):
+    assert C_LIBRARY, "run through ctest"
+    program = """```c
+#include <stdio.h>
+#include <string.h>
+#include "moorsim/moorsim.h"
+int main(void) { return strcmp(moorsim_version(), "") == 0; }
+```
+"""
+    check_markdown(tmp_path / "a", program)
+    with pytest.raises(AssertionError, match="does not match moorsim/moorsim.h"):
+        check_markdown(tmp_path / "b", "```c\nint moorsim_system_destroy(int system);\n```\n")
