@@ -28,7 +28,6 @@ PATH is the built tool (MOORSIM_EXE).
 """
 
 import json
-import math
 import os
 import re
 import shutil
@@ -45,7 +44,7 @@ PACKAGE_DIR = os.environ.get("MOORSIM_PYTHON_PACKAGE_DIR")
 C_LIBRARY = os.environ.get("MOORSIM_C_LIBRARY")
 PYTHON = os.environ.get("MOORSIM_PYTHON", sys.executable)
 DOCS = [SOURCE / "README.md"] + sorted((SOURCE / "docs").glob("*.md"))
-COMMAND_TIMEOUT = 300  # s; the longest block (a 60 s OC4 simulation in Python) takes a few seconds
+COMMAND_TIMEOUT = 300  # s, for one command or block: the longest take a few seconds
 # Relative precision below which shown digits are not compared: 17-digit numbers round-trip a double, whose last
 # digits change with the order of a sum; 12 digits are what the tool's tables print.
 RELATIVE_FLOOR = 1e-12
@@ -181,7 +180,7 @@ def json_mismatch(shown, actual, where="", scale=0.0):
 # Running the blocks.
 
 
-def environment(tmp):
+def environment():
     env = dict(os.environ)
     env["PATH"] = str(Path(EXE).parent) + os.pathsep + env.get("PATH", "")
     env["PYTHONPATH"] = PACKAGE_DIR + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
@@ -274,7 +273,7 @@ def scratch(tmp_path):
 
 def check_file(path, tmp_path):
     cwd = scratch(tmp_path)
-    env = environment(cwd)
+    env = environment()
     found = blocks(path)
     problems = []
     for k, block in enumerate(found):
@@ -356,7 +355,7 @@ def check_markdown(tmp_path, text):
 
 def test_harness_catches_wrong_output(tmp_path):
     assert EXE and C_LIBRARY, "run through ctest"
-    version = run([EXE, "--version"], tmp_path, environment(tmp_path)).stdout.strip()
+    version = run([EXE, "--version"], tmp_path, environment()).stdout.strip()
     check_markdown(tmp_path, f"```console\n$ moorsim --version\n{version}\n```\n")
     with pytest.raises(AssertionError, match="shown line 1 not found"):
         check_markdown(tmp_path / "wrong", "```console\n$ moorsim --version\nmoorsim 99.0.0\n```\n")
