@@ -14,6 +14,15 @@ target_link_libraries(dynamics_benchmark PRIVATE moorsim::moorsim benchmark::ben
 add_executable(lm_instructions lm_instructions.cpp)
 target_include_directories(lm_instructions PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(lm_instructions PRIVATE moorsim::moorsim)
+# The same case through the C API (bench/instructions.sh BUILD 20 c-step|c-module).
+add_executable(c_api_instructions c_api_instructions.cpp)
+target_link_libraries(c_api_instructions PRIVATE moorsim::c)
+target_compile_features(c_api_instructions PRIVATE cxx_std_20)
+if(MOORSIM_BUILD_TESTS)
+  add_test(NAME bench_smoke_c_api
+           COMMAND c_api_instructions ${MOORSIM_SHARED_DIR}/validation/oc3-hywind/lines.txt 3 module genalpha)
+  set_tests_properties(bench_smoke_c_api PROPERTIES LABELS "bench;nosan")
+endif()
 if(MOORSIM_BUILD_TESTS)
   add_test(NAME bench_smoke_dynamics COMMAND dynamics_benchmark --benchmark_min_time=0.001)
   set_tests_properties(bench_smoke_dynamics PROPERTIES LABELS "bench;nosan")

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -35,7 +37,8 @@ struct moorsim_system {
   moorsim::StaticsState statics;
   bool statics_solved = false;
   // Dynamic analysis: one module instance. `other` is evaluated at (t, u, x) and read by the
-  // getters; trial calls and linearization use `scratch`.
+  // getters; the steps advance it in place (their first stage is its last evaluation; GenAlpha
+  // keeps its history there); trial calls and linearization use `scratch`.
   std::shared_ptr<const moorsim::DynamicModel> model;
   bool dynamics_ready = false;
   mm::Parameters p;
@@ -51,6 +54,15 @@ struct moorsim_system {
   double t = 0.0;
   int n = 0;
   std::optional<mm::Linearization> lin;
+  // Work storage of the stepping calls (moorsim_dynamics_step, moorsim_module_update_states,
+  // moorsim_module_calc_output), swapped with u, x, z and y on success: a step allocates nothing
+  // once they are sized.
+  std::vector<mm::Inputs> inputs;
+  std::vector<double> input_times;
+  mm::Inputs u_next;
+  mm::ContinuousStates x_next;
+  mm::ConstraintStates z_next;
+  mm::Outputs y_next;
 };
 
 namespace {
@@ -175,16 +187,64 @@ const moorsim_system& need_statics(const moorsim_system& s) {
 }
 
 // Coupled kinematics from caller arrays (NULL allowed only without coupled points), with the
-// handle's orientations.
-moorsim::CoupledKinematics read_kinematics(const moorsim_system& s, const double* positions,
-                                           const double* velocities) {
+// handle's orientations, into `k`, whose storage is reused (no allocation once sized).
+void read_kinematics(const moorsim_system& s, const double* positions, const double* velocities,
+                     moorsim::CoupledKinematics& k) {
   const std::size_t nc = coupled_count(s);
-  moorsim::CoupledKinematics k;
-  if (nc == 0) return k;
-  k.positions = read_vectors(need(positions, "positions"), nc, "positions");
-  k.velocities = read_vectors(need(velocities, "velocities"), nc, "velocities");
-  k.orientations = s.orientations;
-  return k;
+  k.positions.resize(nc);
+  k.velocities.resize(nc);
+  k.orientations.resize(s.orientations.size());
+  std::copy(s.orientations.begin(), s.orientations.end(), k.orientations.begin());
+  if (nc == 0) return;
+  const std::pair<const double*, const char*> arrays[2] = {
+      {need(positions, "positions"), "positions"}, {need(velocities, "velocities"), "velocities"}};
+  for (const auto& [data, name] : arrays) {
+    std::vector<Vec3>& out = data == arrays[0].first ? k.positions : k.velocities;
+    for (std::size_t j = 0; j < nc; ++j) {
+      out[j] = Vec3(data[3 * j], data[3 * j + 1], data[3 * j + 2]);
+      if (!out[j].allFinite()) {
+        fail(MOORSIM_ERROR_INPUT, fmt::format("argument '{}': entry {} ({}, {}, {}) is not finite",
+                                              name, j, out[j].x(), out[j].y(), out[j].z()));
+      }
+    }
+  }
+}
+
+// Copies node loads in place (no allocation once sized).
+void copy_loads(std::vector<std::vector<Vec3>>& into, const std::vector<std::vector<Vec3>>& from) {
+  into.resize(from.size());
+  for (std::size_t l = 0; l < from.size(); ++l) {
+    into[l].resize(from[l].size());
+    std::copy(from[l].begin(), from[l].end(), into[l].begin());
+  }
+}
+
+// Runs `body`, which evaluates the handle's own other states (so that the next step reuses their
+// last evaluation and GenAlpha its history). When it throws, the other states are evaluated again
+// at the handle's (t, u, x) before the exception goes on, so that the getters still read them.
+template <class Body>
+void on_own_states(moorsim_system& s, Body&& body) {
+  try {
+    body();
+  } catch (...) {
+    const std::exception_ptr error = std::current_exception();
+    try {
+      mm::calc_output(s.t, s.u, s.p, s.x, s.z, s.other, s.y_next);
+    } catch (...) {  // the first error is the one to report
+    }
+    std::rethrow_exception(error);
+  }
+}
+
+// Makes the step just taken into u_next, x_next, z_next, y_next the handle's.
+void commit_step(moorsim_system& s, double t_next) {
+  std::swap(s.u, s.u_next);
+  std::swap(s.x, s.x_next);
+  std::swap(s.z, s.z_next);
+  std::swap(s.y, s.y_next);
+  s.t = t_next;
+  ++s.n;
+  s.lin.reset();
 }
 
 // The deck identifier of coupled point k.
@@ -522,6 +582,7 @@ int moorsim_dynamics_init(moorsim_system* system, double t0, double dt_coupling,
     s.other = std::move(other);
     s.y = std::move(y);
     s.init_out = std::move(out);
+    s.scratch = mm::OtherStates{};  // its force evaluations count from this init
     s.t = t0;
     s.n = 0;
     s.lin.reset();
@@ -572,29 +633,46 @@ int moorsim_dynamics_step(moorsim_system* system, double t, double dt, const dou
                        "step ended)",
                        t, s.t));
     }
-    mm::Inputs next;
-    next.coupled = read_kinematics(s, positions, velocities);
-    next.node_loads = s.u.node_loads;
-    mm::Parameters p = s.p;
-    p.options.coupling_step = dt;
-    const mm::Inputs inputs[2] = {s.u, next};
+    s.inputs.resize(2);
+    mm::Inputs& now = s.inputs[0];
+    mm::Inputs& next = s.inputs[1];
+    read_kinematics(s, positions, velocities, next.coupled);
+    copy_loads(next.node_loads, s.u.node_loads);
+    now.coupled.positions = s.u.coupled.positions;  // copied in place
+    now.coupled.velocities = s.u.coupled.velocities;
+    now.coupled.orientations = s.u.coupled.orientations;
+    copy_loads(now.node_loads, s.u.node_loads);
     const double times[2] = {t, t + dt};
-    mm::ContinuousStates x = s.x;
-    mm::update_states(t, s.n, inputs, times, p, x, s.z, s.scratch);
-    mm::Outputs y;
-    mm::calc_output(t + dt, next, p, x, s.z, s.scratch, y);
-    // Commit (the evaluated scratch becomes the handle's other states).
-    std::swap(s.other, s.scratch);
-    s.x = std::move(x);
-    s.u = std::move(next);
-    s.y = std::move(y);
-    s.t = t + dt;
-    ++s.n;
-    s.lin.reset();
+    s.x_next.x = s.x.x;
+    s.x_next.friction_anchors = s.x.friction_anchors;
+    s.z_next.splines = s.z.splines;
+    // This call's coupling step, for this call only (the handle's stays, e.g. for checkpoints).
+    const double coupling_step = s.p.options.coupling_step;
+    s.p.options.coupling_step = dt;
+    try {
+      on_own_states(s, [&] {
+        mm::update_states(t, s.n, s.inputs, times, s.p, s.x_next, s.z_next, s.other);
+        mm::calc_output(t + dt, next, s.p, s.x_next, s.z_next, s.other, s.y_next);
+      });
+    } catch (...) {
+      s.p.options.coupling_step = coupling_step;
+      throw;
+    }
+    s.p.options.coupling_step = coupling_step;
+    std::swap(s.u_next, next);
+    commit_step(s, t + dt);
     if (forces != nullptr) {
       for (std::size_t k = 0; k < s.y.coupled_forces.size(); ++k)
         write3(s.y.coupled_forces[k], forces + 3 * k);
     }
+  });
+}
+
+int moorsim_dynamics_force_evaluations(const moorsim_system* system, long long* count) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    *need(count, "count") =
+        s.other.work.integrator.force_evaluations + s.scratch.work.integrator.force_evaluations;
   });
 }
 
@@ -730,11 +808,9 @@ int moorsim_dynamics_set_node_loads(moorsim_system* system, int line, const doub
       }
       if (!any) u.node_loads.clear();
     }
-    mm::Outputs y;
-    mm::calc_output(s.t, u, s.p, s.x, s.z, s.scratch, y);
-    std::swap(s.other, s.scratch);
+    on_own_states(s, [&] { mm::calc_output(s.t, u, s.p, s.x, s.z, s.other, s.y_next); });
+    std::swap(s.y, s.y_next);
     s.u = std::move(u);
-    s.y = std::move(y);
     s.lin.reset();
   });
 }
@@ -749,11 +825,9 @@ int moorsim_dynamics_set_orientations(moorsim_system* system, const double* rota
       // The inputs at the handle's time change: re-evaluate its outputs (the states stay).
       mm::Inputs u = s.u;
       u.coupled.orientations = orientations;
-      mm::Outputs y;
-      mm::calc_output(s.t, u, s.p, s.x, s.z, s.scratch, y);
-      std::swap(s.other, s.scratch);
+      on_own_states(s, [&] { mm::calc_output(s.t, u, s.p, s.x, s.z, s.other, s.y_next); });
+      std::swap(s.y, s.y_next);
       s.u = std::move(u);
-      s.y = std::move(y);
       s.lin.reset();
     }
     s.orientations = std::move(orientations);
@@ -828,28 +902,25 @@ int moorsim_module_update_states(moorsim_system* system, double t, int count, co
            fmt::format("argument 't' = {} is not the state's time {}", t, s.t));
     }
     const std::size_t nc = coupled_count(s);
-    std::vector<mm::Inputs> inputs(static_cast<std::size_t>(count));
-    std::vector<double> input_times(static_cast<std::size_t>(count));
-    for (std::size_t k = 0; k < inputs.size(); ++k) {
-      input_times[k] = need_finite(times[k], "times");
-      inputs[k].coupled =
-          read_kinematics(s, positions == nullptr ? nullptr : positions + 3 * nc * k,
-                          velocities == nullptr ? nullptr : velocities + 3 * nc * k);
-      inputs[k].node_loads = s.u.node_loads;
+    s.inputs.resize(static_cast<std::size_t>(count));
+    s.input_times.resize(static_cast<std::size_t>(count));
+    for (std::size_t k = 0; k < s.inputs.size(); ++k) {
+      s.input_times[k] = need_finite(times[k], "times");
+      read_kinematics(s, positions == nullptr ? nullptr : positions + 3 * nc * k,
+                      velocities == nullptr ? nullptr : velocities + 3 * nc * k,
+                      s.inputs[k].coupled);
+      copy_loads(s.inputs[k].node_loads, s.u.node_loads);
     }
-    mm::ContinuousStates x = s.x;
-    mm::update_states(t, s.n, inputs, input_times, s.p, x, s.z, s.scratch);
+    s.x_next.x = s.x.x;  // copied in place
+    s.x_next.friction_anchors = s.x.friction_anchors;
+    s.z_next.splines = s.z.splines;
     const double t_next = t + s.p.options.coupling_step;
-    mm::Inputs u = mm::interpolate_inputs(inputs, input_times, t_next);
-    mm::Outputs y;
-    mm::calc_output(t_next, u, s.p, x, s.z, s.scratch, y);
-    std::swap(s.other, s.scratch);
-    s.x = std::move(x);
-    s.u = std::move(u);
-    s.y = std::move(y);
-    s.t = t_next;
-    ++s.n;
-    s.lin.reset();
+    on_own_states(s, [&] {
+      mm::update_states(t, s.n, s.inputs, s.input_times, s.p, s.x_next, s.z_next, s.other);
+      std::swap(s.u_next, s.other.input_end_);  // the inputs at t_next it interpolated
+      mm::calc_output(t_next, s.u_next, s.p, s.x_next, s.z_next, s.other, s.y_next);
+    });
+    commit_step(s, t_next);
   });
 }
 
@@ -860,11 +931,16 @@ int moorsim_module_calc_output(moorsim_system* system, double t, const double* p
     need_dynamics(s);
     need_finite(t, "t");
     need(forces, "forces");
-    mm::Inputs u;
-    u.coupled = read_kinematics(s, positions, velocities);
-    u.node_loads = s.u.node_loads;
-    mm::Outputs y;
-    mm::calc_output(t, u, s.p, s.x, s.z, s.scratch, y);
+    mm::Inputs& u = s.u_next;  // free between steps
+    read_kinematics(s, positions, velocities, u.coupled);
+    copy_loads(u.node_loads, s.u.node_loads);
+    // The handle's own inputs: its outputs are those (they depend on the time only through the
+    // states and inputs). Other inputs are a trial, evaluated in the scratch states.
+    const bool own = u.coupled.positions == s.u.coupled.positions &&
+                     u.coupled.velocities == s.u.coupled.velocities &&
+                     u.coupled.orientations == s.u.coupled.orientations;
+    if (!own) mm::calc_output(t, u, s.p, s.x, s.z, s.scratch, s.y_next);
+    const mm::Outputs& y = own ? s.y : s.y_next;
     for (std::size_t k = 0; k < y.coupled_forces.size(); ++k) {
       write3(y.coupled_forces[k], forces + 3 * k);
       if (moments != nullptr) write3(y.coupled_moments[k], moments + 3 * k);
@@ -1017,6 +1093,7 @@ void restore_into(moorsim_system& s, std::span<const std::uint8_t> bytes) {
   s.orientations = std::move(orientations);
   s.z = z;
   s.other = std::move(other);
+  s.scratch = mm::OtherStates{};  // its force evaluations count from this restore
   s.y = std::move(y);
   s.t = t;
   s.n = static_cast<int>(std::lround(t / info.coupling_step));

@@ -14,6 +14,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -418,6 +419,116 @@ TEST(CApi, TrialCalcOutputChangesNothing) {
   }
   EXPECT_EQ(checkpoint(s.h), before);
   EXPECT_TRUE(bitwise_equal(fairlead_tensions(s.h), tensions)) << "the getters are unchanged";
+}
+
+// A coupling step costs the scheme's stages alone, through both stepping calls: RK2, 5 mooring
+// steps of 2 evaluations per 0.01 s (the outputs are the last stage's end evaluation, which is the
+// next step's first stage). moorsim_module_calc_output at the handle's inputs evaluates nothing and
+// gives its outputs; at other inputs it evaluates once and the handle does not notice.
+TEST(CApi, ACouplingStepCostsOnlyTheSchemesStages) {
+  constexpr long long kPerStep = 5 * 2;
+  System s, reference;
+  init(s.h);
+  init(reference.h);
+  run_steps(s.h, 2);
+  const auto evaluations = [&] {
+    long long count = -1;
+    EXPECT_EQ(moorsim_dynamics_force_evaluations(s.h, &count), MOORSIM_OK) << moorsim_last_error();
+    return count;
+  };
+  long long before = evaluations();
+  run_steps(s.h, 10, 5.0, 3);
+  EXPECT_EQ(evaluations() - before, 10 * kPerStep) << "moorsim_dynamics_step";
+  before = evaluations();
+  double forces[9], own[9], trial_forces[9];
+  for (int k = 12; k < 22; ++k) {
+    const Kinematics k0 = surge(k * kDt), k1 = surge((k + 1) * kDt);
+    double times[2] = {k * kDt, (k + 1) * kDt}, positions[18], velocities[18];
+    std::memcpy(positions, k0.positions, sizeof k0.positions);
+    std::memcpy(positions + 9, k1.positions, sizeof k1.positions);
+    std::memcpy(velocities, k0.velocities, sizeof k0.velocities);
+    std::memcpy(velocities + 9, k1.velocities, sizeof k1.velocities);
+    ASSERT_EQ(moorsim_module_update_states(s.h, k * kDt, 2, times, positions, velocities),
+              MOORSIM_OK)
+        << moorsim_last_error();
+    ASSERT_EQ(
+        moorsim_module_calc_output(s.h, (k + 1) * kDt, k1.positions, k1.velocities, own, nullptr),
+        MOORSIM_OK)
+        << moorsim_last_error();
+    ASSERT_EQ(moorsim_dynamics_coupled_forces(s.h, forces), MOORSIM_OK);
+    EXPECT_EQ(std::memcmp(own, forces, sizeof forces), 0);
+  }
+  EXPECT_EQ(evaluations() - before, 10 * kPerStep) << "update_states with calc_output";
+  // The same states reached by moorsim_dynamics_step alone.
+  run_steps(reference.h, 22);
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(s.h), fairlead_tensions(reference.h)));
+  // A trial: one evaluation (after the first, which makes the scratch states: two more), the
+  // outputs of a fresh handle at those inputs, the handle unchanged.
+  Kinematics trial = surge(22 * kDt);
+  trial.positions[0] += 2.0;
+  ASSERT_EQ(moorsim_module_calc_output(s.h, 22 * kDt, trial.positions, trial.velocities,
+                                       trial_forces, nullptr),
+            MOORSIM_OK);
+  before = evaluations();
+  trial.positions[0] -= 1.0;
+  ASSERT_EQ(moorsim_module_calc_output(s.h, 22 * kDt, trial.positions, trial.velocities,
+                                       trial_forces, nullptr),
+            MOORSIM_OK);
+  EXPECT_EQ(evaluations() - before, 1);
+  EXPECT_NE(trial_forces[0], forces[0]);
+  const std::vector<unsigned char> saved = checkpoint(s.h);
+  System fresh;
+  ASSERT_EQ(moorsim_checkpoint_restore(fresh.h, saved.data(), saved.size()), MOORSIM_OK)
+      << moorsim_last_error();
+  double fresh_forces[9];
+  ASSERT_EQ(moorsim_module_calc_output(fresh.h, 22 * kDt, trial.positions, trial.velocities,
+                                       fresh_forces, nullptr),
+            MOORSIM_OK);
+  EXPECT_EQ(std::memcmp(trial_forces, fresh_forces, sizeof forces), 0);
+  run_steps(s.h, 1, 5.0, 23);
+  run_steps(reference.h, 1, 5.0, 23);
+  EXPECT_TRUE(bitwise_equal(fairlead_tensions(s.h), fairlead_tensions(reference.h)));
+}
+
+// GenAlpha at dtM = dtC = 0.02 s through moorsim_dynamics_step keeps the line-1 fairlead tension
+// extremes of RK2 at 0.002 s over 80-100 s of the OC3 surge (issue 16; -0.063% and -0.002% on
+// 2026-12-21) within the issue's 0.1%.
+TEST(CApi, GenAlphaKeepsTheTensionExtremesOfRk2) {
+  constexpr double kExtremesRtol = 1e-3;  // the issue's 0.1%
+  std::ifstream in(oc3_deck_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto extremes = [&](bool genalpha) {
+    std::string deck = text.str();
+    const double dt = genalpha ? 0.02 : 0.01;
+    if (genalpha)
+      deck.insert(deck.rfind('\n', deck.find("need this line")) + 1, "GenAlpha      tScheme\n");
+    System s(deck.c_str());
+    if (genalpha) {
+      EXPECT_EQ(moorsim_dynamics_set_option(s.h, "dtM", dt), MOORSIM_OK);
+    }
+    Kinematics k = surge(0.0);
+    EXPECT_EQ(moorsim_dynamics_init(s.h, 0.0, dt, k.positions, k.velocities), MOORSIM_OK)
+        << moorsim_last_error();
+    std::pair<double, double> range{1e300, -1e300};
+    const int steps = static_cast<int>(std::lround(100.0 / dt));
+    for (int n = 0; n < steps; ++n) {
+      k = surge(dt * (n + 1));
+      EXPECT_EQ(moorsim_dynamics_step(s.h, dt * n, dt, k.positions, k.velocities, nullptr),
+                MOORSIM_OK)
+          << moorsim_last_error();
+      if (dt * (n + 1) < 80.0 - 1e-9) continue;
+      double tension = 0.0;
+      moorsim_dynamics_fairlead_tension(s.h, 0, &tension);
+      range = {std::min(range.first, tension), std::max(range.second, tension)};
+    }
+    return range;
+  };
+  const auto [rk2_min, rk2_max] = extremes(false);
+  const auto [ga_min, ga_max] = extremes(true);
+  EXPECT_NEAR(ga_min, rk2_min, kExtremesRtol * rk2_min);
+  EXPECT_NEAR(ga_max, rk2_max, kExtremesRtol * rk2_max);
+  EXPECT_GT(rk2_max - rk2_min, 5e5) << "the surge must load the line";
 }
 
 TEST(CApi, UpdateStatesEqualsStepAndRedoesFromACheckpoint) {

@@ -53,8 +53,9 @@ struct IntegratorLog {
   long jacobians = 0;             ///< GenAlpha: Jacobian assemblies
   long factorizations = 0;        ///< GenAlpha: factorizations of the iteration matrix
   long rejected_steps = 0;  ///< GenAlpha with automatic steps: steps redone for the error estimate
-  long step_halvings = 0;   ///< GenAlpha: steps halved because Newton did not converge
-  std::string message;      ///< the last step halving (time, step, residual), "" if none
+  long force_evaluations = 0;  ///< every force evaluation of this state (stages, outputs, Newton)
+  long step_halvings = 0;      ///< GenAlpha: steps halved because Newton did not converge
+  std::string message;         ///< the last step halving (time, step, residual), "" if none
 };
 
 namespace detail {
@@ -114,12 +115,14 @@ struct DynamicState {
   Eigen::VectorXd k1_, k2_, k3_, k4_, xtmp_;
   CoupledKinematics coupled_tmp_, coupled_start_;
   std::vector<Eigen::Matrix3d> point_mass_;
-  /// The inputs of the last evaluate() (time, x, coupled kinematics), whose derivative is in k4_:
-  /// the first stage of the next explicit step reuses it when they are unchanged (no external node
-  /// forces, unscaled drag), saving one force evaluation per coupling step.
+  /// The inputs of the last evaluate() (x, coupled kinematics), whose derivative is in k4_ and
+  /// whose results are in the output fields: the first stage of the next explicit step reuses it
+  /// when they are unchanged (no external node forces, unscaled drag), saving one force evaluation
+  /// per coupling step, and ensure_evaluated() does not evaluate again. The time is not compared:
+  /// the forces depend on it only through x and the coupled kinematics. Cleared by every force
+  /// evaluation; a caller that changes friction_anchors_ must clear it.
   Eigen::VectorXd evaluated_x_;
   CoupledKinematics evaluated_coupled_;
-  double evaluated_time_ = 0.0;
   bool evaluated_ = false;
   /// Set by the implicit integrator when its last force evaluation was at the end of the coupling
   /// step (alpha_f = 0, i.e. rho_infinity = 0, and no friction update after it): step() then needs
@@ -216,6 +219,12 @@ class DynamicModel {
   /// Evaluates the state derivative at (state.time, state.x, state.coupled) and fills the state's
   /// output fields.
   void evaluate(DynamicState& state) const;
+
+  /// evaluate(), unless the output fields already are those of (state.x, state.coupled): the last
+  /// force evaluation of `state` was an evaluate() (or the end of a step()) at bitwise the same x
+  /// and coupled kinematics, without external node forces then and now (DynamicState::evaluated_).
+  /// Returns true when it evaluated. What calc_output at the inputs of the last step needs.
+  bool ensure_evaluated(DynamicState& state) const;
 
   /// The state derivative dx/dt (paper eq. 36 for the line nodes, and the free points) at time `t`
   /// for the states `x` and the coupled kinematics `coupled`, with the external node forces of
@@ -320,7 +329,8 @@ class DynamicModel {
     double per_speed = 0.0;
   };
   std::vector<DragRate> drag_rates_;
-  double max_current_ = 0.0;  ///< the fastest current speed, m/s
+  double max_current_ = 0.0;                    ///< the fastest current speed, m/s
+  std::vector<Eigen::Vector3d> point_applied_;  ///< per point: Point::applied_force, N
 };
 
 }  // namespace moorsim

@@ -89,14 +89,6 @@ struct ConstraintStates {
   std::vector<std::vector<SplineElement>> splines;
 };
 
-/// Other states: values derived from p, x, z and u (the last evaluation's node forces, tensions,
-/// accelerations) and the integrator's work arrays. Scratch space: the functions overwrite it, and
-/// rebuild it when it was not made for the parameters' model.
-struct OtherStates {
-  DynamicState work;                 ///< the state the last call evaluated
-  std::uint64_t model_identity = 0;  ///< identity of the model `work` was made for (0: none)
-};
-
 /// Inputs u (paper eq. 32).
 struct Inputs {
   /// r_1 and its velocity for every coupled (vessel) point, in the order of
@@ -111,6 +103,18 @@ struct Inputs {
   /// B), in N, world frame. Empty: none. Inside a step the loads are held at the mean of their
   /// values at the step's two ends.
   std::vector<std::vector<Eigen::Vector3d>> node_loads;
+};
+
+/// Other states: values derived from p, x, z and u (the last evaluation's node forces, tensions,
+/// accelerations) and the integrator's work arrays. Scratch space: the functions overwrite it, and
+/// rebuild it when it was not made for the parameters' model. Stepping with the same OtherStates
+/// is what lets a step take its first stage from the last evaluation, calc_output at the inputs of
+/// the last update_states reuse that step's final evaluation, and GenAlpha keep its predictor
+/// history and Jacobian; nothing is allocated once it is sized.
+struct OtherStates {
+  DynamicState work;                 ///< the state the last call evaluated
+  std::uint64_t model_identity = 0;  ///< identity of the model `work` was made for (0: none)
+  Inputs input_start_, input_end_;   ///< update_states: the inputs at t and t + dt (work storage)
 };
 
 /// Outputs y (paper eq. 33).
@@ -181,11 +185,15 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
           OtherStates& other, Outputs& y, InitOutput& out);
 
 /// Inputs at time `t` from inputs given at several (distinct) times: a copy of the input whose
-/// time equals t, the input itself when only one is given, otherwise linear interpolation between
-/// the two given times around t, or linear extrapolation from the two nearest when t lies outside
-/// them. All inputs must have node loads or none. Throws InputError.
+/// time equals t (to 1e-12 max(1 s, |t|), a rounding), the input itself when only one is given,
+/// otherwise linear interpolation between the two given times around t, or linear extrapolation
+/// from the two nearest when t lies outside them. All inputs must have node loads or none. Throws
+/// InputError.
 Inputs interpolate_inputs(std::span<const Inputs> inputs, std::span<const double> input_times,
                           double t);
+/// The same into `out`, whose storage is reused (no allocation once it has the inputs' shape).
+void interpolate_inputs(std::span<const Inputs> inputs, std::span<const double> input_times,
+                        double t, Inputs& out);
 
 /// UpdateStates: advances x from t_n = t to t_{n+1} = t + p.options.coupling_step. The coupled
 /// kinematics at t_n and t_{n+1} come from interpolate_inputs(); inside the step they vary linearly
@@ -197,7 +205,9 @@ void update_states(double t, int n, std::span<const Inputs> inputs,
                    ConstraintStates& z, OtherStates& other);
 
 /// CalcOutput: y at (t, u, x, z). Reads x and z, never modifies them; `other` holds the evaluation
-/// afterwards. Throws InputError.
+/// afterwards. At the states and inputs `other` was last evaluated at (bitwise; e.g. right after
+/// update_states, with the inputs at its end) the outputs come from that evaluation, without
+/// evaluating the forces again. y's storage is reused. Throws InputError.
 void calc_output(double t, const Inputs& u, const Parameters& p, const ContinuousStates& x,
                  const ConstraintStates& z, OtherStates& other, Outputs& y);
 

@@ -187,6 +187,14 @@ MOORSIM_C_API int moorsim_dynamics_step(moorsim_system* system, double t, double
                                         const double* positions, const double* velocities,
                                         double* forces);
 
+/** The force evaluations made for the handle's dynamics since moorsim_dynamics_init (or the last
+ * checkpoint restore): its catenary start and relaxation, every stage of its steps and their
+ * outputs, and those of trial calls (moorsim_module_calc_output at other inputs, linearization).
+ * A step of an explicit scheme costs its stages alone (RK2: 2 per mooring step): its outputs are
+ * its last stage's end evaluation, which is also the next step's first stage. */
+MOORSIM_C_API int moorsim_dynamics_force_evaluations(const moorsim_system* system,
+                                                     long long* count);
+
 /** The handle's time, s, and the number of continuous states. */
 MOORSIM_C_API int moorsim_dynamics_time(const moorsim_system* system, double* t);
 MOORSIM_C_API int moorsim_dynamics_state_size(const moorsim_system* system, int* size);

@@ -4,7 +4,9 @@ if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(implicit_test SOURCES implicit_test.cpp DEPS moorsim_dynamics LABELS unit GROUP unit)
 endif()
 if(MOORSIM_BUILD_TESTS)
-  moorsim_add_test(no_allocation_test SOURCES no_allocation_test.cpp DEPS moorsim_dynamics LABELS unit)
+  # Also the module interface and the C API (libmoorsim_c, with its own hidden copy of the library).
+  moorsim_add_test(no_allocation_test SOURCES no_allocation_test.cpp DEPS moorsim_dynamics moorsim_module moorsim_c
+                   LABELS unit)
   # The test replaces operator new/delete with malloc/free counters; GCC 12 then warns about the pairing inside
   # the standard library's inlined code, which is what the replacement intends.
   target_compile_options(no_allocation_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)

@@ -191,8 +191,10 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
   };
   // The algorithmic acceleration a_n: kept from the last step when the state is where that step
   // left it, otherwise (first step, a state changed by relax, solve_static or the caller) the
-  // physical acceleration M^-1 F.
-  if (!w.accel_valid || w.accel_time != s.time || w.accel_x.size() != s.x.size() ||
+  // physical acceleration M^-1 F. The time is compared to a rounding of the step: a caller may
+  // set it to an exact multiple of its coupling step after each step (run_core does).
+  if (!w.accel_valid || std::abs(w.accel_time - s.time) > 1e-9 * dt_coupling ||
+      w.accel_x.size() != s.x.size() ||
       std::memcmp(w.accel_x.data(), s.x.data(),
                   sizeof(double) * static_cast<std::size_t>(s.x.size())) != 0) {
     derivative(s.time, s.x, s.coupled, w.dxdt, s, drag_scale);
@@ -200,6 +202,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
     w.previous_step = 0.0;  // no history for the predictor
     w.equal_steps = 0;
   }
+  w.accel_valid = false;  // until this coupling step has succeeded (an exception may leave it)
 
   // With alpha_f = 0 the converged residual is evaluated at x_(n+1) with the coupled points at the
   // end of the step (to round-off of the interpolation): the state's output fields are those of the

@@ -109,6 +109,8 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
   options_.validate();
   const Environment& env = system_.environment;
   const auto np = system_.points.size();
+  for (const Point& p : system_.points)
+    point_applied_.push_back(p.applied_force(env));
   coupled_index_.assign(np, -1);
   free_offset_.assign(np, -1);
   Eigen::Index offset = 0;
@@ -330,16 +332,18 @@ void DynamicModel::evaluate(DynamicState& state) const {
   }
   for (std::size_t k = 0; k < e.orientations.size(); ++k)
     e.orientations[k] = state.coupled.orientations[k];
-  state.evaluated_time_ = state.time;
   state.evaluated_ = state.external_node_forces.empty();
 }
 
 namespace {
 
-// True when k4_ of `s` is the derivative at (t, s.x, s.coupled) with unscaled drag (see
-// DynamicState::evaluated_).
-bool derivative_is_cached(const DynamicState& s, double t) {
-  if (!s.evaluated_ || s.evaluated_time_ != t || s.evaluated_x_.size() != s.x.size()) return false;
+// True when k4_ and the output fields of `s` are those of (s.x, s.coupled) with unscaled drag and
+// no external node forces (see DynamicState::evaluated_). The time is not compared: derivative()
+// depends on it only through x and the coupled kinematics, and a caller that sets the time to an
+// exact multiple of its coupling step (run_core) would otherwise miss by a rounding.
+bool derivative_is_cached(const DynamicState& s) {
+  if (!s.evaluated_ || !s.external_node_forces.empty() || s.evaluated_x_.size() != s.x.size())
+    return false;
   if (std::memcmp(s.evaluated_x_.data(), s.x.data(),
                   sizeof(double) * static_cast<std::size_t>(s.x.size())) != 0)
     return false;
@@ -356,6 +360,12 @@ bool derivative_is_cached(const DynamicState& s, double t) {
 }
 
 }  // namespace
+
+bool DynamicModel::ensure_evaluated(DynamicState& state) const {
+  if (derivative_is_cached(state)) return false;
+  evaluate(state);
+  return true;
+}
 
 void DynamicModel::state_derivative(double t, const Eigen::VectorXd& x,
                                     const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
@@ -409,6 +419,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
                               const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
                               DynamicState& out, double drag_scale) const {
   out.evaluated_ = false;  // the output fields and k-vectors are about to change
+  ++out.integrator.force_evaluations;
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
   const bool sloped = !env.seabed_is_flat();
@@ -439,13 +450,15 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     }
     out.point_positions[i] = r;
     out.point_velocities[i] = v;
-    Vec3 f = p.applied_force(env);
+    Vec3 f = point_applied_[i];  // p.applied_force(env)
     if (p.drag_area > 0.0) {
       const Vec3 u = (has_current ? current_at(env, r.z()) : Vec3::Zero()) - v;
       f += drag_scale * 0.5 * rho * p.drag_area * u.norm() * u;
     }
     out.point_forces[i] = f;
-    point_mass[i] = (p.mass + rho * p.volume * p.added_mass) * Mat3::Identity();
+    // Only a free point's mass is used (its acceleration, the implicit Jacobian).
+    if (free_offset_[i] >= 0)
+      point_mass[i] = (p.mass + rho * p.volume * p.added_mass) * Mat3::Identity();
   }
 
   for (std::size_t l = 0; l < lines_.size(); ++l) {
@@ -466,11 +479,18 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     v[static_cast<std::size_t>(n)] = out.point_velocities[ib];
     const Eigen::Index base = d.offset;
     const Eigen::Index vel_base = base + 3 * (n - 1);
-    double z_top = std::max(r[0].z(), r[static_cast<std::size_t>(n)].z());
+    // The per-node loops go through raw pointers held in locals: Eigen's packet stores may alias
+    // anything, so the compiler would otherwise reload every vector's data pointer after each one.
+    Vec3* const rp = r.data();
+    Vec3* const vp = v.data();
+    Vec3* const fp = f.data();
+    double* const dx = dxdt.data();
+    const double* const xp = x.data();
+    double z_top = std::max(rp[0].z(), rp[n].z());
     for (int i = 1; i < n; ++i) {
-      r[static_cast<std::size_t>(i)] = x.segment<3>(base + 3 * (i - 1));
-      z_top = std::max(z_top, r[static_cast<std::size_t>(i)].z());
-      v[static_cast<std::size_t>(i)] = x.segment<3>(vel_base + 3 * (i - 1));
+      rp[i] = Eigen::Map<const Vec3>(xp + base + 3 * (i - 1));
+      z_top = std::max(z_top, rp[i].z());
+      vp[i] = Eigen::Map<const Vec3>(xp + vel_base + 3 * (i - 1));
     }
     const double l0 = d.segment_length;
     const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
@@ -486,19 +506,19 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     // i+1.
     for (auto& fi : f)
       fi.setZero();
+    double* const segp = seg.data();
     Vec3 q_prev = Vec3::UnitZ();
     for (int i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const Vec3 dr = r[k + 1] - r[k];
+      const Vec3 dr = rp[i + 1] - rp[i];
       const double length = dr.norm();
       const Vec3 q = length > 0.0 ? Vec3(dr / length) : q_prev;
-      const double strain = length / l0 - 1.0;                 // eq. 16
-      const double strain_rate = q.dot(v[k + 1] - v[k]) / l0;  // d(strain)/dt
+      const double strain = length / l0 - 1.0;                   // eq. 16
+      const double strain_rate = q.dot(vp[i + 1] - vp[i]) / l0;  // d(strain)/dt
       const double force =
           detail::axial_tension_and_slope(d, strain).first + d.damping * strain_rate;  // eq. 17, 19
-      seg[k] = force;
-      f[k] += force * q;  // eq. 18: t_i = T_{i+1} q_{i+1} - T_i q_i, here per segment
-      f[k + 1] -= force * q;
+      segp[i] = force;
+      fp[i] += force * q;  // eq. 18: t_i = T_{i+1} q_{i+1} - T_i q_i, here per segment
+      fp[i + 1] -= force * q;
       q_prev = q;
     }
     // Bending (eq. 20-24): shear forces from the spline curvature.
@@ -534,18 +554,20 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     };
     const auto submerged = [&](std::size_t k) {
       if (!surface) return 1.0;
-      const double z = r[k].z();
-      if (k == 0) return below(z, 0.5 * (z + r[1].z()));
-      if (k == static_cast<std::size_t>(n)) return below(z, 0.5 * (z + r[k - 1].z()));
-      return 0.5 * (below(z, 0.5 * (z + r[k - 1].z())) + below(z, 0.5 * (z + r[k + 1].z())));
+      const double z = rp[k].z();
+      if (k == 0) return below(z, 0.5 * (z + rp[1].z()));
+      if (k == static_cast<std::size_t>(n)) return below(z, 0.5 * (z + rp[k - 1].z()));
+      return 0.5 * (below(z, 0.5 * (z + rp[k - 1].z())) + below(z, 0.5 * (z + rp[k + 1].z())));
     };
     const double buoyancy_full = rho * area * g * l0;
     // Loads shared by every node: weight, drag on the relative velocity, seabed contact.
     const auto node_loads = [&](std::size_t k, const Vec3& q, double scale, double sub,
                                 Vec3& fi) MOORSIM_ALWAYS_INLINE {
       fi.z() -= (weight_full + (1.0 - sub) * buoyancy_full) * scale;
-      Vec3 u = -v[k];
-      if (has_current) u += current_at(env, r[k].z());
+      const Vec3& rk = rp[k];
+      const Vec3& vk = vp[k];
+      Vec3 u = -vk;
+      if (has_current) u += current_at(env, rk.z());
       const double uq = u.dot(q);
       const Vec3 ut = uq * q;
       const Vec3 un = u - ut;
@@ -554,38 +576,40 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       double normal_force = 0.0;
       Vec3 local_normal = normal;
       if (!sloped) {
-        const double pen = seabed_z - r[k].z();
+        const double pen = seabed_z - rk.z();
         if (pen > 0.0) {
-          normal_force = (contact_k_full * pen - contact_c_full * v[k].z()) * scale;
+          normal_force = (contact_k_full * pen - contact_c_full * vk.z()) * scale;
           fi.z() += normal_force;
         }
       } else {
         // Contact normal to the local seabed (sloped plane or grid).
-        local_normal = env.seabed_normal_at(r[k].x(), r[k].y());
-        const double pen = (env.seabed_height(r[k].x(), r[k].y()) - r[k].z()) * local_normal.z();
+        local_normal = env.seabed_normal_at(rk.x(), rk.y());
+        const double pen = (env.seabed_height(rk.x(), rk.y()) - rk.z()) * local_normal.z();
         if (pen > 0.0) {
-          normal_force = (contact_k_full * pen - contact_c_full * v[k].dot(local_normal)) * scale;
+          normal_force = (contact_k_full * pen - contact_c_full * vk.dot(local_normal)) * scale;
           fi += normal_force * local_normal;
         }
       }
       if (has_friction && normal_force > 0.0) {
-        fi += friction_force(r[k], v[k], q, out.friction_anchors_[l][k], normal_force,
+        fi += friction_force(rk, vk, q, out.friction_anchors_[l][k], normal_force,
                              contact_k_full * scale, contact_c_full * scale, local_normal);
       }
     };
     // Interior nodes, compiled twice: for a line wholly under water (the common case, every
     // submergence factor the constant 1) and for a line that reaches the surface.
+    Vec3* const ap = a.data();
+    const Vec3* const extp = ext != nullptr ? ext->data() : nullptr;
     const auto interior_nodes = [&](auto under_water) MOORSIM_ALWAYS_INLINE {
       for (int i = 1; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        Vec3 q = r[k + 1] - r[k - 1];
+        Vec3 q = rp[k + 1] - rp[k - 1];
         const double qn = q.norm();
         q = qn > 0.0 ? Vec3(q * (1.0 / qn)) : Vec3::UnitZ();
-        Vec3& fi = f[k];
+        Vec3& fi = fp[k];
         double sub = 1.0;
         if constexpr (!decltype(under_water)::value) sub = submerged(k);
         node_loads(k, q, 1.0, sub, fi);
-        if (ext != nullptr) fi += (*ext)[k];
+        if (extp != nullptr) fi += extp[k];
         Vec3 acc;
         if (sub == 1.0) {
           acc = (fi - (shrink * q.dot(fi)) * q) * inv_alpha;
@@ -594,9 +618,9 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
           const double be = sub * beta_full;
           acc = (fi - (be / (al + be) * q.dot(fi)) * q) / al;
         }
-        a[k] = acc;
-        dxdt.segment<3>(base + 3 * (i - 1)) = v[k];
-        dxdt.segment<3>(vel_base + 3 * (i - 1)) = acc;
+        ap[k] = acc;
+        Eigen::Map<Vec3>(dx + base + 3 * (i - 1)) = vp[k];
+        Eigen::Map<Vec3>(dx + vel_base + 3 * (i - 1)) = acc;
       }
     };
     if (surface) {
@@ -615,6 +639,7 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
       if (ext != nullptr) f[k] += (*ext)[k];
       const std::size_t pi = i == 0 ? ia : ib;
       out.point_forces[pi] += f[k];
+      if (free_offset_[pi] < 0) continue;
       const double al = d.mass_per_length * l0 + sub * (alpha_full - d.mass_per_length * l0);
       point_mass[pi] += 0.5 * (al * Mat3::Identity() + sub * beta_full * q * q.transpose());
     }
@@ -702,8 +727,8 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
     interpolate(tau, s.coupled);
     // The first stage of the first substep is the derivative the last evaluate() computed (step()
     // ends with one), unless the state changed since.
-    const bool cached = tau == 0.0 && drag_scale == 1.0 && derivative_is_cached(s, t0);
-    if (cached) s.k1_ = s.k4_;
+    const bool cached = tau == 0.0 && drag_scale == 1.0 && derivative_is_cached(s);
+    if (cached) s.k1_.swap(s.k4_);  // k4_ is written again before it is read
     if (options_.scheme == TimeScheme::RK2) {
       // Midpoint rule: k1 at the start, k2 at the half step, x += h k2.
       if (!cached) derivative(t0 + tau, s.x, s.coupled, s.k1_, s, drag_scale);
@@ -853,10 +878,9 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
   integrate(state, next, dt_coupling, 1.0);
   if (state.outputs_current_) {
     state.outputs_current_ = false;  // GenAlpha with alpha_f = 0 left them at the step's end
-  } else if (options_.scheme == TimeScheme::GenAlpha) {
-    // The outputs only: the implicit scheme has no use for evaluate()'s first-stage cache.
-    derivative(state.time, state.x, state.coupled, state.k4_, state, 1.0);
   } else {
+    // The outputs at the step's end; recorded (DynamicState::evaluated_) so that the next explicit
+    // step takes its first stage from it and a calc_output at these inputs does not evaluate again.
     evaluate(state);
   }
 }

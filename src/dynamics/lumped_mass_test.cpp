@@ -202,6 +202,40 @@ TEST(LumpedMass, Rk2AndRk4Agree) {
   EXPECT_NEAR(ta, tb, 1e-3 * tb);
 }
 
+// The first stage of a step and ensure_evaluated() reuse the last evaluation only when nothing it
+// depends on changed since: external node forces set on the state after it are not skipped.
+TEST(LumpedMass, TheLastEvaluationIsReusedOnlyForUnchangedInputs) {
+  const DynamicModel model(oc3_dynamic(10), options(2e-3));
+  DynamicState evaluated = model.make_state(model.vessel_kinematics(Pose{}));
+  model.evaluate(evaluated);
+  EXPECT_FALSE(model.ensure_evaluated(evaluated)) << "nothing changed";
+  Pose p;
+  p.translation.x() = 0.5;
+  const CoupledKinematics next = model.vessel_kinematics(p);
+  // Loads on every node of line 1 set after the evaluation (a), or before it (b: no reuse).
+  DynamicState a = evaluated, b = evaluated;
+  for (DynamicState* st : {&a, &b}) {
+    st->external_node_forces.assign(3, {});
+    for (std::size_t l = 0; l < 3; ++l)
+      st->external_node_forces[l].assign(11, Eigen::Vector3d(l == 0 ? 2.0e4 : 0.0, 0.0, 0.0));
+  }
+  model.evaluate(b);
+  DynamicState c = a;
+  EXPECT_TRUE(model.ensure_evaluated(c));
+  EXPECT_EQ(c.node_forces[0][5], b.node_forces[0][5]);
+  model.step(a, next, 0.01);
+  model.step(b, next, 0.01);
+  EXPECT_EQ(a.x, b.x) << "the first stage saw the loads";
+  // Without loads, a step from the evaluated state equals one from a state never evaluated.
+  DynamicState d = evaluated, e = evaluated;
+  e.evaluated_ = false;
+  model.step(d, next, 0.01);
+  model.step(e, next, 0.01);
+  EXPECT_EQ(d.x, e.x);
+  EXPECT_EQ(d.integrator.force_evaluations - evaluated.integrator.force_evaluations, 5 * 2);
+  EXPECT_EQ(e.integrator.force_evaluations - evaluated.integrator.force_evaluations, 5 * 2 + 1);
+}
+
 TEST(LumpedMass, DivergenceNamesLineNodeTimeAndStableStep) {
   const System s = oc3_dynamic(20);
   const DynamicModel model(s, options(0.05));

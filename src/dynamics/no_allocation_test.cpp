@@ -1,4 +1,6 @@
-// A time step of the lumped-mass model allocates no heap memory: this program counts every operator
+// A time step of the lumped-mass model allocates no heap memory, through DynamicModel::step, the
+// module interface (update_states, calc_output) and the C API (moorsim_dynamics_step,
+// moorsim_module_update_states, moorsim_module_calc_output): this program counts every operator
 // new.
 #include <gtest/gtest.h>
 
@@ -7,6 +9,9 @@
 #include <new>
 
 #include "moorsim/dynamics.hpp"
+#include "moorsim/module.hpp"
+#include "moorsim/moorsim.h"
+#include "support/csv.hpp"
 #include "support/systems.hpp"
 
 namespace {
@@ -37,13 +42,18 @@ void operator delete[](void* p, std::size_t) noexcept {
 namespace moorsim {
 namespace {
 
-TEST(LumpedMassAllocation, StepAllocatesNothing) {
+System two_segment_with_drag() {
   System s = testing::oc3_two_segment(20000.0, 0.0);  // lines, free points and coupled points
   for (LineType& t : s.line_types) {
     t.drag_normal = 1.6;
     t.added_mass_normal = 1.0;
     t.internal_damping = -0.8;
   }
+  return s;
+}
+
+TEST(LumpedMassAllocation, StepAllocatesNothing) {
+  const System s = two_segment_with_drag();
   for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::RK4, TimeScheme::GenAlpha}) {
     DynamicsOptions o;
     o.time_step = 2e-3;
@@ -59,6 +69,102 @@ TEST(LumpedMassAllocation, StepAllocatesNothing) {
       model.step(st, next, 0.01);
     EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 20 coupling steps";
   }
+}
+
+TEST(LumpedMassAllocation, ModuleStepAllocatesNothing) {
+  for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::GenAlpha}) {
+    DynamicsOptions o;
+    o.time_step = scheme == TimeScheme::RK2 ? 2e-3 : 1e-2;
+    o.scheme = scheme;
+    o.ic_max_time = 0.0;
+    module::InitInput in;
+    in.model = std::make_shared<const DynamicModel>(two_segment_with_drag(), o);
+    in.coupled = in.model->vessel_kinematics(Pose{});
+    in.options.coupling_step = 0.01;
+    // Line 1's fairlead tension, so that the outputs include a channel.
+    in.channels = {OutputChannel{.name = "FAIRTEN1",
+                                 .unit = "(N)",
+                                 .object = ChannelObject::LineNode,
+                                 .id = 1,
+                                 .node = -1,
+                                 .quantity = ChannelQuantity::Tension,
+                                 .source = {}}};
+    module::Parameters p;
+    module::Inputs u;
+    module::ContinuousStates x;
+    module::ConstraintStates z;
+    module::OtherStates other;
+    module::Outputs y;
+    module::InitOutput out;
+    module::init(in, p, u, x, z, other, y, out);
+    const CoupledKinematics rest = in.coupled;
+    module::Inputs inputs[2] = {u, u};
+    const auto step = [&](int k) {  // surge 0.1 m per step, inputs updated in place
+      for (int j = 0; j < 2; ++j) {
+        for (std::size_t i = 0; i < rest.positions.size(); ++i) {
+          inputs[j].coupled.positions[i] = rest.positions[i] + Eigen::Vector3d(0.1 * (k + j), 0, 0);
+          inputs[j].coupled.velocities[i] = Eigen::Vector3d(10.0, 0.0, 0.0);
+        }
+      }
+      const double times[2] = {0.01 * k, 0.01 * (k + 1)};
+      module::update_states(times[0], k, inputs, times, p, x, z, other);
+      module::calc_output(times[1], inputs[1], p, x, z, other, y);
+    };
+    step(0);  // first step: nothing left to size
+    const long before = g_allocations.load();
+    for (int k = 1; k <= 20; ++k)
+      step(k);
+    EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 20 coupling steps";
+  }
+}
+
+TEST(LumpedMassAllocation, CApiStepAllocatesNothing) {
+  moorsim_system* h = nullptr;
+  ASSERT_EQ(moorsim_system_create_from_file(
+                testing::shared_path("validation/oc3-hywind/lines.txt").c_str(), NAN, &h),
+            MOORSIM_OK)
+      << moorsim_last_error();
+  ASSERT_EQ(moorsim_dynamics_set_option(h, "TmaxIC", 0.0), MOORSIM_OK);
+  double r[9], v[9] = {0}, r2[18], v2[18] = {0}, forces[9];
+  for (int k = 0; k < 3; ++k)
+    ASSERT_EQ(moorsim_system_point_position(h, 3 + k, r + 3 * k), MOORSIM_OK);
+  const long at_init = g_allocations.load();
+  ASSERT_EQ(moorsim_dynamics_init(h, 0.0, 0.01, r, v), MOORSIM_OK) << moorsim_last_error();
+  EXPECT_GT(g_allocations.load() - at_init, 0) << "the counter sees libmoorsim_c's allocations";
+  const auto surge = [&](int k, double* into) {
+    for (int i = 0; i < 9; ++i)
+      into[i] = r[i] + (i % 3 == 0 ? 0.01 * k : 0.0);
+  };
+  // moorsim_dynamics_step; moorsim_module_update_states with calc_output at its inputs; a trial.
+  const auto steps = [&](int first, int count) {
+    for (int k = first; k < first + count; ++k) {
+      surge(k + 1, r2);
+      if (moorsim_dynamics_step(h, 0.01 * k, 0.01, r2, v, forces) != MOORSIM_OK) return false;
+    }
+    return true;
+  };
+  const auto updates = [&](int first, int count) {
+    for (int k = first; k < first + count; ++k) {
+      const double times[2] = {0.01 * k, 0.01 * (k + 1)};
+      surge(k, r2);
+      surge(k + 1, r2 + 9);
+      if (moorsim_module_update_states(h, times[0], 2, times, r2, v2) != MOORSIM_OK ||
+          moorsim_module_calc_output(h, times[1], r2 + 9, v2, forces, nullptr) != MOORSIM_OK ||
+          moorsim_module_calc_output(h, times[1], r, v2, forces, nullptr) != MOORSIM_OK)
+        return false;
+    }
+    return true;
+  };
+  ASSERT_TRUE(steps(0, 2)) << moorsim_last_error();
+  ASSERT_TRUE(updates(2, 2)) << moorsim_last_error();
+  long before = g_allocations.load();
+  ASSERT_TRUE(steps(4, 20)) << moorsim_last_error();
+  EXPECT_EQ(g_allocations.load() - before, 0) << "moorsim_dynamics_step, 20 coupling steps";
+  before = g_allocations.load();
+  ASSERT_TRUE(updates(24, 20)) << moorsim_last_error();
+  EXPECT_EQ(g_allocations.load() - before, 0)
+      << "moorsim_module_update_states and calc_output, 20 coupling steps";
+  moorsim_system_destroy(h);
 }
 
 }  // namespace

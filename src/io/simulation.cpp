@@ -24,22 +24,24 @@ using PositionsAt = std::function<void(double t, std::vector<Vec3>& positions)>;
 // The vessel's orientation at time t (vessel-to-world rotation), which turns clamped line ends at
 // vessel points; empty when the motion gives positions only.
 using OrientationAt = std::function<Eigen::Matrix3d(double t)>;
-// Coupled-point positions and velocities at time t, when the source provides both.
-using KinematicsAt = std::function<CoupledKinematics(double t)>;
+// Coupled-point positions and velocities at time t, written into `into` (its storage reused, so
+// that a coupling step of the loop allocates nothing for them).
+using KinematicsAt = std::function<void(double t, CoupledKinematics& into)>;
 
-CoupledKinematics kinematics_at(const PositionsAt& positions, const OrientationAt& orientation,
-                                double t, double dt, std::size_t n) {
-  CoupledKinematics k;
+// Velocities by central differences over dt; `before` and `after` are work storage.
+void kinematics_at(const PositionsAt& positions, const OrientationAt& orientation, double t,
+                   double dt, std::size_t n, CoupledKinematics& k, std::vector<Vec3>& before,
+                   std::vector<Vec3>& after) {
   k.positions.resize(n);
   k.velocities.resize(n);
   positions(t, k.positions);
   if (orientation) k.orientations.assign(n, orientation(t));
-  std::vector<Vec3> before(n), after(n);
+  before.resize(n);
+  after.resize(n);
   positions(t - dt, before);
   positions(t + dt, after);
   for (std::size_t i = 0; i < n; ++i)
     k.velocities[i] = (after[i] - before[i]) / (2.0 * dt);
-  return k;
 }
 
 // Per-line node time series, for lines whose deck asks for node outputs ("p" positions, "v"
@@ -139,8 +141,12 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   SimulationResult result;
   const DynamicModel model(deck.system, deck.dynamics);
   const std::size_t nc = model.coupled_points().size();
-  (void)kinematics_at;
-  CoupledKinematics start = relax_at ? *relax_at : kinematics(t0);
+  CoupledKinematics start;
+  if (relax_at != nullptr) {
+    start = *relax_at;
+  } else {
+    kinematics(t0, start);
+  }
   if (start.positions.size() != nc)
     throw InputError("coupled kinematics do not match the deck's coupled points");
   for (auto& v : start.velocities)
@@ -151,7 +157,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     result.initial = model.initialize(st);
     result.initial.lines_straight = straight;
   }
-  if (relax_at) st.coupled = kinematics(t0);
+  if (relax_at) kinematics(t0, st.coupled);
   st.time = t0;
   model.evaluate(st);
   result.mooring_step = model.substep(dt_coupling);
@@ -188,7 +194,14 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
 
   const double dt_out = deck.dynamics.output_interval;
   std::vector<double> row(channels.size()), node_buffer;
-  std::vector<std::vector<double>> rows;
+  std::vector<double> rows;  // the rows one after another
+  // The rows to come (a row every dt_out, or every step), reserved so that the loop appends them
+  // without reallocating.
+  const double expected_rows =
+      dt_out > 0.0 ? std::min<double>(steps, std::ceil(steps * dt_coupling / dt_out) + 1.0) : steps;
+  rows.reserve(static_cast<std::size_t>(expected_rows) * channels.size());
+  result.time.reserve(static_cast<std::size_t>(expected_rows));
+  CoupledKinematics next = start;
   // With a snapshot interval: the index of the last multiple of it reached (a snapshot is due when
   // a step passes the next one). The tolerance keeps a step landing on a multiple from missing it
   // by round-off.
@@ -198,7 +211,8 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   double vtk_last = vtk_every > 0.0 ? vtk_period(t0) : 0.0;
   for (int k = 1; k <= steps; ++k) {
     const double t = t0 + k * dt_coupling;
-    model.step(st, kinematics(t), dt_coupling);
+    kinematics(t, next);
+    model.step(st, next, dt_coupling);
     st.time = t;  // exact multiples of dtC, free of accumulated round-off
     bool due = true;
     if (dt_out > 0.0) {
@@ -211,7 +225,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
       if (writer) writer->write_row(t, row);
       write_node_rows(st, node_files, node_buffer);
       result.time.push_back(t);
-      rows.push_back(row);
+      rows.insert(rows.end(), row.begin(), row.end());
     }
     bool snapshot_due = due;
     if (vtk_every > 0.0) {
@@ -225,11 +239,13 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     if (settings.progress) settings.progress(static_cast<double>(k) / steps);
   }
   result.integrator = st.integrator;
-  result.values.resize(static_cast<Eigen::Index>(rows.size()),
+  const std::size_t nrows = result.time.size();
+  result.values.resize(static_cast<Eigen::Index>(nrows),
                        static_cast<Eigen::Index>(channels.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
+  for (std::size_t r = 0; r < nrows; ++r) {
     for (std::size_t c = 0; c < channels.size(); ++c) {
-      result.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
+      result.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+          rows[r * channels.size() + c];
     }
   }
   return result;
@@ -296,7 +312,7 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
   if (drv.inputs_mode == InputsMode::Fixed) {
     // The initial rotation turns clamped ends at vessel points, as it turns the positions.
     placed.orientations.assign(coupled.size(), place.rotation_matrix());
-    kinematics = [placed](double) { return placed; };
+    kinematics = [placed](double, CoupledKinematics& k) { k = placed; };
   } else {
     // The reference driver's input processing: the series sampled at the coupling steps, smoothed
     // by a forward-backward first-order filter (0.1 new, 0.9 previous), velocities as central
@@ -324,13 +340,11 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
         vel[i][k] = (pos[b][k] - pos[a][k]) / (static_cast<double>(b - a) * dtc);
     }
     smooth(vel);
-    kinematics = [pos, vel, dtc, samples](double t) {
+    kinematics = [pos, vel, dtc, samples](double t, CoupledKinematics& k) {
       const auto i =
           std::min(static_cast<std::size_t>(std::max(std::lround(t / dtc) - 1L, 0L)), samples - 1);
-      CoupledKinematics k;
-      k.positions = pos[i];
+      k.positions = pos[i];  // copied in place once sized
       k.velocities = vel[i];
-      return k;
     };
     relax_at = &placed;
   }
@@ -414,8 +428,10 @@ SimulationResult simulate_deck(const std::string& deck_path, const SimulateSetti
     throw InputError(fmt::format("--tmax {} s is shorter than one coupling step", s.tmax));
   const double dtc = s.dt_coupling;
   const std::size_t nc = coupled.size();
-  const KinematicsAt kinematics = [positions, orientation, dtc, nc](double t) {
-    return kinematics_at(positions, orientation, t, dtc, nc);
+  const KinematicsAt kinematics = [positions, orientation, dtc, nc, before = std::vector<Vec3>(),
+                                   after = std::vector<Vec3>()](double t,
+                                                                CoupledKinematics& k) mutable {
+    kinematics_at(positions, orientation, t, dtc, nc, k, before, after);
   };
   SimulationResult r = run_core(deck, kinematics, t0, steps, s.dt_coupling, s.output_path, run);
   r.warnings.insert(r.warnings.begin(), deck.system.warnings.begin(), deck.system.warnings.end());

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -87,7 +88,9 @@ void check_states(const Parameters& p, const ContinuousStates& x) {
     throw InputError(fmt::format("continuous states of size {} given, the model has {}", x.x.size(),
                                  m.state_size()));
   }
-  if (!x.x.allFinite()) throw InputError("continuous states are not finite");
+  // A finite sum (one vectorised pass) means every entry is finite; otherwise the exact check.
+  if (!std::isfinite(x.x.sum()) && !x.x.allFinite())
+    throw InputError("continuous states are not finite");
   const auto& anchors = x.friction_anchors;
   if (anchors.empty()) return;
   if (anchors.size() != m.lines().size()) {
@@ -117,61 +120,84 @@ void load_states(const Parameters& p, double t, const ContinuousStates& x, const
   w.coupled = u.coupled;
   if (!has_friction(*p.model)) return;
   if (!x.friction_anchors.empty()) {
-    w.friction_anchors_ = x.friction_anchors;
+    // The last evaluation's forces hold only with the anchors it saw.
+    if (w.friction_anchors_ != x.friction_anchors) {
+      w.friction_anchors_ = x.friction_anchors;
+      w.evaluated_ = false;
+    }
     return;
   }
   // No anchors given: every node sticks where it is (make_state's start).
   p.model->evaluate(w);
   w.friction_anchors_ = w.node_positions;
+  w.evaluated_ = false;  // evaluated with other anchors
 }
 
-void check_inputs(const Parameters& p, const Inputs& u, const std::string& what) {
+namespace {
+
+// check_inputs with the input's name from what() (called only to report a failed check).
+template <class What>
+void check_inputs_named(const Parameters& p, const Inputs& u, const What& what) {
   const DynamicModel& m = *p.model;
   const std::size_t nc = m.coupled_points().size();
   if (u.coupled.positions.size() != nc || u.coupled.velocities.size() != nc) {
     throw InputError(
         fmt::format("{}: kinematics for {} positions and {} velocities given, the "
                     "system has {} coupled points",
-                    what, u.coupled.positions.size(), u.coupled.velocities.size(), nc));
+                    what(), u.coupled.positions.size(), u.coupled.velocities.size(), nc));
   }
   const auto point_id = [&](std::size_t k) {
     return m.system().points[static_cast<std::size_t>(m.coupled_points()[k])].id;
   };
   for (std::size_t k = 0; k < nc; ++k) {
     if (!finite(u.coupled.positions[k]) || !finite(u.coupled.velocities[k])) {
-      throw InputError(
-          fmt::format("{}: coupled point {}: non-finite position or velocity", what, point_id(k)));
+      throw InputError(fmt::format("{}: coupled point {}: non-finite position or velocity", what(),
+                                   point_id(k)));
     }
   }
   const auto& orientations = u.coupled.orientations;
   if (!orientations.empty() && orientations.size() != nc) {
     throw InputError(fmt::format("{}: orientations for {} coupled points given, the system has {}",
-                                 what, orientations.size(), nc));
+                                 what(), orientations.size(), nc));
   }
   for (std::size_t k = 0; k < orientations.size(); ++k) {
     std::string why;
     if (!is_rotation(orientations[k], &why)) {
       throw InputError(fmt::format("{}: coupled point {}: the orientation is not a rotation: {}",
-                                   what, point_id(k), why));
+                                   what(), point_id(k), why));
     }
   }
   if (u.node_loads.empty()) return;
   if (u.node_loads.size() != m.lines().size()) {
-    throw InputError(fmt::format("{}: node loads for {} lines given, the system has {}", what,
+    throw InputError(fmt::format("{}: node loads for {} lines given, the system has {}", what(),
                                  u.node_loads.size(), m.lines().size()));
   }
   for (std::size_t l = 0; l < m.lines().size(); ++l) {
     const int id = m.system().lines[l].id;
     const auto nodes = static_cast<std::size_t>(m.lines()[l].segments) + 1;
     if (u.node_loads[l].size() != nodes) {
-      throw InputError(fmt::format("{}: line {}: loads for {} nodes given, it has {}", what, id,
+      throw InputError(fmt::format("{}: line {}: loads for {} nodes given, it has {}", what(), id,
                                    u.node_loads[l].size(), nodes));
     }
     for (std::size_t k = 0; k < nodes; ++k) {
       if (!finite(u.node_loads[l][k]))
-        throw InputError(fmt::format("{}: line {} node {}: non-finite load", what, id, k));
+        throw InputError(fmt::format("{}: line {} node {}: non-finite load", what(), id, k));
     }
   }
+}
+
+}  // namespace
+
+void check_inputs(const Parameters& p, const Inputs& u, const std::string& what) {
+  check_inputs_named(p, u, [&] { return what; });
+}
+
+void check_inputs(const Parameters& p, const Inputs& u, const InputLabel& label) {
+  check_inputs_named(p, u, [&] {
+    return label.index < 0
+               ? fmt::format("{}input at t = {}", label.prefix, label.time)
+               : fmt::format("{}input {} (t = {})", label.prefix, label.index, label.time);
+  });
 }
 
 DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& other) {
@@ -215,11 +241,12 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y) {
     y.channels[c] = m.channel_value(w, p.channels[c]);
 }
 
-ConstraintStates constraint_states(const Parameters& p, const DynamicState& w) {
-  ConstraintStates z;
+void constraint_states(const Parameters& p, const DynamicState& w, ConstraintStates& z) {
   const auto& lines = p.model->lines();
   z.splines.resize(lines.size());
   for (std::size_t l = 0; l < lines.size(); ++l) {
+    auto& elements = z.splines[l];
+    elements.clear();  // capacity kept: no allocation once sized
     if (w.spline_second_[l].empty()) continue;
     const auto& r = w.node_positions[l];
     const auto& m2 = w.spline_second_[l];
@@ -230,9 +257,14 @@ ConstraintStates constraint_states(const Parameters& p, const DynamicState& w) {
       e.b = w.spline_slope_[l][i];
       e.c = 0.5 * m2[i];
       e.d = (m2[i + 1] - m2[i]) / (6.0 * h);
-      z.splines[l].push_back(e);
+      elements.push_back(e);
     }
   }
+}
+
+ConstraintStates constraint_states(const Parameters& p, const DynamicState& w) {
+  ConstraintStates z;
+  constraint_states(p, w, z);
   return z;
 }
 
@@ -299,7 +331,35 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   out = std::move(result);
 }
 
+namespace {
+
+// Copies `from` into `into` element by element, so that storage of the right size is reused (no
+// allocation once sized).
+template <class T>
+void assign(std::vector<T>& into, const std::vector<T>& from) {
+  into.resize(from.size());
+  std::copy(from.begin(), from.end(), into.begin());
+}
+
+void assign(Inputs& into, const Inputs& from) {
+  assign(into.coupled.positions, from.coupled.positions);
+  assign(into.coupled.velocities, from.coupled.velocities);
+  assign(into.coupled.orientations, from.coupled.orientations);
+  into.node_loads.resize(from.node_loads.size());
+  for (std::size_t l = 0; l < from.node_loads.size(); ++l)
+    assign(into.node_loads[l], from.node_loads[l]);
+}
+
+}  // namespace
+
 Inputs interpolate_inputs(std::span<const Inputs> inputs, std::span<const double> times, double t) {
+  Inputs r;
+  interpolate_inputs(inputs, times, t, r);
+  return r;
+}
+
+void interpolate_inputs(std::span<const Inputs> inputs, std::span<const double> times, double t,
+                        Inputs& out) {
   if (inputs.empty()) throw InputError("no inputs given");
   if (inputs.size() != times.size()) {
     throw InputError(
@@ -334,33 +394,51 @@ Inputs interpolate_inputs(std::span<const Inputs> inputs, std::span<const double
     throw InputError(fmt::format("input 0: {} positions but {} velocities",
                                  first.coupled.positions.size(), first.coupled.velocities.size()));
   }
+  // A time equal to t to a rounding (t_n + dt against the caller's (n + 1) dt) takes that input
+  // as it is: the inputs at a step's end are then bitwise those at the next step's start, and the
+  // step takes its first stage from the last evaluation.
+  constexpr double kTimeRounding = 1e-12;  // relative to max(1 s, |t|): far below any step
   for (std::size_t k = 0; k < times.size(); ++k) {
-    if (times[k] == t) return inputs[k];
+    if (std::abs(times[k] - t) <= kTimeRounding * std::max(1.0, std::abs(t))) {
+      assign(out, inputs[k]);
+      return;
+    }
   }
-  if (inputs.size() == 1) return inputs[0];
-  // The two given times around t, or the two nearest the end t lies beyond.
-  std::vector<std::size_t> order(times.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
-  std::size_t lo = 0;
-  while (lo + 2 < order.size() && times[order[lo + 1]] < t)
-    ++lo;
-  const Inputs& a = inputs[order[lo]];
-  const Inputs& b = inputs[order[lo + 1]];
-  const double f = (t - times[order[lo]]) / (times[order[lo + 1]] - times[order[lo]]);
-  Inputs r = a;
+  if (inputs.size() == 1) {
+    assign(out, inputs[0]);
+    return;
+  }
+  // The two given times around t, or the two nearest the end t lies beyond: in time order, the
+  // (lo)-th and (lo+1)-th, lo = (the times below t) - 1 within [0, n - 2] (the times are distinct).
+  const std::size_t n = times.size();
+  std::size_t below = 0;
+  for (const double time : times)
+    below += time < t ? 1 : 0;
+  const std::size_t lo = std::min(below > 0 ? below - 1 : 0, n - 2);
+  const auto nth = [&](std::size_t rank) {  // the index of the rank-th smallest time
+    for (std::size_t k = 0; k < n; ++k) {
+      std::size_t smaller = 0;
+      for (const double time : times)
+        smaller += time < times[k] ? 1 : 0;
+      if (smaller == rank) return k;
+    }
+    return std::size_t{0};  // not reached: the times are distinct
+  };
+  const std::size_t ia = nth(lo), ib = nth(lo + 1);
+  const Inputs& a = inputs[ia];
+  const Inputs& b = inputs[ib];
+  const double f = (t - times[ia]) / (times[ib] - times[ia]);
+  assign(out, a);
   for (std::size_t k = 0; k < a.coupled.positions.size(); ++k) {
-    r.coupled.positions[k] =
+    out.coupled.positions[k] =
         a.coupled.positions[k] + f * (b.coupled.positions[k] - a.coupled.positions[k]);
-    r.coupled.velocities[k] =
+    out.coupled.velocities[k] =
         a.coupled.velocities[k] + f * (b.coupled.velocities[k] - a.coupled.velocities[k]);
   }
   for (std::size_t l = 0; l < a.node_loads.size(); ++l) {
     for (std::size_t k = 0; k < a.node_loads[l].size(); ++k)
-      r.node_loads[l][k] = a.node_loads[l][k] + f * (b.node_loads[l][k] - a.node_loads[l][k]);
+      out.node_loads[l][k] = a.node_loads[l][k] + f * (b.node_loads[l][k] - a.node_loads[l][k]);
   }
-  return r;
 }
 
 void update_states(double t, int n, std::span<const Inputs> inputs,
@@ -372,14 +450,17 @@ void update_states(double t, int n, std::span<const Inputs> inputs,
   if (!std::isfinite(t)) throw InputError(fmt::format("update_states: non-finite time {}", t));
   detail::check_states(p, x);
   for (std::size_t k = 0; k < inputs.size(); ++k) {
-    detail::check_inputs(p, inputs[k],
-                         fmt::format("input {} (t = {})", k,
-                                     k < input_times.size() ? input_times[k] : std::nan("")));
+    detail::check_inputs(
+        p, inputs[k],
+        detail::InputLabel{"", static_cast<int>(k),
+                           k < input_times.size() ? input_times[k] : std::nan("")});
   }
   const double dt = p.options.coupling_step;
   const double t_next = t + dt;
-  const Inputs u0 = interpolate_inputs(inputs, input_times, t);
-  const Inputs u1 = interpolate_inputs(inputs, input_times, t_next);
+  Inputs& u0 = other.input_start_;
+  Inputs& u1 = other.input_end_;
+  interpolate_inputs(inputs, input_times, t, u0);
+  interpolate_inputs(inputs, input_times, t_next, u1);
   DynamicState& w = detail::prepare_work(p, u0, other);
   // The node loads are held over the step at the mean of their values at its two ends.
   for (std::size_t l = 0; l < w.external_node_forces.size(); ++l) {
@@ -390,20 +471,45 @@ void update_states(double t, int n, std::span<const Inputs> inputs,
   p.model->step(w, u1.coupled, dt);
   // Only once the step succeeded.
   x.x = w.x;
-  z = detail::constraint_states(p, w);
+  detail::constraint_states(p, w, z);
   if (detail::has_friction(*p.model)) x.friction_anchors = w.friction_anchors_;
 }
+
+namespace {
+
+// True when other's work state holds an evaluation at bitwise these states and inputs (the end of
+// the last update_states): they were checked when it was made, and its outputs are those wanted.
+bool at_last_evaluation(const Parameters& p, const ContinuousStates& x, const Inputs& u,
+                        const OtherStates& other) {
+  const DynamicState& w = other.work;
+  if (other.model_identity != p.model_identity || !w.evaluated_ || !u.node_loads.empty() ||
+      !w.external_node_forces.empty() || x.x.size() != w.evaluated_x_.size())
+    return false;
+  if (detail::has_friction(*p.model) && x.friction_anchors != w.friction_anchors_) return false;
+  const CoupledKinematics &a = w.evaluated_coupled_, &b = u.coupled;
+  if (a.positions != b.positions || a.velocities != b.velocities ||
+      a.orientations != b.orientations)
+    return false;
+  return std::memcmp(x.x.data(), w.evaluated_x_.data(),
+                     sizeof(double) * static_cast<std::size_t>(x.x.size())) == 0;
+}
+
+}  // namespace
 
 void calc_output(double t, const Inputs& u, const Parameters& p, const ContinuousStates& x,
                  const ConstraintStates& z, OtherStates& other, Outputs& y) {
   (void)z;
   detail::check_parameters(p);
   if (!std::isfinite(t)) throw InputError(fmt::format("calc_output: non-finite time {}", t));
+  if (at_last_evaluation(p, x, u, other)) {  // right after update_states: nothing to evaluate
+    detail::fill_outputs(p, other.work, y);
+    return;
+  }
   detail::check_states(p, x);
-  detail::check_inputs(p, u, fmt::format("input at t = {}", t));
+  detail::check_inputs(p, u, detail::InputLabel{"", -1, t});
   DynamicState& w = detail::prepare_work(p, u, other);
   detail::load_states(p, t, x, u, w);
-  p.model->evaluate(w);
+  p.model->ensure_evaluated(w);  // nothing to do right after a step to (x, u)
   detail::fill_outputs(p, w, y);
 }
 
@@ -415,7 +521,7 @@ void calc_continuous_state_derivative(double t, const Inputs& u, const Parameter
   if (!std::isfinite(t))
     throw InputError(fmt::format("calc_continuous_state_derivative: non-finite time {}", t));
   detail::check_states(p, x);
-  detail::check_inputs(p, u, fmt::format("input at t = {}", t));
+  detail::check_inputs(p, u, detail::InputLabel{"", -1, t});
   DynamicState& w = detail::prepare_work(p, u, other);
   detail::load_states(p, t, x, u, w);
   p.model->state_derivative(t, x.x, u.coupled, dxdt.x, w);

@@ -45,6 +45,16 @@ void load_states(const Parameters& p, double t, const ContinuousStates& x, const
 /// `what` names the input in messages ("input at t = 2.5").
 void check_inputs(const Parameters& p, const Inputs& u, const std::string& what);
 
+/// How check_inputs names an input, formatted only when a check fails (no string is built per
+/// call): "<prefix>input at t = <time>" without an index, "<prefix>input <index> (t = <time>)"
+/// with one.
+struct InputLabel {
+  const char* prefix = "";
+  int index = -1;  ///< -1: none
+  double time = 0.0;
+};
+void check_inputs(const Parameters& p, const Inputs& u, const InputLabel& label);
+
 /// other.work, rebuilt (make_state at u's kinematics) when it was not made for p's model, with u's
 /// node loads set. u must have been checked.
 DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& other);
@@ -53,5 +63,7 @@ DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& ot
 void fill_outputs(const Parameters& p, const DynamicState& work, Outputs& y);
 /// The constraint states z of the last evaluation of `work` (the splines of the bending lines).
 ConstraintStates constraint_states(const Parameters& p, const DynamicState& work);
+/// The same into `z`, whose storage is reused.
+void constraint_states(const Parameters& p, const DynamicState& work, ConstraintStates& z);
 
 }  // namespace moorsim::module::detail

@@ -165,6 +165,46 @@ TEST(Module, TrialCalcOutputLeavesTheStateUnchanged) {
   EXPECT_TRUE(bitwise_equal(a.y, b.y));
 }
 
+// A coupling step through update_states and calc_output costs the scheme's stages alone: RK2, 5
+// mooring steps of 2 evaluations per 0.01 s, the outputs the last stage's end evaluation (the next
+// step's first stage), calc_output at the step's inputs none; GenAlpha, its Newton residuals and
+// the outputs. The reused outputs are those of a fresh evaluation; calc_output at other inputs
+// evaluates, and gives what a fresh evaluation at those inputs gives.
+TEST(Module, CouplingStepCostsOnlyTheSchemesStages) {
+  for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::GenAlpha}) {
+    SCOPED_TRACE(scheme == TimeScheme::RK2 ? "RK2" : "GenAlpha");
+    DynamicsOptions o;
+    o.time_step = scheme == TimeScheme::RK2 ? 0.002 : kDt;
+    o.ic_max_time = 0.0;
+    o.scheme = scheme;
+    Instance a(std::make_shared<const DynamicModel>(oc3_dynamic(10), o));
+    a.step();
+    const IntegratorLog before = a.other.work.integrator;
+    constexpr int kSteps = 20;
+    for (int k = 0; k < kSteps; ++k)
+      a.step();
+    const IntegratorLog& after = a.other.work.integrator;
+    const long stages = scheme == TimeScheme::RK2
+                            ? kSteps * 5 * 2
+                            : after.residual_evaluations - before.residual_evaluations + kSteps;
+    EXPECT_EQ(after.force_evaluations - before.force_evaluations, stages);
+    OtherStates fresh;
+    Outputs y;
+    calc_output(a.t, a.u, a.p, a.x, a.z, fresh, y);
+    EXPECT_TRUE(bitwise_equal(y, a.y)) << "the reused outputs";
+    Inputs trial = a.u;
+    trial.coupled.positions[1].y() += 2.0;
+    const long count = a.other.work.integrator.force_evaluations;
+    calc_output(a.t, trial, a.p, a.x, a.z, a.other, y);
+    EXPECT_EQ(a.other.work.integrator.force_evaluations - count, 1);
+    Outputs y_fresh;
+    OtherStates fresh_trial;
+    calc_output(a.t, trial, a.p, a.x, a.z, fresh_trial, y_fresh);
+    EXPECT_TRUE(bitwise_equal(y, y_fresh)) << "outputs at other inputs";
+    EXPECT_FALSE(bitwise_equal(y, a.y));
+  }
+}
+
 TEST(Module, UpdateStatesFromACopiedStateIsBitIdentical) {
   Instance a(oc3_model());
   for (int k = 0; k < 20; ++k)
