@@ -169,9 +169,15 @@ constexpr double kOc4End = 20.0;  // s: the last row compared
 // 1.2% apart), and the difference decays over the first 5 s.
 constexpr double kOc4Settled = 6.0;
 // s: P5FY (a lateral force of 0-130 N on a 1.5 MN line; OpenFAST's tolerance 2.2-2.6 N) settles
-// later: rows from 6 s to 9.35 s differ by up to 1.38 times the tolerance, later rows pass. Not
-// explained yet (neither the motion nor moorsim's relaxation: a fully relaxed start moves it by
-// 0.2 of the tolerance); held from here on.
+// later: rows from 6 s to 9.35 s differ by up to 1.38 times the tolerance, later rows pass. It is
+// the last segment's tension times its lateral slope, so 0.13 mm of node L2N19's lateral position
+// (4.7 N at 5 s, 1.4% of that node's sway) makes it. Not explained yet. Ruled out (issue 16): the
+// channel's content (MoorDyn-F writes the point's Fnet, without -M a, and its driver passes zero
+// acceleration), the end node's drag length and tangent, the driver's velocities and RK2 stages
+// (all as MoorDyn-F v2.0.0), and the start: a relaxation stopped in the trough of line 2's
+// in-plane oscillation reproduces the reference's t = 0 state (ANCHTEN2 1.1665e6 N, rising; the
+// first rows' L2N19PY within 0.1% instead of 1%), makes every tension row pass from t = 0, and
+// leaves P5FY's 5 s difference at 5.3 N. Held from here on.
 constexpr double kOc4LateralSettled = 9.5;
 // m: the driven fairlead positions (P4-6P*) against the reference's, which print 8 digits (5e-7 m
 // at 25 m); 1.1e-5 m at 20 s is the end effect above.
