@@ -6,9 +6,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
+#include "json.hpp"
 #include "moorsim/error.hpp"
 
 namespace moorsim::cli {
@@ -74,6 +76,23 @@ const char* kind_name(PointKind kind) {
 
 EndForce end_force(const Eigen::Vector3d& force) {
   return {std::hypot(force.x(), force.y()), force.z(), force.norm()};
+}
+
+std::vector<std::string> stretch_cells(const LineStretch& stretch) {
+  return {number_text(stretch.stretched_length, kTextDigits),
+          number_text(100.0 * stretch.max_strain, kTextDigits)};
+}
+
+void write_stretch(JsonWriter& json, const LineStretch& stretch) {
+  json.key("stretched_length").value(stretch.stretched_length);
+  json.key("max_strain").value(stretch.max_strain);
+}
+
+void write_warnings(JsonWriter& json, const std::vector<std::string>& warnings) {
+  json.key("warnings").begin_array();
+  for (const std::string& warning : warnings)
+    json.value(with_cli_flags(warning));
+  json.end_array();
 }
 
 Table::Table(std::vector<std::string> headers, std::vector<bool> left_aligned)
@@ -175,15 +194,62 @@ Deck read_deck_for_cli(const std::string& path, const ReadOptions& options) {
   }
 }
 
-void print_deck_warnings(const Deck& deck) {
-  for (const std::string& warning : deck.system.warnings)
-    fmt::print(stderr, "warning: {}\n", warning);
+std::string with_cli_flags(std::string text) {
+  // The library's setting names that its warnings mention, and the flags that set them.
+  static constexpr std::pair<std::string_view, std::string_view> kFlags[] = {
+      {"(ramp_duration)", "(--ramp T)"},
+  };
+  for (const auto& [setting, flag] : kFlags) {
+    for (std::size_t at = text.find(setting); at != std::string::npos;
+         at = text.find(setting, at + flag.size())) {
+      text.replace(at, setting.size(), flag);
+    }
+  }
+  return text;
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings)
+    fmt::print(stderr, "warning: {}\n", with_cli_flags(warning));
+}
+
+void report_input_warnings(const std::vector<std::string>& warnings, bool strict) {
+  if (!strict) {
+    print_warnings(warnings);
+    return;
+  }
+  if (warnings.empty()) return;
+  for (std::size_t k = 0; k + 1 < warnings.size(); ++k)
+    fmt::print(stderr, "moorsim: error: {}\n", with_cli_flags(warnings[k]));
+  throw InputError(with_cli_flags(warnings.back()));
+}
+
+Pose pose_from_offset(const std::vector<double>& offset) {
+  constexpr double kRadPerDegree = std::numbers::pi / 180.0;
+  const Vector6d q = offset_values(offset);
+  Pose pose;
+  pose.translation = q.head<3>();
+  pose.rotation = q.tail<3>() * kRadPerDegree;
+  return pose;
+}
+
+Vector6d offset_values(const std::vector<double>& offset) {
+  Vector6d q = Vector6d::Zero();
+  if (offset.empty()) return q;
+  if (offset.size() != 6) {
+    throw InputError(
+        fmt::format("--offset takes 6 numbers (X Y Z RX RY RZ), got {}", offset.size()));
+  }
+  for (int k = 0; k < 6; ++k)
+    q[k] = offset[static_cast<std::size_t>(k)];
+  return q;
 }
 
 // --- the lumped-mass static equilibrium ----------------------------------------------------------
 
-LumpedMassEquilibrium solve_equilibrium(const std::string& deck_path, const DynamicModel& model) {
-  LumpedMassEquilibrium equilibrium{.state = model.make_state(model.vessel_kinematics(Pose{})),
+LumpedMassEquilibrium solve_equilibrium(const std::string& deck_path, const DynamicModel& model,
+                                        const Pose& pose) {
+  LumpedMassEquilibrium equilibrium{.state = model.make_state(model.vessel_kinematics(pose)),
                                     .summary = {}};
   equilibrium.summary = model.solve_static(equilibrium.state);
   if (equilibrium.summary.status == SolverStatus::InvalidInput)

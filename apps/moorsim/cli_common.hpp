@@ -58,6 +58,18 @@ struct EndForce {
 /// H, V and T of `force` (N).
 EndForce end_force(const Eigen::Vector3d& force);
 
+class JsonWriter;
+
+/// The cells the line tables add for a line's stretch: the stretched length (m) and the largest
+/// strain (%), with kTextDigits significant digits.
+std::vector<std::string> stretch_cells(const LineStretch& stretch);
+/// The headers of those cells.
+inline const std::vector<std::string> kStretchHeaders = {"stretched (m)", "max strain (%)"};
+/// The JSON members of a line's stretch: "stretched_length" (m), "max_strain" (-).
+void write_stretch(JsonWriter& json, const LineStretch& stretch);
+/// The JSON member "warnings": an array of the warnings' texts (with_cli_flags).
+void write_warnings(JsonWriter& json, const std::vector<std::string>& warnings);
+
 /// A plain text table: a header row, a rule of dashes, the rows. Every line starts with one space,
 /// cells are separated by two and padded to the column's widest cell, right-aligned except in the
 /// columns marked left; trailing blanks are dropped.
@@ -107,8 +119,27 @@ ReadOptions read_options(std::optional<double> depth, std::optional<double> grav
 /// what read_deck throws.
 Deck read_deck_for_cli(const std::string& path, const ReadOptions& options);
 
-/// Prints the deck's warnings on stderr, one "warning: ..." line each.
-void print_deck_warnings(const Deck& deck);
+/// `text` with the library's setting names turned into the CLI's flags: "(ramp_duration)" becomes
+/// "(--ramp T)".
+std::string with_cli_flags(std::string text);
+
+/// Prints warnings on stderr, one "warning: ..." line each (with_cli_flags).
+void print_warnings(const std::vector<std::string>& warnings);
+
+/// The warnings about the input (the deck's, the driver's, a motion that starts moving), before
+/// the analysis starts: printed as print_warnings() does; with `strict` (--strict) they are
+/// errors instead: every one but the last is printed as "moorsim: error: ..." and the last is
+/// thrown as an InputError (main prints it the same way and exits with status 2). Nothing happens
+/// when there are none.
+void report_input_warnings(const std::vector<std::string>& warnings, bool strict);
+
+/// The vessel pose of --offset X Y Z RX RY RZ: translation in m; the rotations are given in
+/// degrees on the command line and are radians in moorsim::Pose. Empty: the zero pose. Throws
+/// InputError unless there are 0 or 6 numbers.
+Pose pose_from_offset(const std::vector<double>& offset);
+
+/// The 6 numbers of --offset (zeros when it was not given), for the reports.
+Vector6d offset_values(const std::vector<double>& offset);
 
 // --- the lumped-mass static equilibrium ----------------------------------------------------------
 
@@ -118,11 +149,12 @@ struct LumpedMassEquilibrium {
   LumpedMassStaticsSummary summary;  ///< converged or not; never invalid_input
 };
 
-/// Solves the static equilibrium of `model` with its coupled points at their deck positions (the
-/// vessel at the zero pose): every line on its catenary between the points, then Newton on the
-/// nodal force residual (DynamicModel::solve_static). A solve that does not converge is returned
-/// as it is. Throws InputError "DECK: equilibrium: MESSAGE" when a precondition of the solve fails
-/// (status invalid_input, e.g. a fairlead below the seabed).
-LumpedMassEquilibrium solve_equilibrium(const std::string& deck_path, const DynamicModel& model);
+/// Solves the static equilibrium of `model` with its coupled points where the vessel at `pose`
+/// puts them (the zero pose: their deck positions): every line on its catenary between the points,
+/// then Newton on the nodal force residual (DynamicModel::solve_static). A solve that does not
+/// converge is returned as it is. Throws InputError "DECK: equilibrium: MESSAGE" when a
+/// precondition of the solve fails (status invalid_input, e.g. a fairlead below the seabed).
+LumpedMassEquilibrium solve_equilibrium(const std::string& deck_path, const DynamicModel& model,
+                                        const Pose& pose = {});
 
 }  // namespace moorsim::cli

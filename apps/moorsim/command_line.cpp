@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "equilibrium_command.hpp"
 #include "modes_command.hpp"
@@ -85,6 +86,26 @@ void add_vtk_interval(CLI::App* cmd, double& vtk_every, CLI::Option* vtk) {
       ->check(finite_number_check("a number >= 0", [](double v) { return v >= 0.0; }));
 }
 
+// --offset X Y Z RX RY RZ of `statics`, `equilibrium` and `modes`: the vessel pose, angles in
+// degrees (the C API takes radians: docs/api-c.md).
+void add_offset_option(CLI::App* cmd, std::vector<double>& offset) {
+  cmd->add_option("--offset", offset,
+                  "Vessel offset X Y Z RX RY RZ: surge, sway, heave (m) of the reference "
+                  "point, roll, pitch, yaw in DEGREES, R = Rz(yaw) Ry(pitch) Rx(roll); default 0")
+      ->type_name("FLOAT")
+      ->expected(6)
+      ->allow_extra_args(false)
+      ->check(finite_number_check("a finite number", [](double) { return true; }));
+}
+
+// --strict of every subcommand: the warnings about the input are errors.
+void add_strict_flag(CLI::App* cmd, bool& strict, const char* what) {
+  cmd->add_flag("--strict", strict,
+                fmt::format("Treat the warnings about the {} (unknown or ineffective options, "
+                            "...) as errors: exit 2 before the analysis starts",
+                            what));
+}
+
 }  // namespace
 
 CLI::App* add_statics_command(CLI::App& app, StaticsArguments& args) {
@@ -100,16 +121,11 @@ CLI::App* add_statics_command(CLI::App& app, StaticsArguments& args) {
       ->required()
       ->type_name("PATH");
   add_environment_options(cmd, args.depth, args.gravity, args.water_density, true);
-  cmd->add_option("--offset", args.offset,
-                  "Vessel offset X Y Z RX RY RZ: surge, sway, heave (m) of the reference "
-                  "point, roll, pitch, yaw (deg), R = Rz(yaw) Ry(pitch) Rx(roll); default 0")
-      ->type_name("FLOAT")
-      ->expected(6)
-      ->allow_extra_args(false)
-      ->check(finite_number_check("a finite number", [](double) { return true; }));
+  add_offset_option(cmd, args.offset);
   cmd->add_flag("--stiffness", args.stiffness,
                 "Also compute the 6x6 stiffness of the mooring about the vessel reference point");
   cmd->add_flag("--json", args.json, "Print one JSON object on stdout instead of the tables");
+  add_strict_flag(cmd, args.strict, "deck");
   return cmd;
 }
 
@@ -119,15 +135,18 @@ CLI::App* add_equilibrium_command(CLI::App& app, EquilibriumArguments& args) {
       "Solve the static equilibrium of a deck's lumped-mass model and print tensions, node "
       "positions and loads");
   cmd->footer(
-      "The coupled (vessel) points stay at their deck positions. Forces are net forces on the "
-      "line end nodes and points (V < 0: the line pulls the point down). SI units. Exit status: 0 "
-      "converged, 2 bad input, 3 no convergence (the report is printed anyway), 1 internal error.");
+      "The coupled (vessel) points stay where the vessel at --offset puts them (default: their "
+      "deck positions). Forces are net forces on the line end nodes and points (V < 0: the line "
+      "pulls the point down). SI units; angles in degrees. Exit status: 0 converged, 2 bad "
+      "input, 3 no convergence (the report is printed anyway), 1 internal error.");
   cmd->add_option("DECK", args.deck,
                   "Input deck (MoorDyn layout; a MAP deck gets default settings)")
       ->required()
       ->type_name("PATH");
   add_environment_options(cmd, args.depth, args.gravity, args.water_density, false);
+  add_offset_option(cmd, args.offset);
   cmd->add_flag("--json", args.json, "Print one JSON object on stdout instead of the tables");
+  add_strict_flag(cmd, args.strict, "deck");
   return cmd;
 }
 
@@ -153,6 +172,7 @@ CLI::App* add_run_command(CLI::App& app, RunArguments& args) {
   add_vtk_interval(cmd, args.vtk_every, vtk);
   add_dynamics_overrides(cmd, args.dt_mooring, args.tmax_ic);
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");
+  add_strict_flag(cmd, args.strict, "driver, the deck and the motion");
   return cmd;
 }
 
@@ -204,6 +224,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArguments& args) {
   add_environment_options(cmd, args.depth, args.gravity, args.water_density, false);
   add_dynamics_overrides(cmd, args.dt_mooring, args.tmax_ic);
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary (warnings, errors remain)");
+  add_strict_flag(cmd, args.strict, "deck and the motion");
   return cmd;
 }
 
@@ -213,8 +234,9 @@ CLI::App* add_modes_command(CLI::App& app, ModesArguments& args) {
       "Natural frequencies and mode shapes of a deck's lumped-mass model linearized about its "
       "static equilibrium, and its vessel stiffness");
   cmd->footer(
-      "The coupled (vessel) points stay at their deck positions and are held in the modes. Modes "
-      "of the whole system and of each line alone (its ends held). SI units, frequencies in Hz. "
+      "The coupled (vessel) points stay where the vessel at --offset puts them (default: their "
+      "deck positions) and are held in the modes. Modes of the whole system and of each line "
+      "alone (its ends held). SI units, angles in degrees, frequencies in Hz. "
       "Exit status: 0 success, 2 bad input, 3 no equilibrium or the eigen solver failed, 1 "
       "internal error.");
   cmd->add_option("DECK", args.deck,
@@ -235,6 +257,8 @@ CLI::App* add_modes_command(CLI::App& app, ModesArguments& args) {
                   "Write every mode shape as a .vtp file (point data \"displacement\" on the "
                   "equilibrium lines) and a .pvd index per table into DIR")
       ->type_name("DIR");
+  add_offset_option(cmd, args.offset);
+  add_strict_flag(cmd, args.strict, "deck");
   return cmd;
 }
 

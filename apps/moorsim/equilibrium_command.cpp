@@ -33,7 +33,7 @@ struct LineResult {
   int segments = 0;
   Vec3 fairlead_force = Vec3::Zero();  // net force on end node N (end B), N
   Vec3 anchor_force = Vec3::Zero();    // net force on end node 0 (end A), N
-  double seabed_length = 0.0;          // unstretched length of the segments on the seabed, m
+  LineStretch stretch;                 // stretched length, largest strain, length on the seabed (m)
   // Node 0 (end A) ... N (end B). Tension: at an end node |net force|, at an interior node
   // |mean of the two segments' (tension + damping) vectors| (channel L<n>N<k>T).
   std::vector<NodeResult> nodes;
@@ -55,22 +55,21 @@ struct EquilibriumResult {
   LumpedMassStaticsSummary summary;
   std::vector<LineResult> lines;
   std::vector<PointResult> points;
-  Vector6d vessel_load = Vector6d::Zero();  // force, moment about the origin
+  Vector6d offset = Vector6d::Zero();       // --offset: m and deg
+  Vector6d vessel_load = Vector6d::Zero();  // force, moment about the vessel reference point
+  std::vector<std::string> warnings;        // implausible figures (also on stderr)
 };
 
-// True when the node is on or below the seabed plane (in contact with it).
-bool on_seabed(const Environment& env, const Vec3& r) {
-  return r.z() <= env.seabed_height(r.x(), r.y());
-}
-
 EquilibriumResult collect(const std::string& deck_path, const Deck& deck, const DynamicModel& model,
-                          const DynamicState& state, const LumpedMassStaticsSummary& summary) {
+                          const DynamicState& state, const LumpedMassStaticsSummary& summary,
+                          const Pose& pose) {
   const System& system = model.system();
   const Environment& env = system.environment;
   EquilibriumResult result;
   result.deck_path = deck_path;
   result.deck = &deck;
   result.summary = summary;
+  const std::vector<LineStretch> stretch = model.line_stretch(state);
   for (std::size_t l = 0; l < system.lines.size(); ++l) {
     const DynamicModel::LineData& data = model.lines()[l];
     const auto& r = state.node_positions[l];
@@ -79,10 +78,7 @@ EquilibriumResult collect(const std::string& deck_path, const Deck& deck, const 
     line.segments = data.segments;
     line.anchor_force = state.node_forces[l].front();
     line.fairlead_force = state.node_forces[l].back();
-    for (std::size_t k = 0; k + 1 < r.size(); ++k) {
-      if (on_seabed(env, r[k]) && on_seabed(env, r[k + 1]))
-        line.seabed_length += data.segment_length;
-    }
+    line.stretch = stretch[l];
     OutputChannel channel;
     channel.object = ChannelObject::LineNode;
     channel.id = line.id;
@@ -101,9 +97,9 @@ EquilibriumResult collect(const std::string& deck_path, const Deck& deck, const 
                       .net_force = state.point_forces[i],
                       .line_force = state.point_forces[i] - p.applied_force(env)};
     if (p.kind == PointKind::Vessel) {
-      // The vessel is at the zero pose: its reference point is the origin.
+      // Moments about the vessel reference point, where the pose's translation puts it.
       result.vessel_load.head<3>() += point.net_force;
-      result.vessel_load.tail<3>() += point.position.cross(point.net_force);
+      result.vessel_load.tail<3>() += (point.position - pose.translation).cross(point.net_force);
     }
     result.points.push_back(point);
   }
@@ -138,23 +134,39 @@ std::string text_report(const EquilibriumResult& result) {
   out += fmt::format("environment: depth {} m, gravity {} m/s^2, water density {} kg/m^3\n",
                      number_text(env.depth, kTextDigits), number_text(env.gravity, kTextDigits),
                      number_text(env.water_density, kTextDigits));
-  out += "model: lumped mass, coupled points at their deck positions\n";
+  const Vector6d& q = result.offset;
+  out += fmt::format(
+      "model: lumped mass, coupled points at the vessel offset: surge {} m, sway {} m, heave {} m, "
+      "roll {} deg, pitch {} deg, yaw {} deg\n",
+      number_text(q[0], kTextDigits), number_text(q[1], kTextDigits),
+      number_text(q[2], kTextDigits), number_text(q[3], kTextDigits),
+      number_text(q[4], kTextDigits), number_text(q[5], kTextDigits));
   out += status_line(result.summary);
   out += "\n\n";
 
   out +=
       "Lines: net forces on the end nodes, N (the line's pull plus the node's share of weight and "
       "seabed contact; V < 0: down)\n";
-  Table lines({"line", "fairlead H", "fairlead V", "fairlead T", "anchor H", "anchor V", "anchor T",
-               "on seabed (m)", "segments"});
+  std::vector<std::string> headers = {"line",       "fairlead H",    "fairlead V",
+                                      "fairlead T", "anchor H",      "anchor V",
+                                      "anchor T",   "on seabed (m)", "segments"};
+  headers.insert(headers.end(), kStretchHeaders.begin(), kStretchHeaders.end());
+  Table lines(std::move(headers));
   for (const LineResult& line : result.lines) {
     const EndForce fair = end_force(line.fairlead_force);
     const EndForce anch = end_force(line.anchor_force);
-    lines.add_row({fmt::format("{}", line.id), number_text(fair.horizontal, kTextDigits),
-                   number_text(fair.vertical, kTextDigits), number_text(fair.total, kTextDigits),
-                   number_text(anch.horizontal, kTextDigits),
-                   number_text(anch.vertical, kTextDigits), number_text(anch.total, kTextDigits),
-                   number_text(line.seabed_length, kTextDigits), fmt::format("{}", line.segments)});
+    std::vector<std::string> row = {fmt::format("{}", line.id),
+                                    number_text(fair.horizontal, kTextDigits),
+                                    number_text(fair.vertical, kTextDigits),
+                                    number_text(fair.total, kTextDigits),
+                                    number_text(anch.horizontal, kTextDigits),
+                                    number_text(anch.vertical, kTextDigits),
+                                    number_text(anch.total, kTextDigits),
+                                    number_text(line.stretch.seabed_length, kTextDigits),
+                                    fmt::format("{}", line.segments)};
+    for (std::string& cell : stretch_cells(line.stretch))
+      row.push_back(std::move(cell));
+    lines.add_row(std::move(row));
   }
   out += lines.str();
 
@@ -172,9 +184,11 @@ std::string text_report(const EquilibriumResult& result) {
   out += points.str();
 
   if (system.count(PointKind::Vessel) > 0) {
-    out +=
-        "\nVessel load: net force (N) on the vessel points and its moment (N m) about the vessel "
-        "reference point at (0, 0, 0) m\n";
+    out += fmt::format(
+        "\nVessel load: net force (N) on the vessel points and its moment (N m) "
+        "about the vessel reference point at ({}, {}, {}) m\n",
+        number_text(q[0], kTextDigits), number_text(q[1], kTextDigits),
+        number_text(q[2], kTextDigits));
     Table load({"Fx", "Fy", "Fz", "Mx", "My", "Mz"});
     std::vector<std::string> row;
     for (int k = 0; k < 6; ++k)
@@ -238,9 +252,10 @@ std::string json_report(const EquilibriumResult& result) {
     end(json, line.fairlead_force);
     json.key("anchor");
     end(json, line.anchor_force);
-    json.key("seabed_length").value(line.seabed_length);
+    json.key("seabed_length").value(line.stretch.seabed_length);
     json.key("profile").value("lumped_mass");
     json.key("segments").value(line.segments);
+    write_stretch(json, line.stretch);
     json.end_object();
   }
   json.end_array();
@@ -279,6 +294,7 @@ std::string json_report(const EquilibriumResult& result) {
   }
   json.end_array();
 
+  write_warnings(json, result.warnings);
   json.end_object();
   return json.str() + "\n";
 }
@@ -288,15 +304,25 @@ std::string json_report(const EquilibriumResult& result) {
 int run_equilibrium_command(const EquilibriumArguments& args) {
   const Deck deck =
       read_deck_for_cli(args.deck, read_options(args.depth, args.gravity, args.water_density));
-  print_deck_warnings(deck);
+  const Pose pose = pose_from_offset(args.offset);
+  report_input_warnings(deck.system.warnings, args.strict);
 
-  // The lumped-mass model, every line on its catenary between the points' deck positions, then
-  // Newton on the nodal force residual (DynamicModel::solve_static).
+  // The lumped-mass model, every line on its catenary between the points (the vessel's at the
+  // offset), then Newton on the nodal force residual (DynamicModel::solve_static).
   const DynamicModel model(deck.system, deck.dynamics);
-  const LumpedMassEquilibrium equilibrium = solve_equilibrium(args.deck, model);
+  const LumpedMassEquilibrium equilibrium = solve_equilibrium(args.deck, model, pose);
   const LumpedMassStaticsSummary& summary = equilibrium.summary;
 
-  const EquilibriumResult result = collect(args.deck, deck, model, equilibrium.state, summary);
+  EquilibriumResult result = collect(args.deck, deck, model, equilibrium.state, summary, pose);
+  result.offset = offset_values(args.offset);
+  if (summary.converged()) {
+    // Figures of a solve that did not converge say nothing about the deck.
+    std::vector<LineStretch> stretch;
+    for (const LineResult& line : result.lines)
+      stretch.push_back(line.stretch);
+    result.warnings = plausibility_warnings(deck.system, stretch, "equilibrium");
+    print_warnings(result.warnings);
+  }
   write_stdout(args.json ? json_report(result) : text_report(result));
 
   if (!summary.converged()) {

@@ -6,11 +6,13 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "equilibrium_command.hpp"
 #include "exit_status.hpp"
 #include "modes_command.hpp"
 #include "moorsim/error.hpp"
+#include "moorsim/io.hpp"
 #include "moorsim/version.hpp"
 #include "run_command.hpp"
 #include "simulate_command.hpp"
@@ -20,6 +22,39 @@ namespace {
 
 void print_error(const char* what) {
   fmt::print(stderr, "moorsim: error: {}\n", what);
+}
+
+// The words on the command line that CLI11 left unparsed and that look like options (or like a
+// subcommand, when `subcommands` is not empty): "--tmx" ("unknown option --tmx (did you mean
+// --tmax?)"), "statcs" ("unknown subcommand statcs (did you mean statics?)"). `parsed`: the
+// subcommand being parsed, or null. "" when nothing looks misspelt.
+std::string unknown_words_text(const CLI::App& app, const CLI::App* parsed,
+                               const std::vector<const CLI::App*>& subcommands) {
+  std::vector<std::string> words = app.remaining(true);
+  std::string text;
+  if (parsed != nullptr) {
+    std::vector<std::string> names;  // long option names without the dashes
+    for (const CLI::Option* option : parsed->get_options()) {
+      for (const std::string& name : option->get_lnames())
+        names.push_back(name);
+    }
+    for (const std::string& word : words) {
+      if (word.size() < 3 || word.rfind("--", 0) != 0) continue;
+      const std::string bare = word.substr(2, word.find('=') - 2);
+      const std::string match = moorsim::closest_name(bare, names);
+      text += fmt::format("{}unknown option {}{}", text.empty() ? "" : "; ",
+                          word.substr(0, bare.size() + 2),
+                          match.empty() ? "" : fmt::format(" (did you mean --{}?)", match));
+    }
+  } else if (!words.empty() && !words.front().starts_with('-')) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : subcommands)
+      names.push_back(sub->get_name());
+    const std::string match = moorsim::closest_name(words.front(), names);
+    text = fmt::format("unknown subcommand {}{}", words.front(),
+                       match.empty() ? "" : fmt::format(" (did you mean {}?)", match));
+  }
+  return text;
 }
 
 }  // namespace
@@ -49,12 +84,18 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     // --help and --version are "errors" with exit code 0: print them as CLI11 does.
     if (error.get_exit_code() == 0) return app.exit(error);
-    print_error(error.what());
+    const std::vector<const CLI::App*> subcommands = {statics, equilibrium, run, simulate, modes};
+    const CLI::App* parsed = nullptr;
+    for (const CLI::App* sub : subcommands) {
+      if (sub->parsed()) parsed = sub;
+    }
+    // A misspelt option is the likely cause of whatever CLI11 reports (a missing --tmax when
+    // --tmx was typed): name it first, with the nearest option.
+    const std::string unknown = unknown_words_text(app, parsed, subcommands);
+    print_error(unknown.empty() ? error.what() : unknown.c_str());
     // Point at the help of the subcommand being parsed, if any.
     std::string help = "Run 'moorsim --help'";
-    for (const CLI::App* sub : {statics, equilibrium, run, simulate, modes}) {
-      if (sub->parsed()) help += fmt::format(" or 'moorsim {} --help'", sub->get_name());
-    }
+    if (parsed != nullptr) help += fmt::format(" or 'moorsim {} --help'", parsed->get_name());
     fmt::print(stderr, "{} for usage.\n", help);
     return kExitBadInput;
   }

@@ -35,6 +35,7 @@ struct ModesReport {
   const Deck* deck = nullptr;
   const DynamicModel* model = nullptr;
   LumpedMassStaticsSummary equilibrium;
+  Vector6d offset = Vector6d::Zero();  // --offset: m and deg
   LinearizationOptions linearization;
   const LinearizedModel* linear = nullptr;
   ModalResult system_modes;
@@ -77,9 +78,13 @@ std::string text_report(const ModesReport& r) {
       r.deck_path, r.deck->format, system.lines.size(), system.lines.size() == 1 ? "" : "s",
       segments, system.count(PointKind::Fixed), system.count(PointKind::Vessel),
       system.count(PointKind::Free), system.count(PointKind::Free) == 1 ? "" : "s");
+  const Vector6d& q = r.offset;
   out += fmt::format(
-      "equilibrium: lumped mass, coupled points at their deck positions, {}, {} "
-      "iteration{}, residual {} N\n",
+      "equilibrium: lumped mass, coupled points at the vessel offset (surge {} m, sway {} m, "
+      "heave {} m, roll {} deg, pitch {} deg, yaw {} deg), {}, {} iteration{}, residual {} N\n",
+      number_text(q[0], kStiffnessDigits), number_text(q[1], kStiffnessDigits),
+      number_text(q[2], kStiffnessDigits), number_text(q[3], kStiffnessDigits),
+      number_text(q[4], kStiffnessDigits), number_text(q[5], kStiffnessDigits),
       to_string(r.equilibrium.status), r.equilibrium.iterations,
       r.equilibrium.iterations == 1 ? "" : "s", number_text(r.equilibrium.residual, kModesDigits));
   out += fmt::format(
@@ -284,10 +289,11 @@ int run_modes_command(const ModesArguments& args) {
                     "use fewer segments (--segments)",
                     args.deck, dofs, linearization.max_dofs));
   }
-  print_deck_warnings(deck);
+  const Pose pose = pose_from_offset(args.offset);
+  report_input_warnings(deck.system.warnings, args.strict);
 
   const DynamicModel model(deck.system, deck.dynamics);
-  const LumpedMassEquilibrium equilibrium = solve_equilibrium(args.deck, model);
+  const LumpedMassEquilibrium equilibrium = solve_equilibrium(args.deck, model, pose);
   const DynamicState& state = equilibrium.state;
   const LumpedMassStaticsSummary& summary = equilibrium.summary;
   if (!summary.converged()) {
@@ -303,6 +309,7 @@ int run_modes_command(const ModesArguments& args) {
   report.deck = &deck;
   report.model = &model;
   report.equilibrium = summary;
+  report.offset = offset_values(args.offset);
   report.nodes = &state.node_positions;
   report.linearization = linearization;
   const LinearizedModel linear = linearize(model, state, report.linearization);
@@ -316,7 +323,7 @@ int run_modes_command(const ModesArguments& args) {
   }
   if (linear.coupled_dofs > 0) {
     try {
-      report.stiffness = vessel_stiffness_lumped_mass(model, linear, Pose{});
+      report.stiffness = vessel_stiffness_lumped_mass(model, linear, pose);
     } catch (const SolverError& error) {
       report.stiffness_note = fmt::format("not available ({})", error.what());
     }

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -22,6 +23,8 @@ struct ModesArguments {
   std::optional<double> water_density;  ///< --density R: kg/m^3
   bool json = false;                    ///< --json: one JSON object on stdout instead of the tables
   std::string vtk_directory;            ///< --vtk DIR: mode shapes as .vtp files ("" : none)
+  std::vector<double> offset;           ///< --offset X Y Z RX RY RZ: m and deg (empty: no offset)
+  bool strict = false;                  ///< --strict: the deck's warnings are errors (exit 2)
 };
 
 /// Adds the `modes` subcommand to `app`; parsing fills `args`. Returns the subcommand. Defined in
@@ -29,10 +32,10 @@ struct ModesArguments {
 CLI::App* add_modes_command(CLI::App& app, ModesArguments& args);
 
 /// Runs `moorsim modes`: reads the deck, solves the lumped-mass static equilibrium with the coupled
-/// points at their deck positions, linearizes, prints the modes of the whole system and of each
-/// line alone and the 6x6 vessel stiffness, writes the VTK files if asked, and returns the exit
-/// status (kExitSuccess, or kExitNoConvergence when the equilibrium does not converge). Throws
-/// moorsim::InputError for an unreadable or invalid deck or a model too large for the dense
+/// points where the vessel at --offset puts them, linearizes, prints the modes of the whole system
+/// and of each line alone and the 6x6 vessel stiffness, writes the VTK files if asked, and returns
+/// the exit status (kExitSuccess, or kExitNoConvergence when the equilibrium does not converge).
+/// Throws moorsim::InputError for an unreadable or invalid deck or a model too large for the dense
 /// solver, moorsim::SolverError when the eigen solver fails, moorsim::Error or std::exception
 /// otherwise.
 int run_modes_command(const ModesArguments& args);

@@ -49,19 +49,30 @@ std::string statics_text_report(const StaticsReport& report) {
 
   // Lines: H, V, T at each end, the length resting on the seabed and the profile kind.
   out += "Lines: forces the line applies to its ends, N (V < 0: the line pulls the point down)\n";
-  Table lines({"line", "fairlead H", "fairlead V", "fairlead T", "anchor H", "anchor V", "anchor T",
-               "on seabed (m)", "profile"},
+  std::vector<std::string> line_headers = {"line",       "fairlead H",    "fairlead V",
+                                           "fairlead T", "anchor H",      "anchor V",
+                                           "anchor T",   "on seabed (m)", "profile"};
+  line_headers.insert(line_headers.end(), kStretchHeaders.begin(), kStretchHeaders.end());
+  Table lines(std::move(line_headers),
               {false, false, false, false, false, false, false, false, true});
   for (std::size_t i = 0; i < system.lines.size() && i < state.lines.size(); ++i) {
     const LineStatics& line = state.lines[i];
     const EndForce fair = end_force(line.force_on_fairlead);
     const EndForce anch = end_force(line.force_on_anchor);
-    lines.add_row({fmt::format("{}", system.lines[i].id), number_text(fair.horizontal, kTextDigits),
-                   number_text(fair.vertical, kTextDigits), number_text(fair.total, kTextDigits),
-                   number_text(anch.horizontal, kTextDigits),
-                   number_text(anch.vertical, kTextDigits), number_text(anch.total, kTextDigits),
-                   number_text(line.catenary.seabed_length, kTextDigits),
-                   to_string(line.catenary.kind)});
+    std::vector<std::string> row = {fmt::format("{}", system.lines[i].id),
+                                    number_text(fair.horizontal, kTextDigits),
+                                    number_text(fair.vertical, kTextDigits),
+                                    number_text(fair.total, kTextDigits),
+                                    number_text(anch.horizontal, kTextDigits),
+                                    number_text(anch.vertical, kTextDigits),
+                                    number_text(anch.total, kTextDigits),
+                                    number_text(line.catenary.seabed_length, kTextDigits),
+                                    to_string(line.catenary.kind)};
+    if (i < report.stretch.size()) {
+      for (std::string& cell : stretch_cells(report.stretch[i]))
+        row.push_back(std::move(cell));
+    }
+    lines.add_row(std::move(row));
   }
   out += lines.str();
 
@@ -156,6 +167,7 @@ std::string statics_json_report(const StaticsReport& report) {
     end(json, line.force_on_anchor);
     json.key("seabed_length").value(line.catenary.seabed_length);
     json.key("profile").value(to_string(line.catenary.kind));
+    if (i < report.stretch.size()) write_stretch(json, report.stretch[i]);
     json.end_object();
   }
   json.end_array();
@@ -195,6 +207,7 @@ std::string statics_json_report(const StaticsReport& report) {
     }
   }
 
+  write_warnings(json, report.warnings);
   json.end_object();
   return json.str() + "\n";
 }

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "moorsim/io.hpp"
 #include "moorsim/statics.hpp"
@@ -27,6 +28,10 @@ struct StaticsReport {
   /// True when the stiffness was asked for (the JSON then has "stiffness", null when it was not
   /// computed).
   bool stiffness_requested = false;
+  /// Per line (deck order): stretched length and largest strain (moorsim::line_stretch).
+  std::vector<LineStretch> stretch;
+  /// The implausible figures among them (moorsim::plausibility_warnings), also on stderr.
+  std::vector<std::string> warnings;
 };
 
 /// The readable summary: solver status, per-line table, free points, vessel load, stiffness. Ends

@@ -103,9 +103,18 @@ bool progress_wanted(bool quiet) {
   return !quiet && isatty(STDERR_FILENO) == 1;
 }
 
-void print_warnings(const SimulationResult& result) {
-  for (const std::string& warning : result.warnings)
-    fmt::print(stderr, "warning: {}\n", warning);
+void report_warnings_at_start(RunSettings& settings, bool strict, std::size_t* printed) {
+  settings.on_start = [strict, printed](const std::vector<std::string>& warnings) {
+    report_input_warnings(warnings, strict);
+    *printed = warnings.size();
+  };
+}
+
+void print_run_warnings(const SimulationResult& result, std::size_t printed) {
+  if (printed < result.warnings.size()) {
+    print_warnings(std::vector<std::string>(
+        result.warnings.begin() + static_cast<std::ptrdiff_t>(printed), result.warnings.end()));
+  }
   if (result.initial.relaxed && !result.initial.converged) {
     fmt::print(stderr,
                "warning: the dynamic relaxation did not settle to threshIC within TmaxIC = {:g} s; "
@@ -147,6 +156,13 @@ std::string run_summary(const std::string& command, const std::string& input,
     text += fmt::format("vtk: {} (.vtp) and a .pvd index in {}\n",
                         plural(result.vtk_snapshots, "snapshot", "snapshots"), vtk_directory);
   }
+  for (const LineStretch& line : result.lines) {
+    text += fmt::format(
+        "line {} (largest over the run): strain {:.4g} %, stretched length {:.7g} m (unstretched "
+        "{:.7g} m), tension {:.6g} N, on the seabed {:.6g} m\n",
+        line.id, 100.0 * line.max_strain, line.stretched_length, line.unstretched_length,
+        line.max_tension, line.seabed_length);
+  }
   return text;
 }
 
@@ -177,6 +193,8 @@ int run_run_command(const RunArguments& args) {
   settings.vtk_interval = args.vtk_every;
   settings.mooring_step = args.dt_mooring;
   settings.relaxation_time = args.tmax_ic;
+  std::size_t printed = 0;  // warnings printed before the run
+  report_warnings_at_start(settings, args.strict, &printed);
   ProgressBar bar(progress_wanted(args.quiet), "moorsim run");
   bool stepped = false;  // a coupling step completed, so the output file is this run's
   settings.progress = [&bar, &stepped](double fraction) {
@@ -195,7 +213,7 @@ int run_run_command(const RunArguments& args) {
   }
   bar.finish();
 
-  print_warnings(result);
+  print_run_warnings(result, printed);
   if (!args.quiet) {
     write_stdout(run_summary("run", args.driver, result, std::nullopt, args.vtk_directory));
   }

@@ -27,6 +27,7 @@ struct RunArguments {
   std::optional<double> dt_mooring;  ///< --dt-mooring DT: the deck's dtM overridden (0: automatic)
   std::optional<double> tmax_ic;  ///< --tmax-ic T: the deck's TmaxIC overridden (0: no relaxation)
   bool quiet = false;             ///< --quiet: no progress bar, no summary on stdout
+  bool strict = false;            ///< --strict: the warnings about the input are errors (exit 2)
 };
 
 /// Adds the `run` subcommand to `app`; parsing fills `args`. Returns the subcommand. Defined in
@@ -81,13 +82,18 @@ class ProgressBar {
 /// True when the progress bar should be drawn: stderr is a terminal and not `quiet`.
 bool progress_wanted(bool quiet);
 
-/// Prints the deck and driver warnings on stderr, one "warning: ..." line each, and one when the
-/// dynamic relaxation did not converge.
-void print_warnings(const SimulationResult& result);
+/// Prints the warnings of the inputs before the run starts (RunSettings::on_start): fills
+/// `settings.on_start` with report_input_warnings(warnings, strict), counting them in `*printed`.
+void report_warnings_at_start(RunSettings& settings, bool strict, std::size_t* printed);
+
+/// Prints on stderr the warnings of `result` after its first `printed` (those printed before the
+/// run), one "warning: ..." line each, and one when the dynamic relaxation did not converge.
+void print_run_warnings(const SimulationResult& result, std::size_t printed);
 
 /// The summary of a finished run, several "key: value" lines ending in '\n': the output file and
 /// its rows, the time span, the coupling steps (of `dt_coupling`, when known) and the mooring step
-/// used, the initial condition, the VTK snapshots (when `vtk_directory` is not empty).
+/// used, the initial condition, the VTK snapshots (when `vtk_directory` is not empty), and per line
+/// the largest strain, stretched length, tension and length on the seabed over the run.
 std::string run_summary(const std::string& command, const std::string& input,
                         const SimulationResult& result, std::optional<double> dt_coupling,
                         const std::string& vtk_directory);

@@ -52,6 +52,8 @@ int run_simulate_command(const SimulateArguments& args) {
   if (args.vtk) run.vtk_directory = (dir / "vtk").string();
   run.vtk_interval = args.vtk_every;
 
+  std::size_t printed = 0;  // warnings printed before the run
+  report_warnings_at_start(run, args.strict, &printed);
   ProgressBar bar(progress_wanted(args.quiet), "moorsim simulate");
   bool stepped = false;  // a coupling step completed, so the output file is this run's
   run.progress = [&bar, &stepped](double fraction) {
@@ -69,7 +71,7 @@ int run_simulate_command(const SimulateArguments& args) {
   }
   bar.finish();
 
-  print_warnings(result);
+  print_run_warnings(result, printed);
   if (!args.quiet) {
     write_stdout(run_summary("simulate", args.deck, result, args.dt_coupling, run.vtk_directory));
   }

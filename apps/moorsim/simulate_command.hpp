@@ -28,6 +28,7 @@ struct SimulateArguments {
   std::optional<double> dt_mooring;      ///< --dt-mooring DT: the deck's dtM (0: automatic steps)
   std::optional<double> tmax_ic;         ///< --tmax-ic T: the deck's TmaxIC (0: no relaxation)
   bool quiet = false;                    ///< --quiet: no progress bar, no summary on stdout
+  bool strict = false;  ///< --strict: the warnings about the input are errors (exit 2)
 };
 
 /// Adds the `simulate` subcommand to `app`; parsing fills `args`. Returns the subcommand. Defined

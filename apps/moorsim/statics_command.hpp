@@ -20,6 +20,7 @@ struct StaticsArguments {
   std::vector<double> offset;           ///< --offset X Y Z RX RY RZ: m and deg (empty: no offset)
   bool stiffness = false;               ///< --stiffness: also compute the 6x6 vessel stiffness
   bool json = false;                    ///< --json: one JSON object on stdout instead of the tables
+  bool strict = false;                  ///< --strict: the deck's warnings are errors (exit 2)
 };
 
 /// Adds the `statics` subcommand to `app`; parsing fills `args`. Returns the subcommand. Defined in

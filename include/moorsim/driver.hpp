@@ -87,11 +87,13 @@ struct DriverFile {
   double water_density = 1025;  ///< [rhoW] kg/m^3
   double depth = 0.0;           ///< [WtrDpth] m
   std::string deck_path;        ///< [MDInputFile] resolved against the driver's folder
+  int deck_line = 0;            ///< the line of the driver that gives MDInputFile
   std::string out_root;         ///< [OutRootName] as written (see output_path())
   double tmax = 0.0;            ///< [TMax] s
   double dt_coupling = 0.0;     ///< [dtC] s
   InputsMode inputs_mode = InputsMode::Fixed;  ///< [InputsMode]
   std::string inputs_path;    ///< [InputsFile] resolved against the driver's folder; "" when none
+  int inputs_line = 0;        ///< the line of the driver that gives InputsFile (0: none)
   int turbines = 0;           ///< [NumTurbines] (0: OpenFAST mode, one platform)
   std::string seastate_path;  ///< [SeaStateFile] resolved; "" when the file has none
   /// The Initial Positions table: MAX(1, turbines) entries.
@@ -163,10 +165,11 @@ struct MotionSeries {
   void sample(double t, Eigen::VectorXd& out) const;
 };
 
-/// Reads a whitespace-separated numeric table (tabs, spaces; LF or CRLF). Lines starting with '#'
-/// are comments, except that a '#' line before the data whose names match the column count gives
-/// the column names ("# Time CON4PX CON4PY ..."); a non-comment row before the data whose first
-/// field is not a number is a row of names too (the first such row counts, later ones such as
+/// Reads a numeric table, its fields separated by white space (tabs, spaces) or, in a row that has
+/// any, by commas (CSV; an empty field between commas is an error); LF or CRLF. Lines starting
+/// with '#' are comments, except that a '#' line before the data whose names match the column count
+/// gives the column names ("# Time CON4PX CON4PY ..."); a non-comment row before the data whose
+/// first field is not a number is a row of names too (the first such row counts, later ones such as
 /// units are skipped). Data rows must all have the same number of columns (at least 2) and
 /// strictly increasing times in the first column. Throws InputError at "file:line" otherwise.
 MotionSeries read_motion_file(const std::string& path);

@@ -69,6 +69,13 @@ std::shared_ptr<const SeabedGrid> read_seabed_grid(const std::string& path);
 /// Parses seabed grid text; `name` stands for the file in messages.
 std::shared_ptr<const SeabedGrid> parse_seabed_grid(std::string_view text, const std::string& name);
 
+/// The name in `names` closest to `word` in edit distance (insertions, deletions, substitutions
+/// and swaps of adjacent characters, ignoring ASCII case),
+/// when it is near enough to be a misspelling of it: at most 2 edits, at most a third of `word`'s
+/// length (but 1 for words of 1 to 5 characters) and fewer than its length. "" when none is; ties
+/// go to the first name. For "did you mean" hints (the deck readers' and the CLI's).
+std::string closest_name(std::string_view word, const std::vector<std::string>& names);
+
 /// Reads any supported deck, recognising the format from its content.
 Deck read_deck(const std::string& path, const ReadOptions& options = {});
 

@@ -207,4 +207,50 @@ struct System {
   int point_index(int id) const;
 };
 
+/// How far one line is stretched in a solved state: a quasi-static solution
+/// (moorsim/statics.hpp's line_stretch), the lumped-mass equilibrium or a state of a run
+/// (DynamicModel::line_stretch), or the largest figures over a run (SimulationResult::lines).
+struct LineStretch {
+  int id = 0;                       ///< the line's deck identifier
+  double unstretched_length = 0.0;  ///< m, as the deck gives it
+  double stretched_length = 0.0;    ///< length along the stretched line, m
+  double max_strain = 0.0;          ///< largest axial strain along the line, -
+  double max_tension = 0.0;         ///< largest tension along the line, N
+  double seabed_length = 0.0;       ///< unstretched length resting on the seabed, m
+};
+
+/// Thresholds of plausibility_warnings(); docs/user-guide.md ("Plausibility warnings") argues
+/// them.
+struct PlausibilityLimits {
+  /// Largest plausible axial strain of a line with a linear EA: chain and steel wire break below
+  /// about 2 % (studlink chain at its breaking load stretches about 2 %), polyester below about
+  /// 10 %; 5 % therefore flags an EA entered in kN instead of N, or a line far too short for its
+  /// span, while leaving working polyester alone. Lines with a tension-strain curve are not
+  /// checked.
+  double max_strain = 0.05;
+  /// Largest plausible share of a line's length resting on the seabed: a line that lies almost
+  /// entirely on the seabed carries no catenary and holds nothing (or its EA is far too small).
+  double max_seabed_share = 0.95;
+  /// Largest plausible mass per length over the volume of the line's diameter (pi d^2 / 4),
+  /// kg/m^3. Steel is 7850; chain measured by its nominal bar diameter is about 25000 (19.9 d^2
+  /// t/m); 50000 is twice that. A mass per length in t/m instead of kg/m is 1000 times larger.
+  double max_line_density = 5.0e4;
+};
+
+/// Warnings about line types whose mass per length is implausibly large for their diameter
+/// (PlausibilityLimits::max_line_density), "file:line: line type 'NAME': ..." each. The deck
+/// readers add them to System::warnings.
+std::vector<std::string> line_type_warnings(const System& system,
+                                            const PlausibilityLimits& limits = {});
+
+/// Warnings about implausible figures of solved lines, "CONTEXT: line ID: ..." each: for each
+/// entry of `lines` (matched by id to the lines of `system`), a strain above the limit (lines with
+/// a linear EA only: not those with a tension-strain curve or modelled as linear springs) and a
+/// share of the length on the seabed above the limit. `context` names the analysis ("statics",
+/// "equilibrium", "run"; "" for none).
+std::vector<std::string> plausibility_warnings(const System& system,
+                                               const std::vector<LineStretch>& lines,
+                                               const std::string& context,
+                                               const PlausibilityLimits& limits = {});
+
 }  // namespace moorsim

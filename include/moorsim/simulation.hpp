@@ -35,6 +35,11 @@ struct RunSettings {
   /// negative or non-finite value.
   std::optional<double> mooring_step;
   std::optional<double> relaxation_time;
+  /// Called once the inputs are read and the start state is made, before the initial relaxation and
+  /// the first step, with the warnings found so far (the deck's, the driver's, a motion that starts
+  /// moving); they begin SimulationResult::warnings in the same order. It may throw to stop the run
+  /// before it starts (the CLI's --strict does). May be empty.
+  std::function<void(const std::vector<std::string>&)> on_start;
 };
 
 /// What a run produced.
@@ -50,6 +55,11 @@ struct SimulationResult {
   int coupling_steps = 0;
   std::string output_path;  ///< the time-series file written ("" if none)
   int vtk_snapshots = 0;    ///< VTK snapshots written
+  /// Per line, the largest figures over the run (initial state and every coupling step): stretched
+  /// length, strain, tension and length on the seabed (DynamicModel::line_stretch).
+  std::vector<LineStretch> lines;
+  /// The warnings given to RunSettings::on_start, then those of the run: unsupported node outputs,
+  /// and implausible figures of `lines` (plausibility_warnings, context "run").
   std::vector<std::string> warnings;
 };
 

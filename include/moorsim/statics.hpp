@@ -107,6 +107,11 @@ StaticsState make_statics_state(const System& system);
 StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsState& state,
                              const StaticsOptions& options = {});
 
+/// Per line of a solved `state`: stretched length (L plus the integral of T/EA along the line),
+/// largest tension and strain T/EA, unstretched length on the seabed (LineStretch). NaN figures
+/// for a line whose catenary did not converge. Check them with plausibility_warnings().
+std::vector<LineStretch> line_stretch(const System& system, const StaticsState& state);
+
 /// The 6x6 stiffness of the mooring about the vessel reference point at the solved `state` (see
 /// header comment).
 Matrix6d vessel_stiffness(const System& system, const StaticsState& state,

@@ -1061,6 +1061,32 @@ double DynamicModel::stable_step_estimate(std::string* limiting_term) const {
   return best;
 }
 
+std::vector<LineStretch> DynamicModel::line_stretch(const DynamicState& state) const {
+  const Environment& env = system_.environment;
+  const auto on_seabed = [&env](const Vec3& r) { return r.z() <= env.seabed_height(r.x(), r.y()); };
+  std::vector<LineStretch> out;
+  for (std::size_t l = 0; l < lines_.size() && l < state.node_positions.size(); ++l) {
+    const LineData& d = lines_[l];
+    const auto& r = state.node_positions[l];
+    LineStretch s;
+    s.id = system_.lines[l].id;
+    s.unstretched_length = system_.lines[l].unstretched_length;
+    s.stretched_length = 0.0;
+    for (std::size_t k = 0; k + 1 < r.size(); ++k) {
+      const double length = (r[k + 1] - r[k]).norm();
+      s.stretched_length += length;
+      s.max_strain = std::max(s.max_strain, length / d.segment_length - 1.0);
+      if (on_seabed(r[k]) && on_seabed(r[k + 1])) s.seabed_length += d.segment_length;
+    }
+    if (l < state.segment_tensions.size()) {
+      for (const double t : state.segment_tensions[l])
+        s.max_tension = std::max(s.max_tension, t);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
 double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c) const {
   const auto component = [&](const Vec3& v, ChannelQuantity base, ChannelQuantity q) {
     return v[static_cast<int>(q) - static_cast<int>(base)];

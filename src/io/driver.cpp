@@ -35,15 +35,17 @@ bool is_end_line(std::string_view trimmed) {
 }
 
 // The canonical (lower-case) name of a driver value, or "" when the name is not one of them.
+// The value names of a driver file, as the reference driver spells them.
+const std::vector<std::string> kValueNames = {
+    "Gravity", "rhoW",       "WtrDpth",    "MDInputFile", "OutRootName",  "TMax",
+    "dtC",     "InputsMode", "InputsFile", "NumTurbines", "SeaStateFile", "Echo"};
+
 std::string canonical_name(std::string_view name) {
   const std::string n = detail::to_lower(name);
   if (n == "wtrdepth") return "wtrdpth";
   if (n == "inputsmod") return "inputsmode";
-  static const char* const known[] = {"gravity",     "rhow",        "wtrdpth",      "mdinputfile",
-                                      "outrootname", "tmax",        "dtc",          "inputsmode",
-                                      "inputsfile",  "numturbines", "seastatefile", "echo"};
-  for (const char* k : known) {
-    if (n == k) return n;
+  for (const std::string& k : kValueNames) {
+    if (n == detail::to_lower(k)) return n;
   }
   return "";
 }
@@ -148,8 +150,10 @@ class DriverParser {
   void add_value(ValueRow row) {
     const std::string key = canonical_name(row.name);
     if (key.empty()) {
+      unknown_.emplace_back(row.name, row.line);
       warnings_.push_back(detail::located(
-          at(row.line), fmt::format("unknown value {} ignored", detail::quoted(row.name))));
+          at(row.line), fmt::format("unknown value {} ignored{}", detail::quoted(row.name),
+                                    detail::did_you_mean(row.name, kValueNames))));
       return;
     }
     if (const auto it = values_.find(key); it != values_.end()) {
@@ -166,10 +170,18 @@ class DriverParser {
 
   const ValueRow& require(const std::string& key, std::string_view display) const {
     if (const ValueRow* row = find(key)) return *row;
+    // A row whose unknown name is a near miss of this one is the likely cause.
+    std::string hint;
+    for (const auto& [name, line] : unknown_) {
+      if (!closest_name(name, {std::string(display)}).empty()) {
+        hint = fmt::format("; line {} names {}: misspelt?", line, detail::quoted(name));
+        break;
+      }
+    }
     throw InputError(at(section_line_),
                      fmt::format("missing value {} (expected a row '<value> {} - <description>' "
-                                 "before the Initial Positions section)",
-                                 display, display));
+                                 "before the Initial Positions section){}",
+                                 display, display, hint));
   }
 
   double number(const ValueRow& row, std::string_view display) const {
@@ -227,6 +239,7 @@ class DriverParser {
     d.water_density = non_negative("rhow", "rhoW", "kg/m^3");
     d.depth = positive("wtrdpth", "WtrDpth", "m");
     d.deck_path = resolve(folder, text_value("mdinputfile", "MDInputFile"));
+    d.deck_line = require("mdinputfile", "MDInputFile").line;
     d.out_root = text_value("outrootname", "OutRootName");
 
     const ValueRow& tmax_row = require("tmax", "TMax");
@@ -246,7 +259,10 @@ class DriverParser {
                                    mode));
     }
     d.inputs_mode = static_cast<InputsMode>(mode);
-    if (const ValueRow* row = find("inputsfile")) d.inputs_path = resolve(folder, row->value);
+    if (const ValueRow* row = find("inputsfile")) {
+      d.inputs_path = resolve(folder, row->value);
+      d.inputs_line = row->line;
+    }
     if (d.inputs_mode == InputsMode::TimeSeries && d.inputs_path.empty()) {
       const ValueRow* row = find("inputsfile");
       throw InputError(at(row ? row->line : mode_row.line),
@@ -355,6 +371,7 @@ class DriverParser {
   std::string path_;
   std::vector<TextLine> lines_;
   std::map<std::string, ValueRow> values_;
+  std::vector<std::pair<std::string, int>> unknown_;  // rows of unknown names: name, line
   std::vector<std::string> warnings_;
   int section_line_ = 0;
 };

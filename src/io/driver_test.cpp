@@ -279,6 +279,19 @@ TEST(MdDriver, ReadsReorderedValuesExtraRowsAndSeveralTurbines) {
   EXPECT_EQ(d.initial[1].pose.translation, Eigen::Vector3d::Zero());
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_EQ(d.warnings[0], path + ":13: unknown value 'ExtraValue' ignored");
+  // The lines that name the deck and the motion, for messages about those files.
+  EXPECT_GT(d.deck_line, 0);
+  EXPECT_GT(d.inputs_line, 0);
+  std::ifstream in(path);
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    if (n == d.deck_line) {
+      EXPECT_NE(text.find("MDInputFile"), std::string::npos) << text;
+    }
+    if (n == d.inputs_line) {
+      EXPECT_NE(text.find("InputsFile"), std::string::npos) << text;
+    }
+  }
 }
 
 const char* const kMinimal = R"(title
@@ -300,6 +313,27 @@ units
 0 0 0 0 0 0.1 0.2 0.3
 END
 )";
+
+TEST(MdDriver, MisspeltValueNamesTheOneItMisses) {
+  std::string text = kMinimal;
+  text.replace(text.find("TMax"), 4, "TMx");
+  const auto message = [&]() -> std::string {
+    try {
+      parse_md_driver(text, "d.inp");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }();
+  EXPECT_NE(message.find("missing value TMax"), std::string::npos) << message;
+  EXPECT_NE(message.find("line 9 names 'TMx': misspelt?"), std::string::npos) << message;
+  // A row of an unknown name close to a value name is a warning with the hint.
+  text = kMinimal;
+  text.replace(text.find("0 NumTurbines"), 0, "1 Gravty\n");
+  const DriverFile d = parse_md_driver(text, "d.inp");
+  ASSERT_EQ(d.warnings.size(), 2u);  // and kMinimal's angle units
+  EXPECT_EQ(d.warnings[0], "d.inp:13: unknown value 'Gravty' ignored (did you mean 'Gravity'?)");
+}
 
 TEST(MdDriver, KeepsAbsolutePathsAndReadsUnknownAngleUnitsAsDegrees) {
   const DriverFile d = parse_md_driver(kMinimal, "/somewhere/else/drv.inp");
@@ -503,6 +537,25 @@ TEST(MotionFile, NamesFromAHeaderRowAndUnitsRowSkipped) {
   ASSERT_EQ(m.time.size(), 3);
   EXPECT_EQ(m.sample(1.5), Eigen::Vector2d(2.0, 0.0));
   EXPECT_EQ(m.sample(0.25), Eigen::Vector2d(0.5, -0.25));
+}
+
+TEST(MotionFile, CommaSeparatedValues) {
+  // CSV: a header row, commas with or without blanks, one trailing comma; the same table as with
+  // blanks.
+  const MotionSeries csv =
+      parse_motion_table("Time,surge,heave\n0,1.5,-2\n1, 2.5 ,-3,\n2,3.5,-4\n", "m.csv");
+  const MotionSeries table =
+      parse_motion_table("Time surge heave\n0 1.5 -2\n1 2.5 -3\n2 3.5 -4\n", "m.txt");
+  EXPECT_EQ(csv.names, (std::vector<std::string>{"surge", "heave"}));
+  EXPECT_EQ(csv.time, table.time);
+  EXPECT_EQ(csv.values, table.values);
+  // An empty field would shift the columns: an error at its line.
+  try {
+    parse_motion_table("0,1,2\n1,,2\n", "gap.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "gap.csv:2: empty field 2 between commas");
+  }
 }
 
 TEST(MotionFile, SingleSampleHoldsEverywhere) {

@@ -573,8 +573,12 @@ SolverSettings read_solver_options(const SectionRows& section, std::vector<std::
     const auto spec = std::find_if(std::begin(kOptions), std::end(kOptions),
                                    [&](const OptionSpec& o) { return o.name == keyword; });
     if (spec == std::end(kOptions)) {
-      throw InputError(row.where, fmt::format("unknown option {} (known options: {})",
-                                              detail::quoted(f[0]), known_options()));
+      std::vector<std::string> names;
+      for (const OptionSpec& o : kOptions)
+        names.emplace_back(o.name);
+      throw InputError(row.where,
+                       fmt::format("unknown option {}{} (known options: {})", detail::quoted(f[0]),
+                                   detail::did_you_mean(f[0], names), known_options()));
     }
     const int nargs = static_cast<int>(f.size()) - 1;
     if (nargs < spec->min_args || (spec->max_args >= 0 && nargs > spec->max_args)) {
@@ -881,6 +885,9 @@ Deck parse_map_deck(std::string_view text, const std::string& name, const ReadOp
   apply_solver_settings(settings, system, deck.statics, warnings);
   deck.reference_position = settings.reference_position;
   system.validate();
+  // A mass per length in t/m shows in no error: flag it with the reader's warnings.
+  for (std::string& warning : line_type_warnings(system))
+    system.warnings.push_back(std::move(warning));
   return deck;
 }
 

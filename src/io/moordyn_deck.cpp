@@ -851,6 +851,17 @@ const OptionSpec* find_option(std::string_view name) {
   return nullptr;
 }
 
+// The names of kOptions, for "did you mean" hints.
+const std::vector<std::string>& option_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const OptionSpec& o : kOptions)
+      out.emplace_back(o.name);
+    return out;
+  }();
+  return names;
+}
+
 // MoorDyn's time schemes moorsim does not have (MoorDyn v2's list); GenAlpha is handled apart.
 bool is_moordyn_scheme(std::string_view word) {
   for (const auto s : {"Euler", "LEuler", "Heun", "AB2", "AB3", "AB4", "LAB2", "LAB3", "LAB4"}) {
@@ -1054,7 +1065,8 @@ void read_options(const std::vector<Row>& rows, bool strict, Deck& deck, Environ
     if (spec == nullptr) {
       // MoorDyn warns about an option it does not know and carries on; so does moorsim.
       deck.system.warnings.push_back(
-          located(row.where, fmt::format("unknown option {} is ignored", detail::quoted(name))));
+          located(row.where, fmt::format("unknown option {} is ignored{}", detail::quoted(name),
+                                         detail::did_you_mean(name, option_names()))));
       continue;
     }
     // Aliases share one setting: the first spelling in the table names it.
@@ -1398,6 +1410,9 @@ Deck parse_moordyn_deck(std::string_view text, const std::string& name,
   }
   deck.dynamics.validate();
   system.validate();
+  // A mass per length in t/m shows in no error: flag it with the reader's warnings.
+  for (std::string& warning : line_type_warnings(system))
+    system.warnings.push_back(std::move(warning));
   return deck;
 }
 

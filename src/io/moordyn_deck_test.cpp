@@ -729,18 +729,20 @@ TEST(MoorDynDeck, NoEffectAndUnknownOptionsWarn) {
   for (const auto& name : no_effect)
     options += "1 " + name + " some comment\n";
   options += "0.7 FrictionCoefficient\n2.0 StatDynFricScale\n300 FricDamp\n";
-  options += "5 NoSuchOption\n";
+  options += "5 NoSuchOption\n0.001 dtMM\n";
   const Deck deck = parse_moordyn_deck(small_deck(options), "w.dat");
   const auto& w = deck.system.warnings;
   // FrictionCoefficient and StatDynFricScale set the seabed friction; FricDamp has no counterpart.
-  ASSERT_EQ(w.size(), no_effect.size() + 2);
+  ASSERT_EQ(w.size(), no_effect.size() + 3);
   for (std::size_t i = 0; i < no_effect.size(); ++i) {
     EXPECT_EQ(w[i], "w.dat:" + std::to_string(kOptionsLine + 2 + static_cast<int>(i)) +
                         ": option '" + no_effect[i] + "' has no effect in moorsim (yet)");
   }
   EXPECT_EQ(w[no_effect.size()].find("option 'FricDamp' has no effect in moorsim: sticking uses"),
             std::string("w.dat:28: ").size());
-  EXPECT_EQ(w.back(), "w.dat:29: unknown option 'NoSuchOption' is ignored");
+  // A name far from every option gets no hint; a near miss names the option it misses.
+  EXPECT_EQ(w[w.size() - 2], "w.dat:29: unknown option 'NoSuchOption' is ignored");
+  EXPECT_EQ(w.back(), "w.dat:30: unknown option 'dtMM' is ignored (did you mean 'dtM'?)");
   EXPECT_EQ(deck.system.environment.friction_axial, 0.7);
   EXPECT_EQ(deck.system.environment.friction_transverse, 0.7);
   EXPECT_EQ(deck.system.environment.friction_static_ratio, 2.0);
@@ -1019,6 +1021,21 @@ TEST(MoorDynDeck, MalformedDecksFailAtTheRightLine) {
     EXPECT_NE(readme.find("| `" + file + "` |"), std::string::npos)
         << file << " is not in README.md";
   }
+}
+
+TEST(ClosestName, NearMissesOnly) {
+  const std::vector<std::string> names = {"dtM", "TmaxIC", "WtrDpth", "depth", "tmax", "g"};
+  EXPECT_EQ(closest_name("dtMM", names), "dtM");         // one insertion
+  EXPECT_EQ(closest_name("DTM", names), "dtM");          // case is ignored
+  EXPECT_EQ(closest_name("depht", names), "depth");      // a swap of neighbours is one edit
+  EXPECT_EQ(closest_name("tmx", names), "tmax");         // one deletion
+  EXPECT_EQ(closest_name("WtrDpht", names), "WtrDpth");  // long words allow 2 edits
+  EXPECT_EQ(closest_name("TmaxICC", names), "TmaxIC");
+  EXPECT_EQ(closest_name("dtOut", names), "");  // 2 edits from dtM: too many for 5 characters
+  EXPECT_EQ(closest_name("x", names), "");  // a 1-letter word is 1 edit from every 1-letter name
+  EXPECT_EQ(closest_name("NoSuchOption", names), "");
+  EXPECT_EQ(closest_name("", names), "");
+  EXPECT_EQ(closest_name("dtM", {}), "");
 }
 
 }  // namespace

@@ -15,6 +15,27 @@ std::vector<std::string> to_strings(const std::vector<std::string_view>& fields)
   return {fields.begin(), fields.end()};
 }
 
+// The fields of a row: separated by commas when it has any (CSV, blanks around the commas
+// allowed, one trailing comma ignored), else by white space. Throws InputError for an empty field
+// between commas (a missing value would shift the columns).
+std::vector<std::string_view> row_fields(std::string_view row, const SourceLocation& where) {
+  if (row.find(',') == std::string_view::npos) return detail::split_fields(row);
+  std::vector<std::string_view> fields;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = row.find(',', begin);
+    const std::string_view field = detail::trim(row.substr(begin, comma - begin));
+    const bool last = comma == std::string_view::npos;
+    if (field.empty() && !(last && !fields.empty())) {
+      throw InputError(where, fmt::format("empty field {} between commas", fields.size() + 1));
+    }
+    if (!field.empty()) fields.push_back(field);
+    if (last) break;
+    begin = comma + 1;
+  }
+  return fields;
+}
+
 }  // namespace
 
 MotionSeries parse_motion_table(std::string_view text, const std::string& name) {
@@ -38,12 +59,12 @@ MotionSeries parse_motion_table(std::string_view text, const std::string& name) 
     if (t.front() == '#') {
       if (columns == 0 && !comment_names) {
         const std::size_t body = t.find_first_not_of('#');
-        comment_names = to_strings(detail::split_fields(
-            body == std::string_view::npos ? std::string_view() : t.substr(body)));
+        comment_names = to_strings(row_fields(
+            body == std::string_view::npos ? std::string_view() : t.substr(body), at(line.number)));
       }
       continue;
     }
-    const auto fields = detail::split_fields(t);
+    const auto fields = row_fields(t, at(line.number));
     double first = 0.0;
     if (columns == 0 &&
         detail::parse_number(fields.front(), first) == detail::NumberStatus::NotNumber) {

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <functional>
 #include <numbers>
+#include <optional>
+#include <string_view>
 
 #include "moorsim/driver.hpp"
 
@@ -52,8 +54,21 @@ struct NodeFile {
   TimeSeriesWriter writer;
 };
 
+// Warnings for the node outputs moorsim does not write (a letter other than p, v, t).
+void node_output_warnings(const System& s, std::vector<std::string>& warnings) {
+  for (const Line& line : s.lines) {
+    if (line.node_outputs == "-") continue;
+    for (const char c : line.node_outputs) {
+      if (c != 'p' && c != 'v' && c != 't') {
+        warnings.push_back(
+            fmt::format("line {}: node output '{}' is not supported; it is left out", line.id, c));
+      }
+    }
+  }
+}
+
 std::vector<NodeFile> open_node_files(const DynamicModel& model, const std::string& root,
-                                      OutputFormat format, std::vector<std::string>& warnings) {
+                                      OutputFormat format) {
   std::vector<NodeFile> files;
   const System& s = model.system();
   for (std::size_t l = 0; l < s.lines.size(); ++l) {
@@ -77,10 +92,7 @@ std::vector<NodeFile> open_node_files(const DynamicModel& model, const std::stri
           names.push_back(fmt::format("Seg{}Te", i));
           units.push_back("(N)");
         }
-      } else {
-        warnings.push_back(fmt::format("line {}: node output '{}' is not supported; it is left out",
-                                       s.lines[l].id, c));
-      }
+      }  // other letters: node_output_warnings
     }
     if (names.empty()) continue;
     const std::string path = fmt::format("{}.Line{}.{}", root, s.lines[l].id,
@@ -131,14 +143,75 @@ void write_snapshot(const DynamicModel& model, const DynamicState& st, const fs:
   pvd.add(st.time, name);
 }
 
+// A jolt below this share of a line's tension at the start is left unremarked: it is of the order
+// of the start's own mismatch (the catenary shapes are not the lumped-mass equilibrium), and the
+// reference driver's smoothed OC4 motion (7.7 kN on a 1.4 MN line, 0.5 %) stays below it.
+constexpr double kJoltShare = 0.01;
+// Speeds below this are round-off in a motion table written at rest.
+constexpr double kRestSpeed = 1e-6;  // m/s
+
+// The warning when the coupled points already move at the start (`next`: the kinematics one
+// coupling step in), while the run starts with every line at rest (`start`, evaluated): the lines
+// are jolted. The jolt of a line is the tension sqrt(EA m) v of an axial wave started by the speed
+// v of its end; the warning names the line whose jolt is the largest share of its tension at the
+// start, when that share is above kJoltShare.
+std::optional<std::string> start_jolt_warning(const DynamicModel& model, const DynamicState& start,
+                                              const CoupledKinematics& next, double t0,
+                                              std::string_view source, std::string_view ramp_hint) {
+  const System& s = model.system();
+  const std::vector<int>& coupled = model.coupled_points();
+  const std::vector<LineStretch> lines = model.line_stretch(start);
+  double worst_share = 0.0, jolt = 0.0, speed = 0.0;
+  int line_id = -1, point_id = -1;
+  for (std::size_t k = 0; k < coupled.size() && k < next.velocities.size(); ++k) {
+    const double v = next.velocities[k].norm();
+    if (!(v > kRestSpeed)) continue;
+    for (std::size_t l = 0; l < s.lines.size(); ++l) {
+      const DynamicModel::LineData& d = model.lines()[l];
+      if (d.anchor != coupled[k] && d.fairlead != coupled[k]) continue;
+      const double t = std::sqrt(d.ea * d.mass_per_length) * v;
+      const double share = t / std::max(lines[l].max_tension, 1e-300);
+      if (share > worst_share) {
+        worst_share = share;
+        jolt = t;
+        speed = v;
+        line_id = s.lines[l].id;
+        point_id = s.points[static_cast<std::size_t>(coupled[k])].id;
+      }
+    }
+  }
+  if (!(worst_share > kJoltShare)) return std::nullopt;
+  return fmt::format(
+      "{}: the motion starts moving (point {} at {:.3g} m/s from t = {:g} s) while the lines start "
+      "at rest: the first steps jolt them (line {}: an axial jolt of about sqrt(EA m) v = {:.3g} "
+      "N, {:.3g} % of its tension); {}",
+      source, point_id, speed, t0, line_id, jolt, 100.0 * worst_share, ramp_hint);
+}
+
+// `largest` entry by entry the larger of itself and `now` (same lines, same order).
+void keep_largest(const std::vector<LineStretch>& now, std::vector<LineStretch>& largest) {
+  for (std::size_t l = 0; l < now.size() && l < largest.size(); ++l) {
+    LineStretch& m = largest[l];
+    m.stretched_length = std::max(m.stretched_length, now[l].stretched_length);
+    m.max_strain = std::max(m.max_strain, now[l].max_strain);
+    m.max_tension = std::max(m.max_tension, now[l].max_tension);
+    m.seabed_length = std::max(m.seabed_length, now[l].seabed_length);
+  }
+}
+
 // The common loop: the initial shapes and relaxation at `relax_at` (when given; else at the pose of
 // t0, at rest), the coupled points then set to their kinematics at t0, and `steps` coupling steps
 // from t0, writing a row whenever the time is a multiple of dt_out (every step when dt_out is 0).
+// `warnings`: those of the inputs (deck, driver), which begin the result's; `motion` names the
+// motion's file and `ramp_hint` ends the warning of a motion that starts moving (what the caller
+// offers against it).
 SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, double t0, int steps,
                           double dt_coupling, const std::string& output_path,
-                          const RunSettings& settings,
+                          const RunSettings& settings, std::vector<std::string> warnings,
+                          std::string_view motion, std::string_view ramp_hint,
                           const CoupledKinematics* relax_at = nullptr) {
   SimulationResult result;
+  result.warnings = std::move(warnings);
   const DynamicModel model(deck.system, deck.dynamics);
   const std::size_t nc = model.coupled_points().size();
   CoupledKinematics start;
@@ -152,6 +225,12 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   for (auto& v : start.velocities)
     v.setZero();
   DynamicState st = model.make_state(start, &result.initial);
+  CoupledKinematics first_step = start;  // sized as the coupled points
+  kinematics(t0 + dt_coupling, first_step);
+  if (const auto jolt = start_jolt_warning(model, st, first_step, t0, motion, ramp_hint))
+    result.warnings.push_back(*jolt);
+  node_output_warnings(deck.system, result.warnings);
+  if (settings.on_start) settings.on_start(result.warnings);
   const int straight = result.initial.lines_straight;
   if (deck.dynamics.initial_condition != InitialCondition::Catenary) {
     result.initial = model.initialize(st);
@@ -160,6 +239,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   if (relax_at) kinematics(t0, st.coupled);
   st.time = t0;
   model.evaluate(st);
+  result.lines = model.line_stretch(st);
   result.mooring_step = model.substep(dt_coupling);
   result.coupling_steps = steps;
 
@@ -179,8 +259,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   const std::string stem = output_path.empty() ? "moorsim" : fs::path(output_path).stem().string();
   std::vector<NodeFile> node_files;
   if (settings.node_files && !output_path.empty()) {
-    node_files =
-        open_node_files(model, (out_dir / stem).string(), settings.format, result.warnings);
+    node_files = open_node_files(model, (out_dir / stem).string(), settings.format);
   }
   if (!(settings.vtk_interval >= 0.0) || !std::isfinite(settings.vtk_interval)) {
     throw InputError(
@@ -236,8 +315,11 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     if (pvd && snapshot_due) {
       write_snapshot(model, st, settings.vtk_directory, stem, result.vtk_snapshots++, *pvd);
     }
+    keep_largest(model.line_stretch(st), result.lines);
     if (settings.progress) settings.progress(static_cast<double>(k) / steps);
   }
+  for (std::string& w : plausibility_warnings(deck.system, result.lines, "run"))
+    result.warnings.push_back(std::move(w));
   result.integrator = st.integrator;
   const std::size_t nrows = result.time.size();
   result.values.resize(static_cast<Eigen::Index>(nrows),
@@ -249,6 +331,21 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
     }
   }
   return result;
+}
+
+// `read()` (the reading of the file `path` that the driver names by `name` at its line `line`),
+// with a failure to open or read the file itself reported at the driver's line: "md_driver.inp:8:
+// MDInputFile 'x.dat': cannot open file".
+template <typename Read>
+auto read_named_file(const DriverFile& drv, int line, std::string_view name,
+                     const std::string& path, const Read& read) {
+  try {
+    return read();
+  } catch (const InputError& error) {
+    if (error.where().file != path || error.where().line != 0) throw;
+    throw InputError(SourceLocation{drv.path, line},
+                     fmt::format("{} '{}': {}", name, path, error.message()));
+  }
 }
 
 // The run's overrides of the deck's dynamics options (RunSettings::mooring_step and
@@ -268,7 +365,8 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
   read.depth = drv.depth;
   read.gravity = drv.gravity;
   read.water_density = drv.water_density;
-  Deck deck = read_deck(drv.deck_path, read);
+  Deck deck = read_named_file(drv, drv.deck_line, "MDInputFile", drv.deck_path,
+                              [&] { return read_deck(drv.deck_path, read); });
   apply_overrides(deck, settings);
   deck.dynamics.moordyn_straight_start = true;  // reproduce the reference driver's initial shapes
   std::vector<int> coupled;
@@ -288,7 +386,8 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
   double tmax = drv.tmax;
   PositionsAt positions;
   if (drv.inputs_mode == InputsMode::TimeSeries) {
-    const MotionSeries motion = read_motion_file(drv.inputs_path);
+    const MotionSeries motion = read_named_file(drv, drv.inputs_line, "InputsFile", drv.inputs_path,
+                                                [&] { return read_motion_file(drv.inputs_path); });
     if (motion.values.cols() != static_cast<Eigen::Index>(3 * coupled.size())) {
       throw InputError(
           SourceLocation{drv.inputs_path, 0},
@@ -348,11 +447,13 @@ SimulationResult run_driver(const std::string& driver_path, const RunSettings& s
     };
     relax_at = &placed;
   }
-  SimulationResult r =
-      run_core(deck, kinematics, 0.0, steps, dtc, drv.output_path(), settings, relax_at);
-  r.warnings.insert(r.warnings.begin(), drv.warnings.begin(), drv.warnings.end());
-  r.warnings.insert(r.warnings.begin(), deck.system.warnings.begin(), deck.system.warnings.end());
-  return r;
+  std::vector<std::string> warnings = deck.system.warnings;
+  warnings.insert(warnings.end(), drv.warnings.begin(), drv.warnings.end());
+  return run_core(deck, kinematics, 0.0, steps, dtc, drv.output_path(), settings,
+                  std::move(warnings), drv.inputs_path,
+                  "the driver has no build-up ramp: `simulate` the deck with the InputsFile as its "
+                  "motion and a ramp (ramp_duration) to blend it in",
+                  relax_at);
 }
 
 SimulationResult simulate_deck(const std::string& deck_path, const SimulateSettings& s,
@@ -433,9 +534,11 @@ SimulationResult simulate_deck(const std::string& deck_path, const SimulateSetti
                                                                 CoupledKinematics& k) mutable {
     kinematics_at(positions, orientation, t, dtc, nc, k, before, after);
   };
-  SimulationResult r = run_core(deck, kinematics, t0, steps, s.dt_coupling, s.output_path, run);
-  r.warnings.insert(r.warnings.begin(), deck.system.warnings.begin(), deck.system.warnings.end());
-  return r;
+  return run_core(deck, kinematics, t0, steps, s.dt_coupling, s.output_path, run,
+                  deck.system.warnings, s.motion_path,
+                  s.ramp_duration > 0.0
+                      ? "a longer build-up ramp (ramp_duration) blends it in more gently"
+                      : "blend the motion in with a build-up ramp (ramp_duration)");
 }
 
 }  // namespace moorsim

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <ios>
 #include <iterator>
+
+#include "moorsim/io.hpp"
 
 namespace moorsim::detail {
 namespace {
@@ -121,6 +124,11 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && is_space(s.back()))
     s.remove_suffix(1);
   return s;
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& names) {
+  const std::string match = closest_name(word, names);
+  return match.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", match);
 }
 
 bool iequals(std::string_view a, std::string_view b) {
@@ -303,3 +311,42 @@ std::string detect_deck_format(std::string_view text) {
 }
 
 }  // namespace moorsim::detail
+
+namespace moorsim {
+
+std::string closest_name(std::string_view word, const std::vector<std::string>& names) {
+  // Edits a misspelling may have: 1 for short words, up to 2 for long ones.
+  const std::size_t allowed = std::min<std::size_t>(2, std::max<std::size_t>(1, word.size() / 3));
+  const auto same = [](char a, char b) { return detail::iequals({&a, 1}, {&b, 1}); };
+  std::string best;
+  std::size_t best_distance = allowed + 1;
+  std::vector<std::size_t> d;  // (word.size() + 1) x (name.size() + 1), row-major
+  for (const std::string& name : names) {
+    // Optimal string alignment distance: insertions, deletions, substitutions and transpositions
+    // of adjacent characters ("depht" is 1 from "depth").
+    const std::size_t m = word.size(), n = name.size(), w = n + 1;
+    d.assign((m + 1) * w, 0);
+    for (std::size_t i = 0; i <= m; ++i)
+      d[i * w] = i;
+    for (std::size_t j = 0; j <= n; ++j)
+      d[j] = j;
+    for (std::size_t i = 1; i <= m; ++i) {
+      for (std::size_t j = 1; j <= n; ++j) {
+        const std::size_t cost = same(word[i - 1], name[j - 1]) ? 0 : 1;
+        std::size_t v =
+            std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1, d[(i - 1) * w + j - 1] + cost});
+        if (i > 1 && j > 1 && same(word[i - 1], name[j - 2]) && same(word[i - 2], name[j - 1]))
+          v = std::min(v, d[(i - 2) * w + j - 2] + 1);
+        d[i * w + j] = v;
+      }
+    }
+    const std::size_t distance = d[m * w + n];
+    if (distance < best_distance && distance < word.size()) {
+      best_distance = distance;
+      best = name;
+    }
+  }
+  return best;
+}
+
+}  // namespace moorsim

@@ -74,6 +74,10 @@ double require_number(std::string_view token, const SourceLocation& where, std::
 /// '<token>'").
 int require_integer(std::string_view token, const SourceLocation& where, std::string_view column);
 
+/// " (did you mean 'NAME'?)" with the closest_name() of `word` among `names`, or "" when none is
+/// close.
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& names);
+
 /// "file:line: message" (or "file: message" when the line is unknown), the form of
 /// System::warnings.
 std::string located(const SourceLocation& where, std::string_view message);

@@ -263,4 +263,57 @@ int System::point_index(int id) const {
   return -1;
 }
 
+std::vector<std::string> line_type_warnings(const System& system,
+                                            const PlausibilityLimits& limits) {
+  std::vector<std::string> warnings;
+  for (const LineType& type : system.line_types) {
+    const double area = std::numbers::pi * type.diameter * type.diameter / 4.0;
+    if (!(area > 0.0)) continue;
+    const double density = type.mass_per_length / area;
+    if (density > limits.max_line_density) {
+      const std::string where = type.source.file.empty() ? "" : type.source.str() + ": ";
+      warnings.push_back(fmt::format(
+          "{}line type '{}': mass per length {:.4g} kg/m over a diameter of {:.4g} m is a "
+          "density of {:.3g} kg/m^3, above {:.3g} (steel 7850, chain by its nominal diameter "
+          "about 25000): is the mass given in t/m instead of kg/m?",
+          where, type.name, type.mass_per_length, type.diameter, density, limits.max_line_density));
+    }
+  }
+  return warnings;
+}
+
+std::vector<std::string> plausibility_warnings(const System& system,
+                                               const std::vector<LineStretch>& lines,
+                                               const std::string& context,
+                                               const PlausibilityLimits& limits) {
+  std::vector<std::string> warnings;
+  const std::string prefix = context.empty() ? std::string() : context + ": ";
+  for (const LineStretch& figures : lines) {
+    const auto line = std::find_if(system.lines.begin(), system.lines.end(),
+                                   [&](const Line& l) { return l.id == figures.id; });
+    if (line == system.lines.end()) continue;
+    const LineType& type = system.line_types[static_cast<std::size_t>(line->type)];
+    if (type.tension_curve.empty() && !line->linear_spring &&
+        figures.max_strain > limits.max_strain) {
+      warnings.push_back(fmt::format(
+          "{}line {}: largest strain {:.3g} % (stretched to {:.6g} m from {:.6g} m, tension "
+          "{:.4g} N, EA {:.4g} N), above {:.3g} %: is EA given in kN instead of N, or the line "
+          "too short for its span?",
+          prefix, figures.id, 100.0 * figures.max_strain, figures.stretched_length,
+          figures.unstretched_length, figures.max_tension, type.axial_stiffness,
+          100.0 * limits.max_strain));
+    }
+    if (figures.unstretched_length > 0.0 &&
+        figures.seabed_length > limits.max_seabed_share * figures.unstretched_length) {
+      warnings.push_back(fmt::format(
+          "{}line {}: {:.6g} m of its {:.6g} m rest on the seabed ({:.3g} %, above {:.3g} %): "
+          "is the line much longer than its span needs, its weight too large or EA too small?",
+          prefix, figures.id, figures.seabed_length, figures.unstretched_length,
+          100.0 * figures.seabed_length / figures.unstretched_length,
+          100.0 * limits.max_seabed_share));
+    }
+  }
+  return warnings;
+}
+
 }  // namespace moorsim

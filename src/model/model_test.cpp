@@ -112,5 +112,55 @@ TEST(Model, AppliedForce) {
   EXPECT_DOUBLE_EQ(f.z(), 3.0 + (1025.0 * 2.0 - 1000.0) * 9.80665);
 }
 
+// The figures of one line of two_point_system() (450 m).
+LineStretch figures(double strain, double seabed) {
+  return {.id = 1,
+          .unstretched_length = 450.0,
+          .stretched_length = 450.0 * (1.0 + strain),
+          .max_strain = strain,
+          .max_tension = 1e9 * strain,
+          .seabed_length = seabed};
+}
+
+TEST(Plausibility, StrainAboveTheLimitWarnsWithTheFigures) {
+  const System s = two_point_system();
+  EXPECT_TRUE(plausibility_warnings(s, {figures(0.049, 0.0)}, "statics").empty());
+  const auto w = plausibility_warnings(s, {figures(0.4, 0.0)}, "statics");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("statics: line 1: largest strain 40 % (stretched to 630 m from 450 m", 0),
+            0u)
+      << w[0];
+  EXPECT_NE(w[0].find("EA given in kN"), std::string::npos) << w[0];
+}
+
+TEST(Plausibility, LinesWithATensionCurveOrSpringsAreNotCheckedForStrain) {
+  System s = two_point_system();
+  s.line_types[0].tension_curve = {{0.0, 0.0}, {0.5, 1e8}};
+  EXPECT_TRUE(plausibility_warnings(s, {figures(0.4, 0.0)}, "run").empty());
+  s = two_point_system();
+  s.lines[0].linear_spring = true;
+  EXPECT_TRUE(plausibility_warnings(s, {figures(0.4, 0.0)}, "run").empty());
+}
+
+TEST(Plausibility, LineNearlyAllOnTheSeabedWarns) {
+  const System s = two_point_system();
+  EXPECT_TRUE(plausibility_warnings(s, {figures(0.001, 0.95 * 450.0)}, "").empty());
+  const auto w = plausibility_warnings(s, {figures(0.001, 0.99 * 450.0)}, "");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("line 1: 445.5 m of its 450 m rest on the seabed (99 %", 0), 0u) << w[0];
+}
+
+TEST(Plausibility, MassPerLengthInTonnesWarnsAtTheLineType) {
+  System s = two_point_system();
+  s.line_types[0].source = {"deck.dat", 7};
+  EXPECT_TRUE(line_type_warnings(s).empty());  // 50 kg/m over 0.1 m: 6366 kg/m^3
+  s.line_types[0].mass_per_length = 50e3;
+  const auto w = line_type_warnings(s);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("deck.dat:7: line type 'chain': mass per length 5e+04 kg/m", 0), 0u) << w[0];
+  s.line_types[0].diameter = 0.0;  // no diameter: nothing to compare with
+  EXPECT_TRUE(line_type_warnings(s).empty());
+}
+
 }  // namespace
 }  // namespace moorsim

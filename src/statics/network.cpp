@@ -44,9 +44,8 @@ void StaticsOptions::validate() const {
 
 namespace detail {
 
-void evaluate_line(const System& system, int index, const Eigen::Vector3d& ra,
-                   const Eigen::Vector3d& rb, const CatenaryOptions& options, LineStatics& out,
-                   Eigen::Matrix3d* blocks) {
+CatenaryProblem line_problem(const System& system, int index, const Eigen::Vector3d& ra,
+                             const Eigen::Vector3d& rb, Eigen::Vector3d& horizontal_direction) {
   const Line& line = system.lines[static_cast<std::size_t>(index)];
   const LineType& type = system.line_types[static_cast<std::size_t>(line.type)];
   const Environment& env = system.environment;
@@ -66,12 +65,21 @@ void evaluate_line(const System& system, int index, const Eigen::Vector3d& ra,
                            ? std::numeric_limits<double>::infinity()
                            : std::max(ra.z() - env.seabed_height(ra.x(), ra.y()), 0.0);
   if (xf > 1e-12 * line.unstretched_length) {
-    out.horizontal_direction = {d.x() / xf, d.y() / xf, 0.0};
+    horizontal_direction = {d.x() / xf, d.y() / xf, 0.0};
   }  // else: keep the previous direction (a vertical line has none of its own)
-  // A sloped seabed: its rise along the line's heading (the blocks below treat this angle as
+  // A sloped seabed: its rise along the line's heading (evaluate_line's blocks treat this angle as
   // constant).
   p.seabed_slope =
-      std::atan(env.seabed_slope_at(ra.x(), ra.y()).dot(out.horizontal_direction.head<2>()));
+      std::atan(env.seabed_slope_at(ra.x(), ra.y()).dot(horizontal_direction.head<2>()));
+  return p;
+}
+
+void evaluate_line(const System& system, int index, const Eigen::Vector3d& ra,
+                   const Eigen::Vector3d& rb, const CatenaryOptions& options, LineStatics& out,
+                   Eigen::Matrix3d* blocks) {
+  const Line& line = system.lines[static_cast<std::size_t>(index)];
+  const CatenaryProblem p = line_problem(system, index, ra, rb, out.horizontal_direction);
+  const double xf = p.horizontal_span;
   const bool warm = out.catenary.status == SolverStatus::Converged;
   const Eigen::Vector3d guess = out.catenary.unknowns;
   out.catenary = solve_catenary(p, options, warm ? &guess : nullptr);
@@ -399,6 +407,43 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
   }
   detail::finish(system, state);
   return sum;
+}
+
+std::vector<LineStretch> line_stretch(const System& system, const StaticsState& state) {
+  // Samples of each line's tension: the trapezoid rule on 200 pieces integrates the stretch T/EA
+  // of a catenary to about 1e-6 of itself.
+  constexpr int kSamples = 201;
+  std::vector<LineStretch> out;
+  for (std::size_t l = 0; l < system.lines.size() && l < state.lines.size(); ++l) {
+    const Line& line = system.lines[l];
+    const LineStatics& s = state.lines[l];
+    const double ea = system.line_types[static_cast<std::size_t>(line.type)].axial_stiffness;
+    LineStretch r;
+    r.id = line.id;
+    r.unstretched_length = line.unstretched_length;
+    r.stretched_length = line.unstretched_length;
+    if (!s.catenary.converged()) {
+      r.stretched_length = r.max_strain = r.max_tension = r.seabed_length =
+          std::numeric_limits<double>::quiet_NaN();
+      out.push_back(r);
+      continue;
+    }
+    Eigen::Vector3d direction = s.horizontal_direction;
+    const CatenaryProblem p = detail::line_problem(system, static_cast<int>(l), s.anchor_position,
+                                                   s.fairlead_position, direction);
+    const auto profile = catenary_profile(p, s.catenary, kSamples);
+    for (std::size_t k = 0; k < profile.size(); ++k) {
+      r.max_tension = std::max(r.max_tension, profile[k].tension);
+      if (k > 0) {
+        const double ds = profile[k].arc_length - profile[k - 1].arc_length;
+        r.stretched_length += 0.5 * (profile[k].tension + profile[k - 1].tension) / ea * ds;
+      }
+    }
+    r.max_strain = r.max_tension / ea;
+    r.seabed_length = s.catenary.seabed_length;
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace moorsim

@@ -200,5 +200,46 @@ TEST(Network, RejectsForeignStateAndBadPose) {
   EXPECT_THROW(solve_statics(s, bad, ok), InputError);
 }
 
+TEST(Network, LineStretchOfAWeightlessLineIsItsSpan) {
+  // A neutrally buoyant line is straight: tension EA (span / L - 1) all along, stretched to the
+  // span.
+  System s = oc3();
+  LineType& t = s.line_types[0];
+  t.mass_per_length = s.environment.water_density * std::numbers::pi * t.diameter * t.diameter / 4;
+  StaticsState state = make_statics_state(s);
+  ASSERT_TRUE(solve_statics(s, Pose{}, state).converged());
+  const std::vector<LineStretch> stretch = line_stretch(s, state);
+  ASSERT_EQ(stretch.size(), s.lines.size());
+  for (std::size_t l = 0; l < s.lines.size(); ++l) {
+    const double span = (state.lines[l].fairlead_position - state.lines[l].anchor_position).norm();
+    const double length = s.lines[l].unstretched_length;
+    if (span <= length) continue;  // slack: not this test's case
+    EXPECT_NEAR(stretch[l].stretched_length, span, 1e-6 * span);
+    EXPECT_NEAR(stretch[l].max_strain, span / length - 1.0, 1e-9);
+    EXPECT_EQ(stretch[l].seabed_length, 0.0);
+  }
+}
+
+TEST(Network, LineStretchOfTheOc3Catenary) {
+  // OC3: the largest tension is the fairlead's, and the stretch lies between that of the anchor
+  // tension and that of the fairlead tension over the whole length.
+  const System s = oc3();
+  StaticsState state = make_statics_state(s);
+  ASSERT_TRUE(solve_statics(s, Pose{}, state).converged());
+  const std::vector<LineStretch> stretch = line_stretch(s, state);
+  const double ea = s.line_types[0].axial_stiffness;
+  for (std::size_t l = 0; l < s.lines.size(); ++l) {
+    const LineStatics& line = state.lines[l];
+    const double length = s.lines[l].unstretched_length;
+    EXPECT_EQ(stretch[l].id, s.lines[l].id);
+    EXPECT_NEAR(stretch[l].max_tension, line.force_on_fairlead.norm(),
+                1e-9 * line.force_on_fairlead.norm());
+    EXPECT_NEAR(stretch[l].max_strain, stretch[l].max_tension / ea, 1e-15);
+    EXPECT_GT(stretch[l].stretched_length - length, length * line.force_on_anchor.norm() / ea);
+    EXPECT_LT(stretch[l].stretched_length - length, length * stretch[l].max_strain);
+    EXPECT_EQ(stretch[l].seabed_length, line.catenary.seabed_length);
+  }
+}
+
 }  // namespace
 }  // namespace moorsim

@@ -33,3 +33,9 @@ set_tests_properties(cli_modes PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli
 add_test(NAME cli_reliability
          COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_reliability.py -p no:cacheprovider)
 set_tests_properties(cli_reliability PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")
+
+# Warnings as a user meets them: before the analysis, --strict, "did you mean", stretch and plausibility, a motion
+# that starts moving, driver and CSV motion messages (issue 17; a few seconds).
+add_test(NAME cli_warnings
+         COMMAND ${MOORSIM_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_warnings.py -p no:cacheprovider)
+set_tests_properties(cli_warnings PROPERTIES LABELS cli ENVIRONMENT "${_moorsim_cli_env}")

@@ -515,7 +515,8 @@ def test_simulate_diverging_exit_3(exe, oc3_deck, tmp_path):
     deck = big_dtm_deck(oc3_deck, tmp_path)
     proc = run(exe, "simulate", deck, "--tmax", 1, "--dt-coupling", 0.01, "--out", tmp_path / "out")
     assert proc.returncode == EXIT_DIVERGED, describe(proc)
-    assert proc.stderr.startswith("moorsim: error: "), describe(proc)
+    # The deck's warnings come first, before the run starts; the error ends the output.
+    assert proc.stderr.splitlines()[-1].startswith("moorsim: error: "), describe(proc)
     assert "largest stable step" in proc.stderr, describe(proc)
     assert re.search(r"line \d+ node \d+ at t = ", proc.stderr), describe(proc)
     assert "no output rows were written" in proc.stderr, describe(proc)

@@ -368,7 +368,7 @@ def test_deck_without_depth(exe, validation):
         (["--depth", -5], "--depth"),
         (["--gravity", 0], "--gravity"),
         (["--density", -1], "--density"),
-        (["--offset", 1, 0, 0, 0, 0, 0], "--offset"),
+        (["--offset", 1, 0, 0], "--offset"),
     ],
     ids=lambda v: " ".join(map(str, v)) if isinstance(v, list) else None,
 )
@@ -379,3 +379,36 @@ def test_bad_options(exe, oc3_deck, args, needle):
 def test_bad_command_line(exe, oc3_deck):
     assert_bad_input(run(exe, "equilibrium"))  # no deck
     assert_bad_input(run(exe, "equilibrium", oc3_deck, oc3_deck))  # two decks
+
+
+# --- --offset: the vessel displaced, as `moorsim statics --offset` ---------------------------------------------
+
+
+@pytest.mark.parametrize("offset", [[10, 0, 0, 0, 0, 0], [0, 0, 0, 0, 5, 0]], ids=["surge 10 m", "pitch 5 deg"])
+def test_offset_matches_statics(exe, oc3_deck, offset):
+    """The fairlead tensions at an offset agree with the quasi-static ones at the same offset (both read the angles in
+    degrees), and differ from those at zero offset by far more than the tolerance."""
+    moved = equilibrium_json(exe, oc3_deck, "--offset", *offset)
+    at_rest = equilibrium_json(exe, oc3_deck)
+    proc = run(exe, "statics", oc3_deck, "--json", "--offset", *offset)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    statics = json.loads(proc.stdout)
+    for line, rest, quasi in zip(moved["lines"], at_rest["lines"], statics["lines"]):
+        assert line["fairlead"]["T"] == pytest.approx(quasi["fairlead"]["T"], rel=OC3_FAIRLEAD_T_RTOL), line["id"]
+    moved_most = max(abs(a["fairlead"]["T"] / b["fairlead"]["T"] - 1) for a, b in zip(moved["lines"], at_rest["lines"]))
+    assert moved_most > 10 * OC3_FAIRLEAD_T_RTOL
+    # The vessel load's moment is taken about the displaced reference point, as statics takes it.
+    assert moved["vessel_load"][5] == pytest.approx(statics["vessel_load"][5], rel=2e-2, abs=1e3)
+
+
+def test_stretch_figures(exe, oc3_deck):
+    """Per line: the stretched length is the unstretched one plus the stretch, the largest strain that of the largest
+    tension T/EA (OC3: EA 384.243 MN); a plausible deck gives no warning."""
+    result = equilibrium_json(exe, oc3_deck)
+    assert result["warnings"] == []
+    for line in result["lines"]:
+        strain = line["max_strain"]
+        assert 0 < strain < 0.01
+        # The largest segment tension is at the fairlead end: within the lumped-mass discretization of it.
+        assert strain == pytest.approx(line["fairlead"]["T"] / 384.243e6, rel=2e-2)
+        assert OC3_LINE_LENGTH < line["stretched_length"] < OC3_LINE_LENGTH * (1 + strain)

@@ -30,6 +30,9 @@ EXIT_BAD_INPUT = 2
 OC3_K11_QUASI_STATIC = 41181.13  # N/m, REFERENCE.md
 OC3_K22_QUASI_STATIC = 41181.15  # N/m, REFERENCE.md
 STIFFNESS_RTOL = 1e-2  # issue #6
+# Lumped mass (N = 40) against the catenary at surge 10 m, where line 1's touchdown moves between nodes: 1.5 % at
+# N = 40, 1.0 % at N = 80 (2026-12-21); the offset itself moves K11 by 12 %.
+OFFSET_STIFFNESS_RTOL = 3e-2
 FREQUENCY_RTOL = 1e-2  # issue #6
 # Lines 2 and 3 of OC3 mirror each other; line 1 differs from them by the rounding of the deck's coordinates.
 MIRROR_RTOL = 1e-3
@@ -264,3 +267,16 @@ def test_too_many_dofs(exe, oc3_deck):
     dofs = 3 * 3 * (2000 - 1) + 3 * 3  # interior nodes of 3 lines, 3 vessel points
     assert_bad_input(run(exe, "modes", oc3_deck, "--segments", 2000), f"{dofs} degrees of freedom",
                      "dense limit of 3000")
+
+
+def test_offset_moves_the_equilibrium(exe, oc3_deck):
+    """--offset as statics takes it: surge 10 m changes the surge stiffness (K11 at the offset within OFFSET_STIFFNESS_RTOL of
+    the quasi-static K11 there), and the report names the offset."""
+    proc = run(exe, "statics", oc3_deck, "--json", "--stiffness", "--offset", 10, 0, 0, 0, 0, 0)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    k11_statics = json.loads(proc.stdout)["stiffness"][0][0]
+    assert abs(k11_statics / OC3_K11_QUASI_STATIC - 1) > 3 * OFFSET_STIFFNESS_RTOL  # the offset matters
+    moved = modes_json(exe, oc3_deck, "--segments", 40, "--count", 2, "--offset", 10, 0, 0, 0, 0, 0)
+    assert moved["vessel_stiffness"][0][0] == pytest.approx(k11_statics, rel=OFFSET_STIFFNESS_RTOL)
+    text = run(exe, "modes", oc3_deck, "--count", 1, "--offset", 10, 0, 0, 0, 0, 0).stdout
+    assert "vessel offset (surge 10 m" in text

@@ -68,7 +68,8 @@ def read_rows(path, fmt):
 def check_partial_output(proc, dt_coupling, fmt):
     """The diagnostic, and the file it names: header plus one row per coupling step up to the failure."""
     assert proc.returncode == EXIT_DIVERGED, describe(proc)
-    assert proc.stderr.startswith("moorsim: error: "), describe(proc)
+    # The deck's warnings come first, before the run starts; the error ends the output.
+    assert proc.stderr.splitlines()[-1].startswith("moorsim: error: "), describe(proc)
     match = DIAGNOSTIC.search(proc.stderr.strip())
     assert match, describe(proc)
     line, node, t_fail, step, stable = (int(match[1]), int(match[2]), float(match[3]), float(match[4]),
