@@ -274,8 +274,9 @@ class DynamicModel {
   double channel_value(const DynamicState& state, const OutputChannel& channel) const;
 
   /// Per line, from the last evaluation of `state`: the stretched length (the sum of the segment
-  /// lengths), the largest segment strain and tension, and the unstretched length of the segments
-  /// whose both nodes touch the seabed (LineStretch). Check them with plausibility_warnings().
+  /// lengths, a slack segment counting its unstretched length), the largest segment strain and
+  /// tension, and the unstretched length of the segments whose both nodes touch the seabed
+  /// (LineStretch). Check them with plausibility_warnings().
   std::vector<LineStretch> line_stretch(const DynamicState& state) const;
 
   /// Per-line precomputed data (public for tests and benchmarks; see docs/theory.md).

@@ -15,7 +15,9 @@
  *   anchor end) to N (end B, the fairlead end) for a line of N segments. A non-finite number in
  *   any input gives MOORSIM_ERROR_INPUT.
  * - Units and frames are SI and the world frame of the library (z up, still water at z = 0,
- *   seabed at z = -depth); angles in rad. Vectors are passed as consecutive doubles (x, y, z).
+ *   seabed at z = -depth); angles in RADIANS (the command-line tool's --offset and the Python
+ *   bindings' offsets take degrees; convert with deg * pi / 180). Vectors are passed as
+ *   consecutive doubles (x, y, z).
  *   "Coupled points" are the deck's vessel points (MoorDyn's Vessel/Coupled), in deck order;
  *   arrays over them hold 3 doubles per point (9 for rotation matrices, row by row).
  */
@@ -132,7 +134,8 @@ MOORSIM_C_API int moorsim_system_depth(const moorsim_system* system, double* dep
 /* ---- Quasi-static analysis ------------------------------------------------------------------ */
 
 /** Solves the multisegmented quasi-static network for the vessel offset (surge, sway, heave in m;
- * roll, pitch, yaw in rad, R = Rz(yaw) Ry(pitch) Rx(roll)), warm-started from the last solution.
+ * roll, pitch, yaw in RADIANS, not the degrees of `moorsim statics --offset` and Python's offset;
+ * R = Rz(yaw) Ry(pitch) Rx(roll)), warm-started from the last solution.
  * MOORSIM_ERROR_SOLVER when it does not converge (the message says why). */
 MOORSIM_C_API int moorsim_statics_solve(moorsim_system* system, const double offset[6]);
 

@@ -1074,7 +1074,8 @@ std::vector<LineStretch> DynamicModel::line_stretch(const DynamicState& state) c
     s.stretched_length = 0.0;
     for (std::size_t k = 0; k + 1 < r.size(); ++k) {
       const double length = (r[k + 1] - r[k]).norm();
-      s.stretched_length += length;
+      // A slack segment, shorter than its unstretched length, is folded between its nodes.
+      s.stretched_length += std::max(length, d.segment_length);
       s.max_strain = std::max(s.max_strain, length / d.segment_length - 1.0);
       if (on_seabed(r[k]) && on_seabed(r[k + 1])) s.seabed_length += d.segment_length;
     }
