@@ -78,6 +78,27 @@ EndForce end_force(const Eigen::Vector3d& force) {
   return {std::hypot(force.x(), force.y()), force.z(), force.norm()};
 }
 
+std::vector<std::string> line_cells(int id, const Eigen::Vector3d& fairlead_force,
+                                    const Eigen::Vector3d& anchor_force, double seabed_length) {
+  const EndForce fair = end_force(fairlead_force);
+  const EndForce anch = end_force(anchor_force);
+  return {fmt::format("{}", id),
+          number_text(fair.horizontal, kTextDigits),
+          number_text(fair.vertical, kTextDigits),
+          number_text(fair.total, kTextDigits),
+          number_text(anch.horizontal, kTextDigits),
+          number_text(anch.vertical, kTextDigits),
+          number_text(anch.total, kTextDigits),
+          number_text(seabed_length, kTextDigits)};
+}
+
+std::string offset_text(const Vector6d& q, int digits) {
+  return fmt::format("surge {} m, sway {} m, heave {} m, roll {} deg, pitch {} deg, yaw {} deg",
+                     number_text(q[0], digits), number_text(q[1], digits),
+                     number_text(q[2], digits), number_text(q[3], digits),
+                     number_text(q[4], digits), number_text(q[5], digits));
+}
+
 std::vector<std::string> stretch_cells(const LineStretch& stretch) {
   return {number_text(stretch.stretched_length, kTextDigits),
           number_text(100.0 * stretch.max_strain, kTextDigits)};

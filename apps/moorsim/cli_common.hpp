@@ -60,6 +60,15 @@ EndForce end_force(const Eigen::Vector3d& force);
 
 class JsonWriter;
 
+/// The first cells of a row of the line tables: the line's id, H, V, T of the force on its fairlead
+/// (end B) and on its anchor (end A), and its length on the seabed (m), with kTextDigits digits.
+std::vector<std::string> line_cells(int id, const Eigen::Vector3d& fairlead_force,
+                                    const Eigen::Vector3d& anchor_force, double seabed_length);
+
+/// "surge X m, sway Y m, heave Z m, roll R deg, pitch P deg, yaw W deg" of --offset's 6 numbers,
+/// with `digits` significant digits.
+std::string offset_text(const Vector6d& offset, int digits);
+
 /// The cells the line tables add for a line's stretch: the stretched length (m) and the largest
 /// strain (%), with kTextDigits significant digits.
 std::vector<std::string> stretch_cells(const LineStretch& stretch);

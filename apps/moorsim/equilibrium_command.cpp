@@ -135,12 +135,8 @@ std::string text_report(const EquilibriumResult& result) {
                      number_text(env.depth, kTextDigits), number_text(env.gravity, kTextDigits),
                      number_text(env.water_density, kTextDigits));
   const Vector6d& q = result.offset;
-  out += fmt::format(
-      "model: lumped mass, coupled points at the vessel offset: surge {} m, sway {} m, heave {} m, "
-      "roll {} deg, pitch {} deg, yaw {} deg\n",
-      number_text(q[0], kTextDigits), number_text(q[1], kTextDigits),
-      number_text(q[2], kTextDigits), number_text(q[3], kTextDigits),
-      number_text(q[4], kTextDigits), number_text(q[5], kTextDigits));
+  out += fmt::format("model: lumped mass, coupled points at the vessel offset: {}\n",
+                     offset_text(q, kTextDigits));
   out += status_line(result.summary);
   out += "\n\n";
 
@@ -153,17 +149,9 @@ std::string text_report(const EquilibriumResult& result) {
   headers.insert(headers.end(), kStretchHeaders.begin(), kStretchHeaders.end());
   Table lines(std::move(headers));
   for (const LineResult& line : result.lines) {
-    const EndForce fair = end_force(line.fairlead_force);
-    const EndForce anch = end_force(line.anchor_force);
-    std::vector<std::string> row = {fmt::format("{}", line.id),
-                                    number_text(fair.horizontal, kTextDigits),
-                                    number_text(fair.vertical, kTextDigits),
-                                    number_text(fair.total, kTextDigits),
-                                    number_text(anch.horizontal, kTextDigits),
-                                    number_text(anch.vertical, kTextDigits),
-                                    number_text(anch.total, kTextDigits),
-                                    number_text(line.stretch.seabed_length, kTextDigits),
-                                    fmt::format("{}", line.segments)};
+    std::vector<std::string> row =
+        line_cells(line.id, line.fairlead_force, line.anchor_force, line.stretch.seabed_length);
+    row.push_back(fmt::format("{}", line.segments));
     for (std::string& cell : stretch_cells(line.stretch))
       row.push_back(std::move(cell));
     lines.add_row(std::move(row));

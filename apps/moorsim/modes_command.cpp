@@ -78,15 +78,12 @@ std::string text_report(const ModesReport& r) {
       r.deck_path, r.deck->format, system.lines.size(), system.lines.size() == 1 ? "" : "s",
       segments, system.count(PointKind::Fixed), system.count(PointKind::Vessel),
       system.count(PointKind::Free), system.count(PointKind::Free) == 1 ? "" : "s");
-  const Vector6d& q = r.offset;
   out += fmt::format(
-      "equilibrium: lumped mass, coupled points at the vessel offset (surge {} m, sway {} m, "
-      "heave {} m, roll {} deg, pitch {} deg, yaw {} deg), {}, {} iteration{}, residual {} N\n",
-      number_text(q[0], kStiffnessDigits), number_text(q[1], kStiffnessDigits),
-      number_text(q[2], kStiffnessDigits), number_text(q[3], kStiffnessDigits),
-      number_text(q[4], kStiffnessDigits), number_text(q[5], kStiffnessDigits),
-      to_string(r.equilibrium.status), r.equilibrium.iterations,
-      r.equilibrium.iterations == 1 ? "" : "s", number_text(r.equilibrium.residual, kModesDigits));
+      "equilibrium: lumped mass, coupled points at the vessel offset ({}), {}, {} iteration{}, "
+      "residual {} N\n",
+      offset_text(r.offset, kStiffnessDigits), to_string(r.equilibrium.status),
+      r.equilibrium.iterations, r.equilibrium.iterations == 1 ? "" : "s",
+      number_text(r.equilibrium.residual, kModesDigits));
   out += fmt::format(
       "linearization: {} unknown and {} coupled degrees of freedom; central differences with a "
       "step of {} x the segment length; K symmetrised (relative asymmetry {})\n",

@@ -38,12 +38,7 @@ std::string statics_text_report(const StaticsReport& report) {
   out += fmt::format("environment: depth {} m, gravity {} m/s^2, water density {} kg/m^3\n",
                      number_text(env.depth, kTextDigits), number_text(env.gravity, kTextDigits),
                      number_text(env.water_density, kTextDigits));
-  const Vector6d& q = report.offset_cli;
-  out += fmt::format(
-      "vessel offset: surge {} m, sway {} m, heave {} m, roll {} deg, pitch {} deg, yaw {} deg\n",
-      number_text(q[0], kTextDigits), number_text(q[1], kTextDigits),
-      number_text(q[2], kTextDigits), number_text(q[3], kTextDigits),
-      number_text(q[4], kTextDigits), number_text(q[5], kTextDigits));
+  out += fmt::format("vessel offset: {}\n", offset_text(report.offset_cli, kTextDigits));
   out += status_line(report.summary);
   out += "\n\n";
 
@@ -57,17 +52,9 @@ std::string statics_text_report(const StaticsReport& report) {
               {false, false, false, false, false, false, false, false, true});
   for (std::size_t i = 0; i < system.lines.size() && i < state.lines.size(); ++i) {
     const LineStatics& line = state.lines[i];
-    const EndForce fair = end_force(line.force_on_fairlead);
-    const EndForce anch = end_force(line.force_on_anchor);
-    std::vector<std::string> row = {fmt::format("{}", system.lines[i].id),
-                                    number_text(fair.horizontal, kTextDigits),
-                                    number_text(fair.vertical, kTextDigits),
-                                    number_text(fair.total, kTextDigits),
-                                    number_text(anch.horizontal, kTextDigits),
-                                    number_text(anch.vertical, kTextDigits),
-                                    number_text(anch.total, kTextDigits),
-                                    number_text(line.catenary.seabed_length, kTextDigits),
-                                    to_string(line.catenary.kind)};
+    std::vector<std::string> row = line_cells(system.lines[i].id, line.force_on_fairlead,
+                                              line.force_on_anchor, line.catenary.seabed_length);
+    row.push_back(to_string(line.catenary.kind));
     if (i < report.stretch.size()) {
       for (std::string& cell : stretch_cells(report.stretch[i]))
         row.push_back(std::move(cell));
