@@ -167,6 +167,9 @@ struct LumpedMassStaticsOptions {
   double force_tolerance = 1e-6;  ///< convergence: max |net force| on any free node or point, N
   int max_iterations = 200;       ///< Newton iterations in all, continuation steps included
   bool continuation = true;       ///< fall back to the artificial-force continuation of eq. 27-28
+  /// Newton stalls (and hands over to the continuation) when this many iterations in a row leave
+  /// the residual above half its value at the last such halving (>= 1).
+  int stall_iterations = 30;
   /// Start from catenary shapes whose chords match the stretched segment lengths (see
   /// docs/theory.md); off: start from the state's positions as they are.
   bool taut_start = true;

@@ -12,6 +12,7 @@
 #include "axial.hpp"
 #include "bending.hpp"
 #include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
 
 namespace moorsim {
 namespace {
@@ -24,6 +25,10 @@ using Triplet = Eigen::Triplet<double>;
 
 LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                                                     const LumpedMassStaticsOptions& opt) const {
+  if (opt.stall_iterations < 1) {
+    throw InputError(fmt::format("lumped-mass statics: stall_iterations must be at least 1, got {}",
+                                 opt.stall_iterations));
+  }
   LumpedMassStaticsSummary sum;
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
@@ -139,6 +144,12 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const double wet_weight = (d.mass_per_length - rho * area) * g;
       const double contact_k = env.seabed_stiffness * d.diameter;
       Place ra = place(u, l, 0);
+      // A cable line none of whose segments is taut (a stiff line placed at its unstretched
+      // length) has a zero tangent: its segments then get their taut axial stiffness in the Newton
+      // matrix (no force), so that the step is that of the taut line, not a gradient step.
+      bool all_slack = jac != nullptr && d.bending_stiffness == 0.0;
+      for (int i = 0; i < d.segments && all_slack; ++i)
+        all_slack = chord(place(u, l, i), place(u, l, i + 1)).norm() <= l0 * (1.0 + 1e-12);
       for (int i = 0; i < d.segments; ++i) {
         const Place rb = place(u, l, i + 1);
         const Vec3 dr = chord(ra, rb);
@@ -156,7 +167,8 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         // the line search on the residual judges the step). Near zero strain the exact tangent is
         // kept, where the bending forces alone balance a segment without tension.
         const bool folded = slope == 0.0 && d.bending_stiffness > 0.0 && length < l0 * (1.0 - 1e-6);
-        const double axial = folded ? detail::axial_tension_and_slope(d, 1e-9).second : slope;
+        const double axial =
+            folded || all_slack ? detail::axial_tension_and_slope(d, 1e-9).second : slope;
         if (folded && jac != nullptr) {
           // The step is that of the taut branch T = EA strain (negative here): it restores the
           // segment's length instead of leaving it folded.
@@ -233,11 +245,90 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
     }
   };
 
+  // A hanging start: a line one of whose ends is a free point holding nothing else hangs from its
+  // other (held) end. Under a vertical load (the weights and buoyancies of line and point) it hangs
+  // straight below the held end, or floats straight above it, wherever the deck puts the free
+  // point, and what reaches the seabed lies on it, slack. The catenary between the two ends can
+  // give neither: a vertical line has no horizontal span, and the free point's deck position is not
+  // its equilibrium. Each hanging segment is stretched by the weight below it (the discrete line's
+  // exact tension for a linear line), the lying nodes rest at the seabed's static penetration w /
+  // (kb d), and the lying segments get a slack of kLyingSlack, so that they stay slack as Newton
+  // moves the nodes by millimetres (without friction any slack layout on the seabed is in
+  // equilibrium). False when the line does not hang so (then the catenary start below applies).
+  constexpr double kLyingSlack = 1e-3;
+  const auto hanging_start = [&](const LineData& d, const std::vector<int>& attached,
+                                 const Vec3& held_a, const Vec3& held_b) {
+    const auto loose_end = [&](int p) {
+      const auto k = static_cast<std::size_t>(p);
+      return free_offset_[k] >= 0 && attached[k] == 1;
+    };
+    const bool a_loose = loose_end(d.anchor), b_loose = loose_end(d.fairlead);
+    if (a_loose == b_loose || d.bending_stiffness > 0.0) return false;
+    const auto loose = static_cast<std::size_t>(a_loose ? d.anchor : d.fairlead);
+    const Vec3 load = system_.points[loose].applied_force(env);
+    const double l0 = d.segment_length;
+    const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
+    const double w = (d.mass_per_length - rho * area) * g;  // wet weight per length, N/m
+    const double p = -load.z();                             // the free point's downward load, N
+    if (load.x() != 0.0 || load.y() != 0.0 || !(w * p >= 0.0) || (w == 0.0 && p == 0.0))
+      return false;
+    const double down = w + p > 0.0 ? 1.0 : -1.0;
+    const int segs = d.segments;
+    const Vec3 top = a_loose ? held_b : held_a;
+    Vec3 along = state.x.segment<3>(free_offset_[loose]) - top;  // the lying part's direction
+    along.z() = 0.0;
+    along = along.norm() > 1e-9 * l0 * segs ? Vec3(along.normalized()) : Vec3::UnitX();
+    const double contact_k = env.seabed_stiffness * d.diameter;
+    const double rest = contact_k > 0.0 ? w / contact_k : 0.0;  // static penetration, m
+    const auto bed = [&](const Vec3& r) { return env.seabed_height(r.x(), r.y()) - rest; };
+    // Nodes 0..segs from the held end; `hanging` of them hang, each segment carrying what hangs
+    // below.
+    std::vector<Vec3> r(static_cast<std::size_t>(segs) + 1, top);
+    const auto hang = [&](int hanging, double end_load) {
+      for (int k = 0; k + 1 < hanging; ++k) {
+        const double below =
+            end_load + w * l0 * (hanging - 1 - k - (hanging == segs + 1 ? 0.5 : 0.0));
+        r[static_cast<std::size_t>(k) + 1] =
+            r[static_cast<std::size_t>(k)] -
+            down * l0 * (1.0 + std::abs(below) / d.ea) * Vec3::UnitZ();
+      }
+    };
+    hang(segs + 1, p);
+    int touchdown = segs + 1;  // first node on the seabed
+    if (down > 0.0 && contact_k > 0.0 && bed(top) < top.z()) {
+      for (int k = 1; k <= segs && touchdown > segs; ++k) {
+        if (r[static_cast<std::size_t>(k)].z() < bed(r[static_cast<std::size_t>(k)])) touchdown = k;
+      }
+    }
+    if (touchdown <= segs) {
+      hang(touchdown, 0.0);
+      // The first lying node under the last hanging one, at a slack spacing from it; then the rest.
+      const Vec3 last = r[static_cast<std::size_t>(touchdown) - 1];
+      const double gap = last.z() - bed(last), spacing = l0 * (1.0 - kLyingSlack);
+      Vec3 at = last + std::sqrt(std::max(spacing * spacing - gap * gap, 0.0)) * along;
+      for (int k = touchdown; k <= segs; ++k) {
+        at.z() = bed(at);
+        r[static_cast<std::size_t>(k)] = at;
+        at += spacing * along;
+      }
+    }
+    for (int i = 1; i < segs; ++i)
+      state.x.segment<3>(d.offset + 3 * (i - 1)) =
+          r[static_cast<std::size_t>(a_loose ? segs - i : i)];
+    state.x.segment<3>(free_offset_[loose]) = r[static_cast<std::size_t>(segs)];
+    return true;
+  };
+
   // A taut start: nodes placed on a catenary whose length is adjusted so that the chords between
   // nodes (shorter than the arc they cut) match the segments' stretched lengths; from the
   // arc-length placement of make_state the segments of a stiff line are all slightly slack, where
   // the force residual is flat.
   if (opt.taut_start) {
+    std::vector<int> attached(system_.points.size(), 0);  // line ends at each point
+    for (const LineData& d : lines_) {
+      ++attached[static_cast<std::size_t>(d.anchor)];
+      ++attached[static_cast<std::size_t>(d.fairlead)];
+    }
     for (std::size_t l = 0; l < lines_.size(); ++l) {
       const LineData& d = lines_[l];
       const Line& line = system_.lines[l];
@@ -249,6 +340,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (free_offset_[k] >= 0) return state.x.segment<3>(free_offset_[k]);
         return system_.points[k].position;
       };
+      if (hanging_start(d, attached, end(d.anchor), end(d.fairlead))) continue;
       const Vec3 ra = end(d.anchor), rb = end(d.fairlead), span = rb - ra;
       const double xf = std::hypot(span.x(), span.y());
       if (xf <= 0.0) continue;
@@ -296,12 +388,16 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   int iterations = 0;
   double rnorm = f0.size() ? f0.cwiseAbs().maxCoeff() : 0.0;
 
-  // Newton on R(u) - beta R(u0) = 0 from the current u; true when it converged.
   // Potential energy whose negative gradient is the residual: strain energy of the taut segments,
   // weight, seabed springs and the points' applied forces. The line search decreases it (a slack
   // segment leaves the force residual flat, the energy still falls as the nodes sag).
+  // `energy_scale` gets the sum of T l over the segments: a segment's length carries a round-off of
+  // a few eps, so its strain energy one of a few eps T l; with a stiff line (EA 1e10) the energy's
+  // round-off is that, far above eps |E|.
+  double energy_scale = 0.0;
   const auto energy = [&](const Eigen::VectorXd& uu, double beta) {
     double e = 0.0;
+    energy_scale = 0.0;
     for (std::size_t l = 0; l < lines_.size(); ++l) {
       const LineData& d = lines_[l];
       const auto& nu = node_unknown[l];
@@ -312,7 +408,9 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       Place ra = place(uu, l, 0);
       for (int i = 0; i < d.segments; ++i) {
         const Place rb = place(uu, l, i + 1);
-        e += detail::axial_strain_energy(d, chord(ra, rb).norm() / l0 - 1.0) * l0;
+        const double length = chord(ra, rb).norm();
+        e += detail::axial_strain_energy(d, length / l0 - 1.0) * l0;
+        energy_scale += detail::axial_tension_and_slope(d, length / l0 - 1.0).first * length;
         ra = rb;
       }
       for (int i = 0; i <= d.segments; ++i) {
@@ -328,7 +426,8 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const int bb = point_unknown[i];
       if (bb >= 0) e -= system_.points[i].applied_force(env).dot(uu.segment<3>(3 * bb));
     }
-    return e + beta * f0.dot(uu);
+    // The continuation residual R - beta Gamma is the negative gradient of E - beta Gamma . u.
+    return e - beta * f0.dot(uu);
   };
 
   // Damped Newton on the energy: (K + mu I) step = R with K = -dR/du the tangent stiffness; mu
@@ -337,7 +436,20 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   double mu = 0.0;
   Eigen::SparseMatrix<double> system_matrix, identity(n, n);
   identity.setIdentity();
-  const auto newton = [&](double beta) {
+  // A segment's taut axial stiffness EA / l0, largest over the lines: the scale of the shift mu
+  // when every segment is slack and the tangent is zero (a shift of zero would leave the matrix
+  // singular at every attempt).
+  double taut_scale = 0.0;
+  for (const LineData& d : lines_)
+    taut_scale =
+        std::max(taut_scale, detail::axial_tension_and_slope(d, 1e-9).second / d.segment_length);
+  // Newton on R(u) - beta R(u0) = 0 from the current u; true when it converged. It stalls (false)
+  // when `stall_limit` iterations in a row leave the residual above half its value at the last
+  // halving: plain Newton then hands over to the continuation, a continuation step halves its
+  // decrement.
+  const auto newton = [&](double beta, int stall_limit) {
+    double best = std::numeric_limits<double>::infinity();
+    int without_progress = 0;
     for (;;) {
       residual(u, f, &jac);
       f -= beta * f0;
@@ -364,6 +476,12 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                            std::max(2.0 * max_l0 * stiffness_scale, 4.0 * world * bending_k);
       if (rnorm <= std::max(opt.force_tolerance, floor)) return true;
       if (iterations >= opt.max_iterations) return false;
+      if (rnorm <= 0.5 * best) {
+        best = rnorm;
+        without_progress = 0;
+      } else if (++without_progress > stall_limit) {
+        return false;
+      }
       ++iterations;
       // The merit the line search lowers: the potential energy for a cable system; with bending
       // (whose spline forces have no simple potential) half the squared force residual.
@@ -373,7 +491,13 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         ftrial -= beta * f0;
         return 0.5 * ftrial.squaredNorm();
       };
+      const double shift_scale = stiffness_scale > 0.0 ? stiffness_scale : taut_scale;
+      energy_scale = 0.0;
       const double e0 = merit(u);
+      // Below this the energy change is round-off: 8 eps T l per segment, or 1e-11 of the energy.
+      const double energy_noise =
+          std::max(1e-11 * (std::abs(e0) + 1.0),
+                   8.0 * std::numeric_limits<double>::epsilon() * energy_scale);
       bool accepted = false;
       for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
         system_matrix = -jac + mu * identity;
@@ -386,7 +510,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                              : has_bending ? -f.dot(jac * step)
                                            : step.dot(f);
         if (lu.info() != Eigen::Success || !step.allFinite() || !(slope > 0.0)) {
-          mu = std::max(4.0 * mu, 1e-8 * stiffness_scale);
+          mu = std::max(4.0 * mu, 1e-8 * shift_scale);
           continue;
         }
         // Armijo backtracking on the energy, with no node moving more than a quarter of a segment.
@@ -404,7 +528,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
           // Near the solution the energy change falls below its round-off: then the force residual
           // decides.
           bool better = std::isfinite(e1) && e1 <= e0 - 1e-4 * alpha * slope;
-          if (!better && std::isfinite(e1) && std::abs(e1 - e0) <= 1e-11 * (std::abs(e0) + 1.0)) {
+          if (!better && std::isfinite(e1) && std::abs(e1 - e0) <= energy_noise) {
             residual(trial, ftrial, nullptr);
             ftrial -= beta * f0;
             better = ftrial.norm() < f.norm();
@@ -419,7 +543,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (accepted) {
           mu = alpha == 1.0 ? 0.25 * mu : mu;
         } else {
-          mu = std::max(4.0 * mu, 1e-8 * stiffness_scale);
+          mu = std::max(4.0 * mu, 1e-8 * shift_scale);
         }
       }
       if (!accepted) {
@@ -435,17 +559,24 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   };
 
   const Eigen::VectorXd u0 = u;
-  bool ok = newton(0.0);
+  bool ok = newton(0.0, opt.stall_iterations);
   if (!ok && opt.continuation) {
     // eq. 27-28: 0 = R(u) - beta Gamma with Gamma = R(u0), beta from 1 (u0 solves it) down to 0 in
     // adaptive steps.
     u = u0;
+    // A step from the last solution gets at least the default patience (the energy descent through
+    // slack segments raises the residual for a while), whatever stall_iterations forced plain
+    // Newton to give up.
+    const int continuation_stall =
+        std::max(opt.stall_iterations, LumpedMassStaticsOptions{}.stall_iterations);
     double beta = 1.0, delta = 0.5;
     ok = true;
     while (beta > 0.0 && iterations < opt.max_iterations) {
       const double next = std::max(beta - delta, 0.0);
       const Eigen::VectorXd saved = u;
-      if (newton(next)) {
+      // Each step starts undamped: the shift a stalled solve built up would keep its steps short.
+      mu = 0.0;
+      if (newton(next, continuation_stall)) {
         beta = next;
         ++sum.continuation_steps;
         delta = std::min(2.0 * delta, 1.0);
@@ -458,17 +589,21 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         }
       }
     }
-    ok = ok && beta == 0.0 && newton(0.0);
+    ok = ok && beta == 0.0 && newton(0.0, continuation_stall);
   }
+  // The residual of the problem itself (after a failed continuation rnorm is that of a beta > 0).
+  residual(u, f, nullptr);
   sum.iterations = iterations;
-  sum.residual = rnorm;
+  sum.residual = f.size() ? f.cwiseAbs().maxCoeff() : 0.0;
+  rnorm = sum.residual;
   sum.status = ok ? SolverStatus::Converged
                   : (iterations >= opt.max_iterations ? SolverStatus::MaxIterations
                                                       : SolverStatus::NoDescent);
   if (!ok) {
     sum.message = fmt::format(
-        "lumped-mass statics stopped after {} iterations with a force residual of {:.6g} N",
-        iterations, rnorm);
+        "lumped-mass statics stopped after {} iterations and {} continuation steps with a force "
+        "residual of {:.6g} N",
+        iterations, sum.continuation_steps, rnorm);
   }
   scatter(u, state.x);
   // At rest.

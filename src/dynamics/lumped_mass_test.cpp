@@ -7,6 +7,8 @@
 
 #include "dynamics/axial.hpp"
 #include "moorsim/dynamics.hpp"
+#include "moorsim/error.hpp"
+#include "support/hanging_chain.hpp"
 #include "support/systems.hpp"
 
 namespace moorsim {
@@ -184,6 +186,102 @@ TEST(LumpedMass, FreePointHangsUnderItsLine) {
   const double top_force = st.node_forces[0].back().norm();
   EXPECT_NEAR(top_force, point_weight + line_weight, 1e-4 * top_force);
   EXPECT_NEAR(st.point_forces[1].z(), 0.0, 1e-3 * point_weight);
+}
+
+// Issue 16: the chain hanging freely from one fixed point (EA 1e10 N, the bottom a free point)
+// failed at 400 and 800 segments (200 iterations, no continuation step) and took 45-149 Newton
+// iterations at 380-700. Every tenth segment count from 10 to 1000 (400 and 800 among them), in air
+// and in water (lumped_mass_validation_test runs every count): converged within the issue's 30
+// iterations or through the continuation, the top carrying the chain's weight, every node on the
+// closed-form elastic chain.
+TEST(LumpedMass, HangingChainSolvesAtEveryTenthSegmentCount) {
+  for (const double density : {0.0, 1025.0}) {
+    for (int n = 10; n <= 1000; n += 10)
+      testing::expect_hanging_chain_solves(n, density);
+  }
+}
+
+// The straight start at the unstretched length (taut_start off: every segment exactly slack, the
+// exact tangent zero) is solved as a taut line, not by gradient steps.
+TEST(LumpedMass, HangingChainSolvesFromItsUnstretchedLength) {
+  LumpedMassStaticsOptions o;
+  o.taut_start = false;
+  for (const int n : {10, 100, 400, 800, 1000}) {
+    testing::HangingChain c;
+    c.segments = n;
+    const testing::HangingChainResult r = testing::solve_hanging_chain(c, o);
+    EXPECT_TRUE(r.summary.converged()) << "N = " << n << ": " << r.summary.message;
+    EXPECT_LE(r.summary.iterations, testing::kHangingChainIterations) << "N = " << n;
+    EXPECT_LE(r.shape_error, testing::kHangingShapeTol) << "N = " << n;
+  }
+}
+
+// A stall hands over to the continuation (eq. 27-28), and the summary says so: the sloped-seabed
+// line of lumped_mass_validation_test from its catenary start needs 41 plain Newton iterations, 28
+// of them in a row without halving the residual. With stall_iterations 3 plain Newton stops early,
+// the continuation solves it, and the equilibrium is the plain one; without the continuation the
+// solve stops at the stall, well before max_iterations, and reports it.
+TEST(LumpedMass, ContinuationTakesOverWhenNewtonStalls) {
+  const double slope = 10.0 * std::numbers::pi / 180.0;
+  System s;
+  s.environment.depth = 100.0;
+  s.environment.seabed_gradient = {std::tan(slope), 0.0};
+  LineType t;
+  t.name = "chain";
+  t.diameter = 0.05;
+  t.axial_stiffness = 1e12;
+  t.mass_per_length = 100.0 / s.environment.gravity +
+                      s.environment.water_density * std::numbers::pi * 0.05 * 0.05 / 4.0;
+  s.line_types.push_back(t);
+  Point a, b;
+  a.id = 1;
+  a.position = {0.0, 0.0, -100.0};
+  b.id = 2;
+  b.position = {60.0, 0.0, -60.0};
+  s.points = {a, b};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = 80.0;
+  l.segments = 100;
+  s.lines.push_back(l);
+  DynamicsOptions o;
+  o.ic_max_time = 0.0;
+  const DynamicModel model(s, o);
+  DynamicState plain = model.make_state({});
+  const LumpedMassStaticsSummary p = model.solve_static(plain);
+  ASSERT_TRUE(p.converged()) << p.message;
+  EXPECT_EQ(p.continuation_steps, 0);
+
+  LumpedMassStaticsOptions stalling;
+  stalling.stall_iterations = 3;
+  DynamicState st = model.make_state({});
+  const LumpedMassStaticsSummary c = model.solve_static(st, stalling);
+  std::printf(
+      "sloped seabed: plain Newton %d iterations; stall_iterations 3: %d iterations, %d "
+      "continuation steps, residual %.2e N\n",
+      p.iterations, c.iterations, c.continuation_steps, c.residual);
+  ASSERT_TRUE(c.converged()) << c.message;
+  EXPECT_GT(c.continuation_steps, 0);
+  EXPECT_LE(c.iterations, stalling.max_iterations);
+  // Both solve the same equations to a residual of 1e-4 N or less over EA / l0 = 1.25e12 N/m.
+  constexpr double kSameEquilibrium = 1e-9;  // m
+  for (std::size_t i = 0; i < plain.node_positions[0].size(); ++i)
+    EXPECT_LE((st.node_positions[0][i] - plain.node_positions[0][i]).norm(), kSameEquilibrium);
+
+  stalling.continuation = false;
+  DynamicState no = model.make_state({});
+  const LumpedMassStaticsSummary n = model.solve_static(no, stalling);
+  EXPECT_FALSE(n.converged());
+  EXPECT_EQ(n.continuation_steps, 0);
+  EXPECT_LT(n.iterations, p.iterations);
+  EXPECT_NE(n.message.find(std::to_string(n.iterations) + " iterations"), std::string::npos)
+      << n.message;
+
+  stalling.stall_iterations = 0;
+  DynamicState bad = model.make_state({});
+  EXPECT_THROW(model.solve_static(bad, stalling), InputError);
 }
 
 TEST(LumpedMass, Rk2AndRk4Agree) {

@@ -152,4 +152,51 @@ inline System taut_line_system(const TautLine& t) {
   return s;
 }
 
+// A chain hanging from a fixed point: 100 m of 0.1 m chain, 100 kg/m, EA 1e10 N (issue 16's deck),
+// the top at (0, 0, -10) in 500 m of water (density 0: in air), the bottom end a free point of no
+// mass at `bottom` (by default straight below, at the chain's length).
+struct HangingChain {
+  double length = 100.0;
+  double ea = 1e10;
+  double mass = 100.0;
+  double diameter = 0.1;
+  double density = 1025.0;
+  double depth = 500.0;
+  Eigen::Vector3d top{0.0, 0.0, -10.0};
+  Eigen::Vector3d bottom{0.0, 0.0, -110.0};
+  int segments = 100;
+
+  // Wet weight per length, N/m.
+  double weight(double gravity) const {
+    return (mass - density * std::numbers::pi * diameter * diameter / 4.0) * gravity;
+  }
+};
+
+inline System hanging_chain_system(const HangingChain& c) {
+  System s;
+  s.environment.depth = c.depth;
+  s.environment.water_density = c.density;
+  LineType type;
+  type.name = "chain";
+  type.diameter = c.diameter;
+  type.mass_per_length = c.mass;
+  type.axial_stiffness = c.ea;
+  s.line_types.push_back(type);
+  Point top, bottom;
+  top.id = 1;
+  top.position = c.top;
+  bottom.id = 2;
+  bottom.kind = PointKind::Free;
+  bottom.position = c.bottom;
+  s.points = {top, bottom};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = c.length;
+  l.segments = c.segments;
+  s.lines.push_back(l);
+  return s;
+}
+
 }  // namespace moorsim::testing

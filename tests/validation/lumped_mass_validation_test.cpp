@@ -11,6 +11,7 @@
 #include "moorsim/catenary.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/statics.hpp"
+#include "support/hanging_chain.hpp"
 #include "support/systems.hpp"
 
 namespace moorsim {
@@ -184,6 +185,81 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
       EXPECT_LT(err, previous) << "N = " << n;
     }
     previous = err;
+  }
+}
+
+// Issue 16 at every segment count from 10 to 1000, in air and in water (lumped_mass_test runs every
+// tenth count in the regular suite): see support/hanging_chain.hpp for the closed form.
+TEST(LumpedMassValidation, HangingChainSolvesAtEverySegmentCount) {
+  for (const double density : {0.0, 1025.0}) {
+    for (int n = 10; n <= 1000; ++n)
+      testing::expect_hanging_chain_solves(n, density);
+  }
+}
+
+// A long chain hanging freely: 1000 m in 2000 m of water, N = 1000, its free end placed 300 m to
+// the side in the deck (the equilibrium hangs straight down whatever the deck says).
+TEST(LumpedMassValidation, LongChainHangsFreely) {
+  testing::HangingChain c;
+  c.length = 1000.0;
+  c.depth = 2000.0;
+  c.segments = 1000;
+  c.bottom = {300.0, 0.0, -900.0};
+  const testing::HangingChainResult r = testing::solve_hanging_chain(c);
+  const double weight = c.weight(System{}.environment.gravity) * c.length;
+  std::printf("1000 m chain, N = 1000: %d iterations, top %.3f N (weight %.3f N), shape %.2e m\n",
+              r.summary.iterations, r.top_tension, weight, r.shape_error);
+  ASSERT_TRUE(r.summary.converged()) << r.summary.message;
+  EXPECT_LE(r.summary.iterations, testing::kHangingChainIterations);
+  EXPECT_NEAR(r.top_tension, weight, testing::kHangingTensionRtol * weight);
+  EXPECT_LE(r.shape_error, testing::kHangingShapeTol);
+}
+
+// Chains longer than the height of their fixed top above the seabed, the bottom end free: 300 m
+// from 100 m above the seabed hangs 100 m and lies 200 m; from a point on the seabed it lies whole.
+// Without friction the lying part carries no tension, the top holds the hanging weight (closed form
+// w h; the touchdown node's share of contact makes up to one segment's weight of difference), and
+// every lying node between slack segments rests at the static penetration w / (kb d).
+TEST(LumpedMassValidation, LongChainHangsAndLiesOnTheSeabed) {
+  for (const double height : {100.0, 0.0}) {
+    testing::HangingChain c;
+    c.depth = 500.0;
+    c.length = 300.0;
+    c.segments = 300;
+    c.top = {0.0, 0.0, -500.0 + height};
+    c.bottom = {c.length, 0.0, -500.0};
+    DynamicsOptions o;
+    o.ic_max_time = 0.0;
+    const System s = testing::hanging_chain_system(c);
+    const DynamicModel model(s, o);
+    DynamicState st = model.make_state({});
+    const LumpedMassStaticsSummary sum = model.solve_static(st);
+    ASSERT_TRUE(sum.converged()) << sum.message;
+    const double w = c.weight(s.environment.gravity), l0 = c.length / c.segments;
+    const double rest = w / (s.environment.seabed_stiffness * c.diameter);
+    const double top = st.node_forces[0].front().norm();
+    double lying_tension = 0.0, lying_z = 0.0;
+    int lying = 0;
+    for (int i = 1; i < c.segments; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (st.node_positions[0][k].z() > -500.0 + 0.5 * l0) continue;
+      ++lying;
+      lying_tension = std::max(lying_tension, st.segment_tensions[0][k]);
+      if (st.segment_tensions[0][k - 1] == 0.0 && st.segment_tensions[0][k] == 0.0)
+        lying_z = std::max(lying_z, std::abs(st.node_positions[0][k].z() - (-500.0 - rest)));
+    }
+    std::printf(
+        "chain from %.0f m above the seabed: %d iterations, top %.3f N (w h %.3f N), %d "
+        "nodes lying, their largest tension %.2e N, off the rest depth by %.2e m\n",
+        height, sum.iterations, top, w * height, lying, lying_tension, lying_z);
+    EXPECT_LE(sum.iterations, testing::kHangingChainIterations);
+    EXPECT_NEAR(top, w * height, w * l0);
+    // Segments of 1 m: the interior nodes of the 300 - h m on the seabed lie (within one).
+    EXPECT_GE(lying, static_cast<int>((c.length - height) / l0) - 2);
+    constexpr double kLyingTension = 1e-6;  // N: the force tolerance
+    EXPECT_LE(lying_tension, kLyingTension);
+    constexpr double kRestTol = 1e-9;  // m: the residual over the contact stiffness kb d l0
+    EXPECT_LE(lying_z, kRestTol);
   }
 }
 
