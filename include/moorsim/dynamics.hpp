@@ -169,7 +169,7 @@ struct LumpedMassStaticsOptions {
   bool continuation = true;       ///< fall back to the artificial-force continuation of eq. 27-28
   /// Newton stalls (and hands over to the continuation) when this many iterations in a row leave
   /// the residual above half its value at the last such halving (>= 1).
-  int stall_iterations = 30;
+  int stall_iterations = 60;
   /// Start from catenary shapes whose chords match the stretched segment lengths (see
   /// docs/theory.md); off: start from the state's positions as they are.
   bool taut_start = true;

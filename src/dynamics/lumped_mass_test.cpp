@@ -222,30 +222,7 @@ TEST(LumpedMass, HangingChainSolvesFromItsUnstretchedLength) {
 // the continuation solves it, and the equilibrium is the plain one; without the continuation the
 // solve stops at the stall, well before max_iterations, and reports it.
 TEST(LumpedMass, ContinuationTakesOverWhenNewtonStalls) {
-  const double slope = 10.0 * std::numbers::pi / 180.0;
-  System s;
-  s.environment.depth = 100.0;
-  s.environment.seabed_gradient = {std::tan(slope), 0.0};
-  LineType t;
-  t.name = "chain";
-  t.diameter = 0.05;
-  t.axial_stiffness = 1e12;
-  t.mass_per_length = 100.0 / s.environment.gravity +
-                      s.environment.water_density * std::numbers::pi * 0.05 * 0.05 / 4.0;
-  s.line_types.push_back(t);
-  Point a, b;
-  a.id = 1;
-  a.position = {0.0, 0.0, -100.0};
-  b.id = 2;
-  b.position = {60.0, 0.0, -60.0};
-  s.points = {a, b};
-  Line l;
-  l.id = 1;
-  l.anchor = 0;
-  l.fairlead = 1;
-  l.unstretched_length = 80.0;
-  l.segments = 100;
-  s.lines.push_back(l);
+  const System s = testing::sloped_seabed_system();
   DynamicsOptions o;
   o.ic_max_time = 0.0;
   const DynamicModel model(s, o);

@@ -199,4 +199,36 @@ inline System hanging_chain_system(const HangingChain& c) {
   return s;
 }
 
+// The sloped-seabed catenary of ../shared/validation/README.md: 80 m of chain (w = 100 N/m in
+// water, EA 1e12 N) from (0, 0, -100) on a seabed rising 10 degrees toward +x to (60, 0, -60),
+// N = 100.
+inline System sloped_seabed_system() {
+  const double slope = 10.0 * std::numbers::pi / 180.0;
+  System s;
+  s.environment.depth = 100.0;
+  s.environment.seabed_gradient = {std::tan(slope), 0.0};  // rising toward +x, through (0, 0, -100)
+  LineType t;
+  t.name = "chain";
+  t.diameter = 0.05;
+  t.axial_stiffness = 1e12;
+  const double area = std::numbers::pi * t.diameter * t.diameter / 4.0;
+  t.mass_per_length =
+      100.0 / s.environment.gravity + s.environment.water_density * area;  // w = 100 N/m in water
+  s.line_types.push_back(t);
+  Point a, b;
+  a.id = 1;
+  a.position = {0.0, 0.0, -100.0};
+  b.id = 2;
+  b.position = {60.0, 0.0, -60.0};
+  s.points = {a, b};
+  Line l;
+  l.id = 1;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = 80.0;
+  l.segments = 100;
+  s.lines.push_back(l);
+  return s;
+}
+
 }  // namespace moorsim::testing
