@@ -414,32 +414,15 @@ TEST(LumpedMassValidation, GriddedSeabedEqualsItsPlane) {
       grid->z.push_back(-100.0 + slope * x);
   }
   const auto solve = [&](bool gridded) {
-    System s;
-    s.environment.depth = 100.0;
+    // The sloped-seabed line with a lighter, softer chain and N = 40.
+    System s = testing::sloped_seabed_system();
     if (gridded) {
+      s.environment.seabed_gradient = {0.0, 0.0};
       s.environment.seabed_grid = grid;
-    } else {
-      s.environment.seabed_gradient = {slope, 0.0};
     }
-    LineType t;
-    t.name = "chain";
-    t.diameter = 0.05;
-    t.axial_stiffness = 1e9;
-    t.mass_per_length = 12.0;
-    s.line_types.push_back(t);
-    Point a, b;
-    a.id = 1;
-    a.position = {0.0, 0.0, -100.0};
-    b.id = 2;
-    b.position = {60.0, 0.0, -60.0};
-    s.points = {a, b};
-    Line l;
-    l.id = 1;
-    l.anchor = 0;
-    l.fairlead = 1;
-    l.unstretched_length = 80.0;
-    l.segments = 40;
-    s.lines.push_back(l);
+    s.line_types[0].axial_stiffness = 1e9;
+    s.line_types[0].mass_per_length = 12.0;
+    s.lines[0].segments = 40;
     DynamicsOptions o;
     o.ic_max_time = 0.0;
     const DynamicModel model(s, o);
