@@ -2,6 +2,7 @@
 // message".
 #pragma once
 
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -86,5 +87,28 @@ std::vector<OutputChannel> output_channels(const Deck& deck);
 /// The header name MoorDyn writes for a channel name: upper case, with the older point prefixes
 /// Con, Connect and Point written P (Con4Fx is written P4FX).
 std::string channel_header_name(const std::string& name);
+
+/// Writes `system` as a MoorDyn v2 deck (LINE TYPES, POINTS, LINES, OPTIONS and, when `outputs`
+/// is not empty, OUTPUTS) with the dynamic settings of `dynamics` in OPTIONS, which
+/// read_moordyn_deck() reads back to the same system and settings: numbers are written as the
+/// shortest text that reads back as the same double. What MoorDyn v2 has no column for is written
+/// in moorsim's extensions: a CB column in LINE TYPES (seabed friction, when a type has one), the
+/// older POINTS layout with FX FY FZ (when a point carries an external force), a LINE ENDS section
+/// (clamped ends). Not written: MAP's output flags, the source locations and warnings, and the
+/// settings no deck carries (DynamicsOptions::moordyn_straight_start, auto_step_safety,
+/// step_tolerance, the Newton settings, and time_step when auto_time_step is on). Validates both
+/// and throws InputError naming the item for what has no deck form: a line type with a tension
+/// curve (its file goes beside the deck: use the path overload), MAP's linear_spring and
+/// omit_contact flags, a current profile, a sloped or gridded seabed, a diameter of 0, a name that
+/// is not one word; Error when the stream fails.
+void write_moordyn_deck(const System& system, const DynamicsOptions& dynamics, std::ostream& out,
+                        const std::vector<OutputChannel>& outputs = {});
+/// Writes the deck to the file `path` (replaced), and the tension curve of each line type with one
+/// to `<deck stem>_<type name>_ea.txt` beside it, which the deck names. Throws as above, and Error
+/// naming a file that cannot be written.
+void write_moordyn_deck(const System& system, const DynamicsOptions& dynamics,
+                        const std::string& path, const std::vector<OutputChannel>& outputs = {});
+/// Writes a deck's system, dynamic settings and output channels to `path`, as above.
+void write_moordyn_deck(const Deck& deck, const std::string& path);
 
 }  // namespace moorsim

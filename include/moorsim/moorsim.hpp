@@ -1,6 +1,7 @@
 // moorsim: umbrella header of the C++ API. See docs/ for the user guide and the theory manual.
 #pragma once
 
+#include "moorsim/builder.hpp"
 #include "moorsim/catenary.hpp"
 #include "moorsim/driver.hpp"
 #include "moorsim/dynamics.hpp"

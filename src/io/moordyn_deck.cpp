@@ -425,8 +425,23 @@ std::vector<LineType> read_line_types(const Section& section, const std::string&
     throw InputError(section.where, fmt::format("section {} has no data rows", section.title));
   }
   const Layout layout = line_type_layout(table.columns);
+  // moorsim's CB column (MAP's seabed friction coefficient of the catenary statics, which MoorDyn
+  // has not got), found by its name wherever it stands and taken out before the columns by
+  // position.
+  const int cb_column = column_index(table.columns, {"CB"});
   std::vector<LineType> types;
-  for (const DataRow& row : table.rows) {
+  for (const DataRow& data_row : table.rows) {
+    DataRow row = data_row;
+    std::optional<std::string_view> cb;
+    if (cb_column >= 0) {
+      if (static_cast<std::size_t>(cb_column) >= row.fields.size()) {
+        throw InputError(row.where, fmt::format("expected a value in column {} (CB), found {} "
+                                                "columns",
+                                                cb_column + 1, row.fields.size()));
+      }
+      cb = row.fields[static_cast<std::size_t>(cb_column)];
+      row.fields.erase(row.fields.begin() + cb_column);
+    }
     const auto& f = row.fields;
     if (layout == Layout::Current && (f.size() < 10 || f.size() > 13)) {
       throw InputError(
@@ -487,6 +502,7 @@ std::vector<LineType> read_line_types(const Section& section, const std::string&
       t.drag_normal = number(7);
       t.drag_axial = number(8);
     }
+    if (cb) t.seabed_friction = require_number(*cb, row.where, "CB");
     if (!(t.diameter > 0.0)) {
       throw InputError(row.where, fmt::format("line type '{}': Diam must be positive, got {}",
                                               t.name, t.diameter));

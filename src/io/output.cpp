@@ -118,16 +118,6 @@ std::string xml_escape(std::string_view s) {
   return out;
 }
 
-// Writes `content` to `path` (truncating it). Throws Error naming the path.
-void write_whole_file(const std::string& path, std::string_view content) {
-  errno = 0;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(fmt::format("{}: cannot open for writing: {}", path, system_reason()));
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();
-  if (!out) throw Error(fmt::format("{}: write failed: {}", path, system_reason()));
-}
-
 }  // namespace
 
 // --- TimeSeriesWriter ----------------------------------------------------------------------------
@@ -537,7 +527,7 @@ void write_vtp_arrays(const std::string& path,
                  "    </Piece>\n"
                  "  </PolyData>\n"
                  "</VTKFile>\n");
-  write_whole_file(path, std::string_view(b.data(), b.size()));
+  detail::write_whole_file(path, std::string_view(b.data(), b.size()));
 }
 
 void write_vtp(const std::string& path, const std::vector<std::vector<Eigen::Vector3d>>& line_nodes,

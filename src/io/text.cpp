@@ -310,6 +310,19 @@ std::string detect_deck_format(std::string_view text) {
   return "";
 }
 
+void write_whole_file(const std::string& path, std::string_view content) {
+  const auto reason = [] {
+    const int err = errno;
+    return err != 0 ? std::string(std::strerror(err)) : std::string("unknown error");
+  };
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error(fmt::format("{}: cannot open for writing: {}", path, reason()));
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();
+  if (!out) throw Error(fmt::format("{}: write failed: {}", path, reason()));
+}
+
 }  // namespace moorsim::detail
 
 namespace moorsim {

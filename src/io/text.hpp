@@ -31,6 +31,10 @@ std::vector<TextLine> split_lines(std::string_view text, const std::string& file
 /// Reads a whole file as bytes. Throws InputError(file) when it cannot be opened or read.
 std::string read_text_file(const std::string& path);
 
+/// Writes `content` to `path`, replacing the file. Throws Error naming the path and the system's
+/// reason when it cannot be opened or written.
+void write_whole_file(const std::string& path, std::string_view content);
+
 /// The whitespace-separated fields of a line (space, tab, CR, vertical tab, form feed separate;
 /// runs count as one).
 std::vector<std::string_view> split_fields(std::string_view line);
