@@ -4,7 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "moorsim/builder.hpp"
 #include "moorsim/statics.hpp"
+#include "statics/catenary_math.hpp"
 #include "statics/network_detail.hpp"
 #include "support/systems.hpp"
 
@@ -239,6 +241,65 @@ TEST(Network, LineStretchOfTheOc3Catenary) {
     EXPECT_LT(stretch[l].stretched_length - length, length * stretch[l].max_strain);
     EXPECT_EQ(stretch[l].seabed_length, line.catenary.seabed_length);
   }
+}
+
+// The fairlead tension of line `l` of `system` solved with the vessel at rest, after checking that
+// the solved (H, V) satisfy the elastic catenary equations of docs/theory.md for the line's
+// unstretched length and the span between its ends as the system now has them: the re-solve used
+// the edited values.
+double checked_fairlead_tension(const System& system, std::size_t l) {
+  StaticsState state = make_statics_state(system);
+  const StaticsSummary sum = solve_statics(system, Pose{}, state);
+  EXPECT_TRUE(sum.converged()) << sum.message;
+  const Line& line = system.lines[l];
+  const LineType& type = system.line_types[static_cast<std::size_t>(line.type)];
+  const Eigen::Vector3d a = system.points[static_cast<std::size_t>(line.anchor)].position;
+  const Eigen::Vector3d b = system.points[static_cast<std::size_t>(line.fairlead)].position;
+  const double span = std::hypot(b.x() - a.x(), b.y() - a.y()), height = b.z() - a.z();
+  const CatenarySolution& c = state.lines[l].catenary;
+  const double w = type.submerged_weight_per_length(system.environment);
+  double x = 0.0, z = 0.0;
+  if (c.kind == CatenaryProfileKind::SeabedContact) {
+    const auto spans =
+        detail::contact_spans(c.horizontal_tension, c.vertical_tension, w, line.unstretched_length,
+                              type.axial_stiffness, type.seabed_friction);
+    x = spans.x;
+    z = spans.z;
+  } else {
+    EXPECT_EQ(c.kind, CatenaryProfileKind::Suspended);
+    const auto spans = detail::suspended_spans(c.horizontal_tension, c.vertical_tension, w,
+                                               line.unstretched_length, type.axial_stiffness);
+    x = spans.x;
+    z = spans.z;
+  }
+  // The solver's span tolerance (1e-15 of the length, 1000 times that where round-off stops it).
+  constexpr double kSpanTolerance = 1e-9;
+  EXPECT_NEAR(x, span, kSpanTolerance * line.unstretched_length);
+  EXPECT_NEAR(z, height, kSpanTolerance * line.unstretched_length);
+  return c.tension_b();
+}
+
+TEST(Network, EditedLengthAndAnchorAreResolvedAsTheCatenaryPredicts) {
+  SystemBuilder edit(oc3());
+  const LineHandle line = edit.line_with_id(1);
+  const PointHandle anchor = edit.point_with_id(1);
+  const double base = checked_fairlead_tension(edit.build(), 0);
+  // A shorter line lifts more chain off the seabed: the fairlead tension rises, and keeps rising.
+  double previous = base;
+  for (const double length : {895.0, 885.0, 875.0}) {
+    edit.set_line_length(line, length);
+    const double t = checked_fairlead_tension(edit.build(), 0);
+    EXPECT_GT(t, previous) << "length " << length;
+    previous = t;
+  }
+  // Back to the deck's length, the deck's tension; the other lines never changed.
+  edit.set_line_length(line, 902.2);
+  EXPECT_DOUBLE_EQ(checked_fairlead_tension(edit.build(), 0), base);
+  // The anchor moved out by 5 m: the same effect as a shorter line.
+  edit.set_point_position(anchor, {858.87, 0.0, -320.0});
+  const System moved = edit.build();
+  EXPECT_GT(checked_fairlead_tension(moved, 0), base);
+  EXPECT_DOUBLE_EQ(checked_fairlead_tension(moved, 1), checked_fairlead_tension(oc3(), 1));
 }
 
 }  // namespace
