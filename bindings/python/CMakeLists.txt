@@ -14,7 +14,7 @@ set(MOORSIM_PYTHON_PACKAGE_DIR "${MOORSIM_PYTHON_PACKAGE_DIR}" PARENT_SCOPE)
 # NO_EXTRAS: no link-time optimisation (the moorsim libraries are not built for it, and GCC's
 # lto-wrapper warns about serial compilation) and no stripping.
 pybind11_add_module(moorsim_python MODULE NO_EXTRAS
-  src/main.cpp src/common.cpp src/system.cpp src/simulation.cpp src/module.cpp)
+  src/main.cpp src/common.cpp src/system.cpp src/builder.cpp src/simulation.cpp src/module.cpp)
 set_target_properties(moorsim_python PROPERTIES
   OUTPUT_NAME _moorsim
   LIBRARY_OUTPUT_DIRECTORY "${MOORSIM_PYTHON_PACKAGE_DIR}/moorsim")

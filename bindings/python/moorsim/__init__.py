@@ -22,6 +22,8 @@ Units are SI (m, kg, s, N); offsets give angles in degrees. See docs/api-python.
 Contents:
     System, StaticsResult, EquilibriumResult: decks, quasi-static solutions, stiffness and the
         lumped-mass equilibrium.
+    SystemBuilder: a System built or edited in code (System.with_line_length, with_point and
+        write_deck edit a copy and write it as a MoorDyn deck).
     SimulationOutput, Simulation: lumped-mass runs over a whole motion or step by step.
     Module, ModuleOutputs, Linearization: the module interface (init, update_states,
         calc_output, linearize, checkpoints) for a glue code that owns the time loop.
@@ -46,6 +48,7 @@ from ._moorsim import (
     SimulationOutput,
     StaticsResult,
     System,
+    SystemBuilder,
     __version__,
     build_up_ramp,
     finite_difference_velocities,
@@ -63,6 +66,7 @@ __all__ = [
     "SolverError",
     "StaticsResult",
     "System",
+    "SystemBuilder",
     "__version__",
     "build_up_ramp",
     "errors",

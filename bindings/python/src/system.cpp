@@ -328,7 +328,7 @@ Raises:
 )doc")
       .def_property_readonly(
           "format", [](const SystemData& s) { return s.deck.format; },
-          "The deck format: \"map\" or \"moordyn\".")
+          "The deck format: \"map\" or \"moordyn\"; \"built\" for a system made by SystemBuilder.")
       .def_property_readonly(
           "source", [](const SystemData& s) { return s.source; },
           "The file the deck was read from, or the name given to from_string().")
