@@ -4,6 +4,9 @@
 # the bundled examples/oc3/lines.txt), and checks that they print the same numbers.
 add_executable(moorsim_example_cpp cpp/oc3.cpp)
 target_link_libraries(moorsim_example_cpp PRIVATE moorsim::moorsim moorsim_options)
+# docs/user-guide.md, "Building a system in code": the C++ example shown there.
+add_executable(moorsim_example_cpp_builder cpp/builder.cpp)
+target_link_libraries(moorsim_example_cpp_builder PRIVATE moorsim::moorsim moorsim_options)
 
 add_subdirectory(c)
 
@@ -11,6 +14,12 @@ if(MOORSIM_BUILD_TESTS)
   set(_example_tests example_cpp example_c)
   add_test(NAME example_cpp COMMAND moorsim_example_cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME example_c COMMAND moorsim_example_c WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The user guide shows its output: the sweep's tensions, the error message, the deck read back.
+  set(_builder_dir ${CMAKE_CURRENT_BINARY_DIR}/builder_example)
+  file(MAKE_DIRECTORY ${_builder_dir})
+  add_test(NAME example_cpp_builder COMMAND moorsim_example_cpp_builder WORKING_DIRECTORY ${_builder_dir})
+  set_tests_properties(example_cpp_builder PROPERTIES LABELS examples PASS_REGULAR_EXPRESSION
+    "L = 885.0 m: fairlead tension 1845.0 kN\nline 1 \\(point 1 to point 2\\): unstretched length must be positive and finite, got -5\nread back: 1 line of 885.0 m")
   set(_example_runs --run "$<TARGET_FILE:moorsim_example_cpp>" --run "$<TARGET_FILE:moorsim_example_c>")
   if(TARGET moorsim_example_fortran)
     add_test(NAME example_fortran COMMAND moorsim_example_fortran WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
