@@ -96,9 +96,10 @@ std::string channel_header_name(const std::string& name);
 /// older POINTS layout with FX FY FZ (when a point carries an external force), a LINE ENDS section
 /// (clamped ends). Not written: MAP's output flags, the source locations and warnings, and the
 /// settings no deck carries (DynamicsOptions::moordyn_straight_start, auto_step_safety,
-/// step_tolerance, the Newton settings, and time_step when auto_time_step is on). Validates both
-/// and throws InputError naming the item for what has no deck form: a line type with a tension
-/// curve (its file goes beside the deck: use the path overload), MAP's linear_spring and
+/// step_tolerance, the Newton settings, time_step when auto_time_step is on, rho_infinity unless
+/// the scheme is GenAlpha) and a pinned end's direction (a clamped one's is read back normalised).
+/// Validates both and throws InputError naming the item for what has no deck form: a line type with
+/// a tension curve (its file goes beside the deck: use the path overload), MAP's linear_spring and
 /// omit_contact flags, a current profile, a sloped or gridded seabed, a diameter of 0, a name that
 /// is not one word; Error when the stream fails.
 void write_moordyn_deck(const System& system, const DynamicsOptions& dynamics, std::ostream& out,

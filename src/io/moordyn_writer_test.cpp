@@ -6,15 +6,19 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "dynamics/options_fields.hpp"
 #include "io/text.hpp"
+#include "model/fields.hpp"
 #include "moorsim/builder.hpp"
 #include "moorsim/io.hpp"
 #include "moorsim/statics.hpp"
 #include "support/csv.hpp"
+#include "support/field_perturbation.hpp"
 #include "support/systems.hpp"
 
 namespace moorsim {
@@ -52,92 +56,75 @@ std::vector<DeckCase> decks() {
   return out;
 }
 
-// Every field a MoorDyn deck carries, compared exactly (the source locations, warnings and MAP's
-// output flags are not part of the deck).
-void expect_same_system(const System& a, const System& b) {
-  const Environment &ea = a.environment, &eb = b.environment;
-  EXPECT_EQ(ea.gravity, eb.gravity);
-  EXPECT_EQ(ea.water_density, eb.water_density);
-  EXPECT_EQ(ea.depth, eb.depth);
-  EXPECT_EQ(ea.seabed_stiffness, eb.seabed_stiffness);
-  EXPECT_EQ(ea.seabed_damping, eb.seabed_damping);
-  EXPECT_EQ(ea.friction_transverse, eb.friction_transverse);
-  EXPECT_EQ(ea.friction_axial, eb.friction_axial);
-  EXPECT_EQ(ea.friction_static_ratio, eb.friction_static_ratio);
-  EXPECT_EQ(ea.seabed_gradient, eb.seabed_gradient);
-  EXPECT_EQ(ea.current.size(), eb.current.size());
-  EXPECT_EQ(ea.seabed_grid == nullptr, eb.seabed_grid == nullptr);
-  ASSERT_EQ(a.line_types.size(), b.line_types.size());
-  for (std::size_t i = 0; i < a.line_types.size(); ++i) {
-    const LineType &p = a.line_types[i], &q = b.line_types[i];
-    SCOPED_TRACE("line type " + p.name);
-    EXPECT_EQ(p.name, q.name);
-    EXPECT_EQ(p.diameter, q.diameter);
-    EXPECT_EQ(p.mass_per_length, q.mass_per_length);
-    EXPECT_EQ(p.axial_stiffness, q.axial_stiffness);
-    EXPECT_EQ(p.seabed_friction, q.seabed_friction);
-    EXPECT_EQ(p.internal_damping, q.internal_damping);
-    EXPECT_EQ(p.added_mass_normal, q.added_mass_normal);
-    EXPECT_EQ(p.added_mass_axial, q.added_mass_axial);
-    EXPECT_EQ(p.drag_normal, q.drag_normal);
-    EXPECT_EQ(p.drag_axial, q.drag_axial);
-    EXPECT_EQ(p.bending_stiffness, q.bending_stiffness);
-    ASSERT_EQ(p.tension_curve.size(), q.tension_curve.size());
-    for (std::size_t k = 0; k < p.tension_curve.size(); ++k) {
-      EXPECT_EQ(p.tension_curve[k].strain, q.tension_curve[k].strain);
-      EXPECT_EQ(p.tension_curve[k].tension, q.tension_curve[k].tension);
-    }
+// Every field of a model as (path, text) in the order of its field list (model/fields.hpp), the
+// numbers as the shortest text that reads back as the same double: equal lists are equal models.
+// A zero is written without its sign (-0 == 0: MAP's repeat turns zero forces into -0, which the
+// deck leaves out with the FX FY FZ columns).
+class Flatten : public detail::FieldPath<Flatten> {
+ public:
+  std::vector<std::pair<std::string, std::string>> fields;
+  void value(const std::string& path, double v) { put(path, number(v)); }
+  void value(const std::string& path, int v) { put(path, fmt::format("{}", v)); }
+  void value(const std::string& path, bool v) { put(path, v ? "true" : "false"); }
+  void value(const std::string& path, const Eigen::Vector2d& v) {
+    put(path, number(v.x()) + " " + number(v.y()));
   }
-  ASSERT_EQ(a.points.size(), b.points.size());
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    const Point &p = a.points[i], &q = b.points[i];
-    SCOPED_TRACE("point " + std::to_string(p.id));
-    EXPECT_EQ(p.id, q.id);
-    EXPECT_EQ(p.kind, q.kind);
-    EXPECT_EQ(p.position, q.position);
-    EXPECT_EQ(p.mass, q.mass);
-    EXPECT_EQ(p.volume, q.volume);
-    EXPECT_EQ(p.external_force, q.external_force);
-    EXPECT_EQ(p.drag_area, q.drag_area);
-    EXPECT_EQ(p.added_mass, q.added_mass);
+  void value(const std::string& path, const Eigen::Vector3d& v) {
+    put(path, number(v.x()) + " " + number(v.y()) + " " + number(v.z()));
   }
-  ASSERT_EQ(a.lines.size(), b.lines.size());
-  for (std::size_t i = 0; i < a.lines.size(); ++i) {
-    const Line &p = a.lines[i], &q = b.lines[i];
-    SCOPED_TRACE("line " + std::to_string(p.id));
-    EXPECT_EQ(p.id, q.id);
-    EXPECT_EQ(p.type, q.type);
-    EXPECT_EQ(p.unstretched_length, q.unstretched_length);
-    EXPECT_EQ(p.anchor, q.anchor);
-    EXPECT_EQ(p.fairlead, q.fairlead);
-    EXPECT_EQ(p.segments, q.segments);
-    EXPECT_EQ(p.omit_contact, q.omit_contact);
-    EXPECT_EQ(p.linear_spring, q.linear_spring);
-    EXPECT_EQ(p.node_outputs, q.node_outputs);
-    for (const auto& [x, y] : {std::pair{&p.end_a, &q.end_a}, std::pair{&p.end_b, &q.end_b}}) {
-      EXPECT_EQ(x->condition, y->condition);
-      EXPECT_EQ(x->direction, y->direction);
-    }
+  void value(const std::string& path, const std::vector<double>& v) {
+    std::string text;
+    for (const double x : v)
+      text += number(x) + " ";
+    put(path, text);
+  }
+  template <class E>
+  void value(const std::string& path, E v, std::span<const std::string_view> names) {
+    put(path, std::string(names[static_cast<std::size_t>(v)]));
+  }
+  template <class L>
+  void count(const std::string& path, const L& items) {
+    put(path, fmt::format("{} items", items.size()));
+  }
+  template <class P>
+  void presence(const std::string& path, const P& pointer) {
+    put(path, pointer ? "set" : "none");
+  }
+
+ private:
+  static std::string number(double v) { return fmt::format("{}", v == 0.0 ? 0.0 : v); }
+  void put(const std::string& path, std::string text) {
+    fields.emplace_back(path, std::move(text));
+  }
+};
+
+template <class T>
+std::vector<std::pair<std::string, std::string>> flatten(const T& item) {
+  Flatten f;
+  detail::visit_fields(f, item);
+  return f.fields;
+}
+
+void expect_same_fields(const auto& a, const auto& b) {
+  const auto fa = flatten(a), fb = flatten(b);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (std::size_t k = 0; k < fa.size(); ++k) {
+    EXPECT_EQ(fa[k].first, fb[k].first);
+    EXPECT_EQ(fa[k].second, fb[k].second) << fa[k].first;
   }
 }
 
-// The dynamic settings a deck carries (time_step only for fixed steps).
-void expect_same_dynamics(const DynamicsOptions& a, const DynamicsOptions& b) {
-  EXPECT_EQ(a.auto_time_step, b.auto_time_step);
-  if (!a.auto_time_step) {
-    EXPECT_EQ(a.time_step, b.time_step);
-  }
-  EXPECT_EQ(a.scheme, b.scheme);
-  EXPECT_EQ(a.rho_infinity, b.rho_infinity);
-  EXPECT_EQ(a.initial_condition, b.initial_condition);
-  if (a.initial_condition != InitialCondition::Catenary) {
-    EXPECT_EQ(a.ic_max_time, b.ic_max_time);
-  }
-  EXPECT_EQ(a.ic_check_interval, b.ic_check_interval);
-  EXPECT_EQ(a.ic_drag_scale, b.ic_drag_scale);
-  EXPECT_EQ(a.ic_threshold, b.ic_threshold);
-  EXPECT_EQ(a.output_interval, b.output_interval);
-  EXPECT_EQ(a.bending, b.bending);
+// Every field of the model's field list, and the two it leaves out on purpose that a deck carries
+// (the line types' names and the lines' node outputs); the source locations, warnings and MAP's
+// output flags are not part of a deck.
+void expect_same_system(const System& a, const System& b) {
+  expect_same_fields(a, b);
+  ASSERT_EQ(a.line_types.size(), b.line_types.size());
+  for (std::size_t i = 0; i < a.line_types.size(); ++i)
+    EXPECT_EQ(a.line_types[i].name, b.line_types[i].name);
+  ASSERT_EQ(a.lines.size(), b.lines.size());
+  for (std::size_t i = 0; i < a.lines.size(); ++i)
+    EXPECT_EQ(a.lines[i].node_outputs, b.lines[i].node_outputs);
 }
 
 bool close(double a, double b) {
@@ -180,7 +167,8 @@ TEST(MoorDynWriter, EveryDeckReadsBackToTheSameModelAndStatics) {
     EXPECT_EQ(back.format, "moordyn");
     expect_same_system(original.system, back.system);
     // MAP decks carry no dynamic settings: their defaults go through the OPTIONS section.
-    expect_same_dynamics(original.dynamics, back.dynamics);
+    expect_same_fields(original.dynamics, back.dynamics);
+    EXPECT_EQ(original.dynamics.output_interval, back.dynamics.output_interval);  // not in the list
     ASSERT_EQ(original.outputs.size(), back.outputs.size());
     for (std::size_t k = 0; k < original.outputs.size(); ++k)
       EXPECT_EQ(original.outputs[k].name, back.outputs[k].name);
@@ -210,6 +198,157 @@ TEST(MoorDynWriter, WritesTheExtensionsOnlyWhenNeeded) {
   EXPECT_NE(map.str().find("CaAx  CB\n"), std::string::npos) << map.str();
   const Deck back = parse_moordyn_deck(map.str(), "oc3.dat");
   EXPECT_EQ(back.system.line_types[0].seabed_friction, 0.001);
+}
+
+TEST(MoorDynWriter, TheReaderFindsTheCbColumnByItsName) {
+  // CB second, as a hand-written deck may put it; the other columns keep their order.
+  const std::string text =
+      "--- LINE TYPES ---\n"
+      "TypeName CB Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx\n"
+      "(-) (-) (m) (kg/m) (N) (-) (-) (-) (-) (-) (-)\n"
+      "chain 0.3 0.09 77.7 3.8e8 -0.8 0 1.6 1 0.1 0\n"
+      "--- POINTS ---\n"
+      "ID Attachment X Y Z Mass Volume CdA Ca\n"
+      "(-) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)\n"
+      "1 Fixed 400 0 -100 0 0 0 0\n"
+      "2 Vessel 5 0 -10 0 0 0 0\n"
+      "--- LINES ---\n"
+      "ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs\n"
+      "(-) (-) (-) (-) (m) (-) (-)\n"
+      "1 chain 1 2 450 20 -\n"
+      "--- OPTIONS ---\n"
+      "100 WtrDpth\n";
+  const LineType t = parse_moordyn_deck(text, "cb.dat").system.line_types[0];
+  EXPECT_EQ(t.seabed_friction, 0.3);
+  EXPECT_EQ(t.diameter, 0.09);
+  EXPECT_EQ(t.axial_stiffness, 3.8e8);
+  EXPECT_EQ(t.added_mass_axial, 0.0);
+  // Without the column, no friction.
+  EXPECT_EQ(read_deck(testing::shared_path("validation/oc3-hywind/lines.txt"))
+                .system.line_types[0]
+                .seabed_friction,
+            0.0);
+}
+
+// OC3 in two segments per line with every part a deck can carry filled: mass, volume, drag and an
+// external force on the free points, friction, a second line type with a tension curve, a clamped
+// end, hydrodynamic coefficients.
+System writable_system() {
+  System s = testing::oc3_two_segment(2000.0, 3.0);
+  Environment& e = s.environment;
+  e.friction_transverse = 0.3;
+  e.friction_axial = 0.2;
+  e.friction_static_ratio = 1.5;
+  LineType& chain = s.line_types[0];
+  chain.internal_damping = -0.8;
+  chain.drag_normal = 1.6;
+  chain.added_mass_normal = 1.0;
+  chain.drag_axial = 0.1;
+  chain.added_mass_axial = 0.05;
+  chain.bending_stiffness = 1e3;
+  LineType poly = chain;
+  poly.name = "poly";
+  poly.tension_curve = {{0.0, 0.0}, {0.01, 2e6}, {0.03, 8e6}};
+  poly.axial_stiffness = 2e8;
+  s.line_types.push_back(poly);
+  s.lines[1].type = 1;
+  s.lines[0].end_a.condition = EndCondition::Clamped;
+  s.lines[0].end_a.direction = {0.0, 0.0, 1.0};
+  Point& buoy = s.points[6];
+  buoy.external_force = {10.0, -5.0, 2.0};
+  buoy.drag_area = 1.5;
+  buoy.added_mass = 0.8;
+  return s;
+}
+
+// What a deck cannot say differently from the model's own documented meaning: a tension curve's
+// first slope is the axial stiffness, a clamped end's direction is a unit vector (normalised when
+// read), a pinned end has none.
+void restore_meaning(System& s) {
+  for (LineType& t : s.line_types) {
+    const auto& c = t.tension_curve;
+    if (c.size() >= 2)
+      t.axial_stiffness = (c[1].tension - c[0].tension) / (c[1].strain - c[0].strain);
+  }
+  for (Line& l : s.lines) {
+    for (LineEnd* end : {&l.end_a, &l.end_b}) {
+      if (end->condition == EndCondition::Pinned) {
+        end->direction.setZero();
+      } else if (end->direction.norm() > 0.0) {
+        end->direction.normalize();
+      }
+    }
+  }
+}
+
+TEST(MoorDynWriter, EveryFieldOfTheModelIsWrittenOrRefused) {
+  System base = writable_system();
+  restore_meaning(base);
+  const fs::path out = scratch("field.dat", "moorsim_writer_fields");
+  std::size_t written = 0, invalid = 0;
+  std::vector<std::string> refused;
+  for (std::size_t target = 0;; ++target) {
+    System s = base;
+    testing::Perturbation change(target);
+    detail::visit_fields(change, s);
+    if (target >= change.visited()) break;
+    SCOPED_TRACE(change.changed());
+    restore_meaning(s);
+    try {
+      s.validate();
+    } catch (const InputError&) {
+      ++invalid;  // e.g. a point identifier made equal to the next one's
+      continue;
+    }
+    try {
+      write_moordyn_deck(s, DynamicsOptions{}, out.string());
+    } catch (const InputError& e) {
+      EXPECT_TRUE(std::string(e.what()).starts_with("write_moordyn_deck: ")) << e.what();
+      refused.push_back(change.changed());
+      continue;
+    }
+    expect_same_system(s, read_moordyn_deck(out.string()).system);
+    ++written;
+  }
+  // Only MAP's two line flags, which no MoorDyn deck carries, are refused (a sloped seabed would be
+  // too, but the smallest slope puts an OC3 anchor below the seabed).
+  std::vector<std::string> flags;
+  for (int l = 0; l < 6; ++l) {
+    flags.push_back(fmt::format("lines[{}].omit_contact", l));
+    flags.push_back(fmt::format("lines[{}].linear_spring", l));
+  }
+  EXPECT_EQ(refused, flags);
+  EXPECT_GE(written, 100u) << invalid << " changes made an invalid model";
+}
+
+TEST(MoorDynWriter, EveryDynamicsSettingADeckCarriesIsWritten) {
+  // The settings no deck has a row for (write_moordyn_deck's comment in io.hpp); rho_infinity is
+  // written as GenAlpha's suffix, so not with the default RK2.
+  const std::vector<std::string> not_written = {
+      "moordyn_straight_start", "auto_step_safety",      "step_tolerance",   "rho_infinity",
+      "newton_tolerance",       "newton_max_iterations", "max_step_halvings"};
+  const System system = testing::oc3();
+  const fs::path out = scratch("dynamics.dat", "moorsim_writer_fields");
+  std::vector<std::string> lost;
+  for (std::size_t target = 0;; ++target) {
+    DynamicsOptions d;
+    testing::Perturbation change(target);
+    detail::visit_fields(change, d);
+    if (target >= change.visited()) break;
+    SCOPED_TRACE(change.changed());
+    try {
+      d.validate();
+    } catch (const InputError&) {
+      continue;
+    }
+    write_moordyn_deck(system, d, out.string());
+    const auto written = flatten(d), back = flatten(read_moordyn_deck(out.string()).dynamics);
+    ASSERT_EQ(written.size(), back.size());
+    for (std::size_t k = 0; k < written.size(); ++k) {
+      if (written[k] != back[k]) lost.push_back(written[k].first);
+    }
+  }
+  EXPECT_EQ(lost, not_written);
 }
 
 TEST(MoorDynWriter, RefusesWhatHasNoDeckForm) {

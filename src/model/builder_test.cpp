@@ -6,21 +6,13 @@
 #include <numbers>
 #include <string>
 
+#include "support/errors.hpp"
 #include "support/systems.hpp"
 
 namespace moorsim {
 namespace {
 
-// The message of the InputError `f` throws ("" if none).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::input_error_message;
 
 // OC3-Hywind as the builder makes it: the same numbers as testing::oc3() (and the MAP deck).
 System oc3_built() {
@@ -72,7 +64,8 @@ TEST(Builder, GivenIdentifiersAreKeptAndTheNextFollowsTheLargest) {
   EXPECT_EQ(b.point(b.add_point(p)).id, 7);
   EXPECT_EQ(b.point(b.add_point(PointKind::Vessel, {0, 0, -10})).id, 8);
   EXPECT_EQ(b.point_with_id(8).index, 1);
-  EXPECT_NE(input_error([&] { b.add_point(p); }).find("point 7 defined twice"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { b.add_point(p); }).find("point 7 defined twice"),
+            std::string::npos);
 }
 
 TEST(Builder, ErrorsNameTheItemAndTheSetting) {
@@ -81,33 +74,35 @@ TEST(Builder, ErrorsNameTheItemAndTheSetting) {
   const auto t = b.add_line_type("chain", 0.1, 50.0, 1e9);
   const auto a = b.add_point(PointKind::Fixed, {400.0, 0.0, -100.0});
   const auto f = b.add_point(PointKind::Vessel, {5.0, 0.0, -10.0});
-  EXPECT_EQ(input_error([&] { b.add_line(t, a, f, -5.0); }),
+  EXPECT_EQ(input_error_message([&] { b.add_line(t, a, f, -5.0); }),
             "line 1 (point 1 to point 2): unstretched length must be positive and finite, got -5");
-  EXPECT_EQ(input_error([&] { b.add_line_type("wire", 0.05, 10.0, 0.0); }),
+  EXPECT_EQ(input_error_message([&] { b.add_line_type("wire", 0.05, 10.0, 0.0); }),
             "line type 'wire': axial stiffness EA must be positive and finite, got 0");
-  EXPECT_EQ(input_error([&] { b.add_line_type("chain", 0.1, 50.0, 1e9); }),
+  EXPECT_EQ(input_error_message([&] { b.add_line_type("chain", 0.1, 50.0, 1e9); }),
             "line type 'chain' defined twice");
-  EXPECT_EQ(input_error([&] { b.add_line(t, a, PointHandle{5}, 450.0); }),
+  EXPECT_EQ(input_error_message([&] { b.add_line(t, a, PointHandle{5}, 450.0); }),
             "point handle 5 out of range (2 defined)");
-  EXPECT_EQ(input_error([&] { b.add_line(t, a, a, 450.0); }), "line 1: both ends are point 1");
-  EXPECT_EQ(input_error([&] { b.line_type_named("rope"); }), "there is no line type 'rope'");
+  EXPECT_EQ(input_error_message([&] { b.add_line(t, a, a, 450.0); }),
+            "line 1: both ends are point 1");
+  EXPECT_EQ(input_error_message([&] { b.line_type_named("rope"); }),
+            "there is no line type 'rope'");
 
   const auto l = b.add_line(t, a, f, 450.0);
   // An edit through the reference is checked by build(), with the same message.
   b.line(l).unstretched_length = -5.0;
-  EXPECT_EQ(input_error([&] { (void)b.build(); }),
+  EXPECT_EQ(input_error_message([&] { (void)b.build(); }),
             "line 1 (point 1 to point 2): unstretched length must be positive and finite, got -5");
-  EXPECT_EQ(input_error([&] { b.set_line_length(l, 0.0); }),
+  EXPECT_EQ(input_error_message([&] { b.set_line_length(l, 0.0); }),
             "line 1 (point 1 to point 2): unstretched length must be positive and finite, got 0");
   b.set_line_length(l, 450.0);
   // What depends on the whole system is checked by build().
   b.set_point_position(a, {400.0, 0.0, -150.0});
-  EXPECT_NE(input_error([&] {
+  EXPECT_NE(input_error_message([&] {
               (void)b.build();
             }).find("point 1: z = -150 m lies below the seabed at z = -100 m"),
             std::string::npos);
   b.set_depth(0.0);
-  EXPECT_NE(input_error([&] {
+  EXPECT_NE(input_error_message([&] {
               (void)b.build();
             }).find("environment: depth must be positive and finite, got 0"),
             std::string::npos);

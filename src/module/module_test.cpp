@@ -24,6 +24,7 @@
 #include "moorsim/module.hpp"
 #include "support/eigenvalues.hpp"
 #include "support/errors.hpp"
+#include "support/field_perturbation.hpp"
 #include "support/pattern.hpp"
 #include "support/systems.hpp"
 
@@ -31,6 +32,7 @@ namespace moorsim::module {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
+using moorsim::testing::Perturbation;
 
 constexpr double kFrequencyRtol = 0.01;  // the criterion: 1% of eq. 1 at N = 50
 constexpr double kDt = 0.01;             // coupling step, s
@@ -454,64 +456,6 @@ TEST(ModelIdentity, EveryFieldOfEveryStructIsListed) {
   EXPECT_EQ(aggregate_fields<Environment>(), 11u);
   EXPECT_EQ(aggregate_fields<DynamicsOptions>(), 17u);
 }
-
-// Changes the `target`-th changeable value of what it visits and records its path: each number
-// (each element of a vector separately), flag and enum; a list by dropping its last item, an
-// optional by removing it.
-class Perturbation : public moorsim::detail::FieldPath<Perturbation> {
- public:
-  explicit Perturbation(std::size_t target) : target_(target) {}
-
-  void value(const std::string& path, double& v) {
-    if (hit(path)) v = 1.001 * v + 0.001;
-  }
-  void value(const std::string& path, int& v) {
-    if (hit(path)) ++v;
-  }
-  void value(const std::string& path, bool& v) {
-    if (hit(path)) v = !v;
-  }
-  void value(const std::string& path, Eigen::Vector2d& v) { elements(path, v.data(), 2); }
-  void value(const std::string& path, Vec3& v) { elements(path, v.data(), 3); }
-  void value(const std::string& path, std::vector<double>& v) {
-    elements(path, v.data(), v.size());
-  }
-  template <class E>
-  void value(const std::string& path, E& v, std::span<const std::string_view> names) {
-    if (hit(path)) v = static_cast<E>((static_cast<std::size_t>(v) + 1) % names.size());
-  }
-  template <class L>
-  void count(const std::string& path, L& items) {
-    if (!items.empty() && hit(path)) items.pop_back();
-  }
-  // The base's optional() visits the pointee, which is const: a copy is visited and kept instead.
-  template <class T>
-  void optional(std::string_view name, std::shared_ptr<const T>& pointer) {
-    if (pointer && hit(path(name))) pointer.reset();
-    if (!pointer) return;
-    auto copy = std::make_shared<T>(*pointer);
-    object(name, *copy);
-    pointer = std::move(copy);
-  }
-
-  std::size_t visited() const { return index_; }
-  const std::string& changed() const { return changed_; }
-
- private:
-  bool hit(const std::string& path) {
-    if (index_++ != target_) return false;
-    changed_ = path;
-    return true;
-  }
-  void elements(const std::string& path, double* v, std::size_t n) {
-    for (std::size_t k = 0; k < n; ++k) {
-      if (hit(fmt::format("{}[{}]", path, k))) v[k] = 1.001 * v[k] + 0.001;
-    }
-  }
-  std::size_t target_;
-  std::size_t index_ = 0;
-  std::string changed_;
-};
 
 // OC3 with every list and optional of the model filled: current, slope, seabed grid, friction, a
 // second line type with a tension curve, a clamped end.
