@@ -80,16 +80,19 @@ class SystemBuilder {
   LineHandle add_line(LineTypeHandle type, PointHandle anchor, PointHandle fairlead,
                       double unstretched_length, int segments = 20);
 
-  /// The handle of the line type named `name`, the point with identifier `id`, the line with
-  /// identifier `id`. Throw InputError when there is none.
+  /// The handle of the line type named `name`. Throws InputError when there is none.
   LineTypeHandle line_type_named(const std::string& name) const;
+  /// The handle of the point with identifier `id`. Throws InputError when there is none.
   PointHandle point_with_id(int id) const;
+  /// The handle of the line with identifier `id`. Throws InputError when there is none.
   LineHandle line_with_id(int id) const;
 
-  /// The item behind a handle, to set its other fields or edit it (checked by build()). Throw
-  /// InputError for a handle out of range.
+  /// The line type behind a handle, to set its other fields or edit it (checked by build()).
+  /// Throws InputError for a handle out of range; so do point() and line().
   LineType& line_type(LineTypeHandle handle);
+  /// The point behind a handle (see line_type()).
   Point& point(PointHandle handle);
+  /// The line behind a handle (see line_type()).
   Line& line(LineHandle handle);
 
   /// Sets a line's unstretched length, m, checked at once.
