@@ -24,7 +24,7 @@ struct SurgeRun {
       : model(bench::oc3_lumped_mass(segments), options(scheme, dt_mooring)),
         state(model.make_state(bench::oc3_surge_kinematics(model, 0.0))),
         dt_coupling(coupling_step) {
-    model.relax(state);
+    model.relax(state, coupling_step);
     state.coupled = bench::oc3_surge_kinematics(model, 0.0);
     model.evaluate(state);
   }

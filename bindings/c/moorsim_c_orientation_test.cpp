@@ -101,7 +101,7 @@ TEST(CApiVersusCpp, StepsOfARollingVesselMatchDynamicModel) {
   k.velocities = {Vec3::Zero()};
   k.orientations = {orientation(0.0)};
   moorsim::DynamicState state = model.make_state(k);
-  model.initialize(state);
+  model.initialize(state, kDt);
   model.evaluate(state);
 
   // C: the same through the handle: the orientation set before init, and after each step the

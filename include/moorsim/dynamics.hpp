@@ -211,13 +211,16 @@ class DynamicModel {
 
   /// Dynamic relaxation (MoorDyn's IC generation): simulates with the coupled points held and drag
   /// scaled by CdScaleIC until the end tensions change by less than threshIC between checks dtIC
-  /// apart, or TmaxIC passes. Time is reset to 0 afterwards.
-  InitialConditionSummary relax(DynamicState& state) const;
+  /// apart, or TmaxIC passes. Time is reset to 0 afterwards. It steps as a run of coupling steps
+  /// `dt_coupling` would (step_within()), so that a dtM that stepping reduces to a stable step is
+  /// reduced here too. Throws InputError unless dt_coupling is positive and finite.
+  InitialConditionSummary relax(DynamicState& state, double dt_coupling) const;
 
   /// The initial condition the options choose (DynamicsOptions::initial_condition): nothing for
   /// Catenary, relax() for DynamicRelaxation (when TmaxIC > 0), solve_static() for Static (with
   /// relax() as the fallback when it does not converge). Leaves the state at rest at t = 0.
-  InitialConditionSummary initialize(DynamicState& state) const;
+  /// `dt_coupling` is the coupling step of the run that follows (see relax()).
+  InitialConditionSummary initialize(DynamicState& state, double dt_coupling) const;
 
   /// Evaluates the state derivative at (state.time, state.x, state.coupled) and fills the state's
   /// output fields.
@@ -254,6 +257,11 @@ class DynamicModel {
 
   /// The mooring step actually used for a coupling step (dtM reduced to divide dt_coupling).
   double substep(double dt_coupling) const;
+  /// The step that integrating over `span` takes when it steps as coupling steps of `dt_coupling`
+  /// would: substep(dt_coupling), reduced so that `span` holds a whole number of steps (exactly
+  /// substep(dt_coupling) when span is dt_coupling). The one rule of step() and relax(). Throws
+  /// InputError unless both are positive and finite.
+  double step_within(double span, double dt_coupling) const;
 
   /// Largest stable explicit step estimated from all stiff terms (axial waves with internal
   /// damping, seabed stiffness and damping) for the configured scheme, and a description of the
@@ -303,8 +311,9 @@ class DynamicModel {
  private:
   void derivative(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
                   Eigen::VectorXd& dxdt, DynamicState& out, double drag_scale) const;
-  void integrate(DynamicState& state, const CoupledKinematics& next, double dt_coupling,
-                 double drag_scale) const;
+  // Advances by `span` with the steps of coupling steps `dt_coupling` (step_within()).
+  void integrate(DynamicState& state, const CoupledKinematics& next, double span,
+                 double dt_coupling, double drag_scale) const;
   void check_finite(const DynamicState& state) const;
   void update_friction_anchors(DynamicState& state, const CoupledKinematics& coupled) const;
   void check_external_forces(const DynamicState& state) const;
@@ -313,8 +322,8 @@ class DynamicModel {
   detail::SplineEnds spline_ends(const LineData& line, const CoupledKinematics& coupled) const;
   // Generalized-alpha over one coupling step (implicit.cpp), and the block Jacobian of the forces
   // at the last evaluation in `evaluated` (jacobian.cpp).
-  void integrate_implicit(DynamicState& state, const CoupledKinematics& next, double dt_coupling,
-                          double drag_scale) const;
+  void integrate_implicit(DynamicState& state, const CoupledKinematics& next, double span,
+                          double dt_coupling, double drag_scale) const;
   void assemble_jacobian(const DynamicState& evaluated, double drag_scale,
                          detail::ImplicitWork& work) const;
   double initial_mooring_step() const;

@@ -154,7 +154,7 @@ double DynamicModel::mooring_step() const {
   return mooring_step_;
 }
 
-void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& next,
+void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& next, double span,
                                       double dt_coupling, double drag_scale) const {
   detail::ImplicitWork& w = detail::ensure_work(*this, s);
   const AlphaParameters ga(options_.rho_infinity);
@@ -178,7 +178,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
   const auto interpolate = [&](double tau, CoupledKinematics& into) {
     for (std::size_t k = 0; k < start.orientations.size(); ++k)
       into.orientations[k] = start.orientations[k];
-    const double f = tau / dt_coupling;
+    const double f = tau / span;
     for (std::size_t k = 0; k < start.positions.size(); ++k) {
       into.positions[k] = (1.0 - f) * start.positions[k] + f * next.positions[k];
       into.velocities[k] = (1.0 - f) * start.velocities[k] + f * next.velocities[k];
@@ -457,8 +457,8 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
   if (!options_.auto_time_step) {
     // Fixed steps: dtM reduced to divide the coupling step; a step whose Newton fails is done as
     // two halves, recursively.
-    const double h = substep(dt_coupling);
-    const int steps = static_cast<int>(std::lround(dt_coupling / h));
+    const double h = step_within(span, dt_coupling);
+    const int steps = static_cast<int>(std::lround(span / h));
     const auto advance = [&](auto& self, double tau, double hh, int depth) -> void {
       if (newton_step(tau, hh)) {
         commit(tau, hh);
@@ -479,11 +479,11 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
     // the last step of a coupling step lands on its end.
     const double err_coef = std::abs(ga.beta - 1.0 / 6.0);
     double h = w.next_step > 0.0 ? w.next_step : options_.time_step;
-    h = std::min(h, dt_coupling);
-    const double h_min = dt_coupling * std::ldexp(1.0, -options_.max_step_halvings - 10);
+    h = std::min(h, span);
+    const double h_min = span * std::ldexp(1.0, -options_.max_step_halvings - 10);
     double tau = 0.0;
-    while (tau < dt_coupling * (1.0 - 1e-12)) {
-      const double remaining = dt_coupling - tau;
+    while (tau < span * (1.0 - 1e-12)) {
+      const double remaining = span - tau;
       double hh = std::min(h, remaining);
       if (remaining - hh < 0.05 * hh) hh = remaining;  // no sliver step before the boundary
       if (!newton_step(tau, hh)) {
@@ -506,7 +506,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
       // A step cut short by the boundary does not shrink the next one.
       double h_next = hh * factor;
       if (hh < h * (1.0 - 1e-12) && factor >= 1.0) h_next = std::max(h_next, h);
-      h = std::min(h_next, dt_coupling);
+      h = std::min(h_next, span);
       w.next_step = h;
     }
   }
@@ -515,7 +515,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
   bool turned = !next.orientations.empty() && next.orientations.size() != start.orientations.size();
   for (std::size_t k = 0; !turned && k < next.orientations.size(); ++k)
     turned = next.orientations[k] != start.orientations[k];
-  s.time = t0 + dt_coupling;
+  s.time = t0 + span;
   for (std::size_t k = 0; k < next.positions.size(); ++k) {
     s.coupled.positions[k] = next.positions[k];
     s.coupled.velocities[k] = next.velocities[k];

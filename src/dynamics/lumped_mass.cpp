@@ -672,14 +672,23 @@ double DynamicModel::substep(double dt_coupling) const {
   return dt_coupling / std::max(n, 1.0);
 }
 
-void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, double dt_coupling,
-                             double drag_scale) const {
-  if (options_.scheme == TimeScheme::GenAlpha) {  // implicit.cpp
-    integrate_implicit(s, next, dt_coupling, drag_scale);
-    return;
+double DynamicModel::step_within(double span, double dt_coupling) const {
+  if (!(span > 0.0) || !std::isfinite(span)) {
+    throw InputError(fmt::format("integration span must be positive and finite, got {}", span));
   }
   const double h = substep(dt_coupling);
-  const int steps = static_cast<int>(std::lround(dt_coupling / h));
+  if (span == dt_coupling) return h;
+  return span / std::max(std::ceil(span / h - 1e-9), 1.0);
+}
+
+void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, double span,
+                             double dt_coupling, double drag_scale) const {
+  if (options_.scheme == TimeScheme::GenAlpha) {  // implicit.cpp
+    integrate_implicit(s, next, span, dt_coupling, drag_scale);
+    return;
+  }
+  const double h = step_within(span, dt_coupling);
+  const int steps = static_cast<int>(std::lround(span / h));
   CoupledKinematics& start = s.coupled_start_;
   for (std::size_t k = 0; k < start.positions.size(); ++k) {  // copied in place: no allocation
     start.positions[k] = s.coupled.positions[k];
@@ -696,7 +705,7 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
       for (std::size_t k = 0; k < start.orientations.size(); ++k)
         into.orientations[k] = start.orientations[k];
     }
-    const double f = tau / dt_coupling;
+    const double f = tau / span;
     for (std::size_t k = 0; k < start.positions.size(); ++k) {
       into.positions[k] = (1.0 - f) * start.positions[k] + f * next.positions[k];
       into.velocities[k] = (1.0 - f) * start.velocities[k] + f * next.velocities[k];
@@ -712,14 +721,14 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
   int regular = 0;  // substeps of h taken before the drag limit applied
   double tau = 0.0;
   bool limited = false;
-  while (limited ? tau < dt_coupling * (1.0 - 1e-12) : regular < steps) {
+  while (limited ? tau < span * (1.0 - 1e-12) : regular < steps) {
     if (!limited) tau = regular * h;
     double hj = h;
     if (options_.auto_time_step) {
       const double h_drag = options_.auto_step_safety * drag_step_limit(s, drag_scale);
       if (limited || h_drag < h) {
         limited = true;
-        const double remaining = dt_coupling - tau;
+        const double remaining = span - tau;
         const double pieces = std::ceil(remaining / std::min(h, h_drag) - 1e-9);
         hj = remaining / std::max(pieces, 1.0);
       }
@@ -766,7 +775,7 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
       ++regular;
     }
   }
-  s.time = t0 + dt_coupling;
+  s.time = t0 + span;
   for (std::size_t k = 0; k < next.positions.size(); ++k) {
     s.coupled.positions[k] = next.positions[k];
     s.coupled.velocities[k] = next.velocities[k];
@@ -875,7 +884,7 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
     }
   }
   check_external_forces(state);
-  integrate(state, next, dt_coupling, 1.0);
+  integrate(state, next, dt_coupling, dt_coupling, 1.0);
   if (state.outputs_current_) {
     state.outputs_current_ = false;  // GenAlpha with alpha_f = 0 left them at the step's end
   } else {
@@ -901,12 +910,12 @@ detail::SplineEnds DynamicModel::spline_ends(const LineData& d,
   return ends;
 }
 
-InitialConditionSummary DynamicModel::initialize(DynamicState& s) const {
+InitialConditionSummary DynamicModel::initialize(DynamicState& s, double dt_coupling) const {
   switch (options_.initial_condition) {
     case InitialCondition::Catenary:
       return {};
     case InitialCondition::DynamicRelaxation:
-      return relax(s);
+      return relax(s, dt_coupling);
     case InitialCondition::Static: {
       const double t0 = s.time;
       const DynamicState start = s;
@@ -923,7 +932,7 @@ InitialConditionSummary DynamicModel::initialize(DynamicState& s) const {
       }
       s = start;
       s.time = t0;
-      sum = relax(s);
+      sum = relax(s, dt_coupling);
       sum.message = fmt::format("{}; then {}", st.message, sum.message);
       return sum;
     }
@@ -931,10 +940,11 @@ InitialConditionSummary DynamicModel::initialize(DynamicState& s) const {
   return {};
 }
 
-InitialConditionSummary DynamicModel::relax(DynamicState& s) const {
+InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling) const {
   InitialConditionSummary sum;
   check_external_forces(s);
   if (options_.ic_max_time <= 0.0) return sum;
+  (void)substep(dt_coupling);  // the coupling step checked before anything moves
   sum.relaxed = true;
   CoupledKinematics held = s.coupled;
   for (auto& v : held.velocities)
@@ -955,7 +965,7 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s) const {
   while (sum.simulated_time < options_.ic_max_time - 1e-9) {
     const double chunk =
         std::min(options_.ic_check_interval, options_.ic_max_time - sum.simulated_time);
-    integrate(s, held, chunk, options_.ic_drag_scale);
+    integrate(s, held, chunk, dt_coupling, options_.ic_drag_scale);
     sum.simulated_time += chunk;
     derivative(s.time, s.x, s.coupled, s.k4_, s, options_.ic_drag_scale);
     const std::vector<double> now = end_tensions();

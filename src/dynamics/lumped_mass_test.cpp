@@ -175,7 +175,7 @@ TEST(LumpedMass, FreePointHangsUnderItsLine) {
   o.ic_threshold = 1e-5;
   const DynamicModel model(s, o);
   DynamicState st = model.make_state({});
-  const InitialConditionSummary ic = model.relax(st);
+  const InitialConditionSummary ic = model.relax(st, model.mooring_step());  // no run follows
   EXPECT_TRUE(ic.converged) << ic.message;
   const double g = s.environment.gravity, rho = s.environment.water_density;
   const double area = std::numbers::pi * 0.05 * 0.05 / 4;
@@ -385,6 +385,33 @@ TEST(LumpedMass, AutomaticStepsFollowTheDragLimit) {
   // Steps at the stability bound of the drag (h times its rate near 1) damp RK2 by 0.5 per step
   // where the exact decay is exp(-1), so the thrown nodes travel a few percent further (6% here).
   EXPECT_LT(worst, 0.1 * travel);
+}
+
+// moorsim issue 16 (3): a dtM above OC3's stable step (6.45 ms, its seabed contact) that stepping
+// with 10 ms coupling steps reduces to 5 ms. The relaxation steps as the run does: it settles and
+// the run that follows stays finite; with the deck's dtM as given it diverged within 1.3 s.
+TEST(LumpedMass, RelaxationTakesTheRunsReducedStep) {
+  const double dt_coupling = 0.01, dtm = 0.0065;
+  DynamicsOptions o = options(dtm);
+  o.ic_max_time = 10.0;
+  const DynamicModel model(oc3_dynamic(20), o);
+  ASSERT_GT(dtm, model.stable_step_estimate());
+  ASSERT_LT(model.substep(dt_coupling), model.stable_step_estimate());
+  EXPECT_DOUBLE_EQ(model.step_within(1.0, dt_coupling), 0.005);
+  EXPECT_DOUBLE_EQ(model.step_within(dt_coupling, dt_coupling), model.substep(dt_coupling));
+  // A span that is not a whole number of coupling steps: steps below the run's, dividing it.
+  EXPECT_DOUBLE_EQ(model.step_within(0.0123, dt_coupling), 0.0123 / 3);
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  const InitialConditionSummary ic = model.relax(st, dt_coupling);
+  EXPECT_TRUE(ic.relaxed);
+  EXPECT_TRUE(st.x.allFinite());
+  EXPECT_DOUBLE_EQ(st.integrator.max_step, 0.005);
+  const CoupledKinematics held = model.vessel_kinematics(Pose{});
+  for (int k = 0; k < 100; ++k)
+    model.step(st, held, dt_coupling);
+  EXPECT_TRUE(st.x.allFinite());
+  EXPECT_THROW(model.relax(st, 0.0), InputError);
+  EXPECT_THROW(model.step_within(-1.0, dt_coupling), InputError);
 }
 
 TEST(LumpedMass, RejectsNonFiniteInputs) {

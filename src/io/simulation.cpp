@@ -233,7 +233,7 @@ SimulationResult run_core(const Deck& deck, const KinematicsAt& kinematics, doub
   if (settings.on_start) settings.on_start(result.warnings);
   const int straight = result.initial.lines_straight;
   if (deck.dynamics.initial_condition != InitialCondition::Catenary) {
-    result.initial = model.initialize(st);
+    result.initial = model.initialize(st, dt_coupling);
     result.initial.lines_straight = straight;
   }
   if (relax_at) kinematics(t0, st.coupled);

@@ -310,7 +310,7 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   const DynamicsOptions& opt = m.options();
   if (params.options.relax && opt.initial_condition != InitialCondition::Catenary) {
     const int straight = result.initial.lines_straight;
-    result.initial = m.initialize(o.work);
+    result.initial = m.initialize(o.work, params.options.coupling_step);
     result.initial.lines_straight = straight;
   }
   ContinuousStates x0;

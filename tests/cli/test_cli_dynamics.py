@@ -535,6 +535,16 @@ def test_simulate_diverging_keeps_the_rows(exe, oc3_deck, tmp_path):
     assert data.shape[0] == 1 and data[0, 0] == pytest.approx(0.6)
 
 
+def test_simulate_relaxation_takes_the_reduced_step(exe, oc3_deck, tmp_path):
+    # moorsim issue 16 (3): dtM 6.5 ms is above OC3's stable step (6.45 ms); 10 ms coupling steps reduce it to 5 ms,
+    # and the relaxation now steps as they do (it took the 6.5 ms as given and diverged at t = 1.29 s).
+    proc = run(exe, "simulate", oc3_deck, "--tmax", 0.1, "--dt-coupling", 0.01, "--out", tmp_path / "out",
+               "--dt-mooring", 0.0065, "--tmax-ic", 5)
+    assert proc.returncode == EXIT_SUCCESS, describe(proc)
+    assert "mooring step dtM: 0.005 s" in proc.stdout, proc.stdout
+    assert "of 0.005 to 0.005 s" in proc.stdout, proc.stdout  # every step, the relaxation's included
+
+
 @pytest.mark.parametrize(
     "args, needle",
     [

@@ -102,6 +102,24 @@ def test_with_dynamics_replaces_the_decks_options(oc3_lines):
         oc3_lines.with_dynamics(dtOut=1.0)
 
 
+def test_relaxation_takes_the_steps_of_the_coupling_step(oc3_lines):
+    # moorsim issue 16 (3): dtM 6.5 ms is above OC3's stable step (6.45 ms); 10 ms coupling steps reduce it to
+    # 5 ms, and the relaxation steps as they do. Relaxing with the deck's dtM as given diverges.
+    big = oc3_lines.with_dynamics(dtM=0.0065, TmaxIC=5.0)
+    sim = moorsim.Simulation(big, dt=DT)
+    assert sim.relaxation["relaxed"] and sim.mooring_time_step(DT) == pytest.approx(0.005)
+    for _ in range(10):
+        sim.step(DT, big.coupled_positions([0, 0, 0, 0, 0, 0]))
+    assert np.all(np.isfinite(sim.fairlead_tensions()))
+    times = np.arange(0.0, 0.1 + DT / 2, DT)
+    out = big.simulate(times, surge_motion(big, times, amplitude=0.0))
+    assert out.relaxation["relaxed"] and np.all(np.isfinite(out.values))
+    with pytest.raises(moorsim.SolverError):
+        moorsim.Simulation(big)  # dt None: the deck's dtM, as stepping by 6.5 ms would take
+    with pytest.raises(moorsim.InputError, match="coupling step"):
+        moorsim.Simulation(big, dt=-1.0)
+
+
 def test_step_by_step_equals_simulate(oc3_lines, two_seconds):
     times, positions, out = two_seconds
     velocities = moorsim.finite_difference_velocities(times, positions)

@@ -173,7 +173,7 @@ TEST(LoweLangleyValidation, StaticEndForces) {
   EXPECT_EQ(deck.dynamics.initial_condition, InitialCondition::Static);  // ICgenDynamic 0
   const DynamicModel model(deck.system, deck.dynamics);
   DynamicState s = model.make_state(model.vessel_kinematics(Pose{}));
-  const InitialConditionSummary ic = model.initialize(s);
+  const InitialConditionSummary ic = model.initialize(s, model.mooring_step());  // no run follows
   ASSERT_TRUE(ic.converged) << ic.message;
   const int top = deck.system.point_index(2);
   ASSERT_GE(top, 0);

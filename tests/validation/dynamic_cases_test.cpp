@@ -339,7 +339,7 @@ TEST(DynamicCases, Oc3SurgeReport) {
       return k;
     };
     DynamicState st = model.make_state(at(0.0));
-    const InitialConditionSummary ic = model.relax(st);
+    const InitialConditionSummary ic = model.relax(st, 0.01);
     st.coupled = at(0.0);
     model.evaluate(st);
     std::string report;

@@ -54,7 +54,7 @@ Extrema oc3_surge(TimeScheme scheme, double dt_mooring, double dt_coupling, bool
     return k;
   };
   DynamicState st = model.make_state(at(0.0));
-  model.relax(st);
+  model.relax(st, dt_coupling);
   st.coupled = at(0.0);
   model.evaluate(st);
   Extrema e;

@@ -60,12 +60,12 @@ CaseRun run_case(int id, const Stepping& stepping) {
   deck.dynamics.scheme = stepping.scheme;
   deck.dynamics.auto_time_step = stepping.automatic;
   const DynamicModel model(deck.system, deck.dynamics);
+  const double amplitude = 10.0, period = 27.0, ramp = period, dt = 0.005;
   DynamicState s = model.make_state(model.vessel_kinematics(Pose{}));
-  EXPECT_TRUE(model.initialize(s).converged);
+  EXPECT_TRUE(model.initialize(s, dt).converged);
   const int top = deck.system.point_index(2);
   const Vec3 r0 = deck.system.points[static_cast<std::size_t>(top)].position;
   const int axis = id - 1;
-  const double amplitude = 10.0, period = 27.0, ramp = period, dt = 0.005;
   const double omega = 2.0 * std::numbers::pi / period;
   // Position and velocity of the top end: r0 + f(t) A sin(omega t) along the axis, f the quintic
   // smooth step over the ramp.

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "common.hpp"
 #include "moorsim/driver.hpp"
@@ -78,9 +79,10 @@ py::dict relaxation_dict(const InitialConditionSummary& s) {
 
 // The initial state shared by simulate() and Simulation: catenary shapes with the coupled points
 // at `positions` at rest (the vessel at `orientations`, none: unturned), the deck's dynamic
-// relaxation when asked, then the coupled velocities set and the state re-evaluated at `time`.
+// relaxation when asked (stepping as coupling steps of `dt` would), then the coupled velocities
+// set and the state re-evaluated at `time`.
 DynamicState start(const DynamicModel& model, const Deck& deck, const std::vector<Vec3>& positions,
-                   const std::vector<Vec3>* velocities, bool relax, double time,
+                   const std::vector<Vec3>* velocities, bool relax, double dt, double time,
                    InitialConditionSummary& initial,
                    const std::vector<Eigen::Matrix3d>& orientations) {
   CoupledKinematics k;
@@ -90,7 +92,7 @@ DynamicState start(const DynamicModel& model, const Deck& deck, const std::vecto
   DynamicState state = model.make_state(k, &initial);
   if (relax && deck.dynamics.initial_condition != InitialCondition::Catenary) {
     const int straight = initial.lines_straight;
-    initial = model.initialize(state);
+    initial = model.initialize(state, dt);
     initial.lines_straight = straight;
   }
   if (velocities != nullptr) state.coupled.velocities = *velocities;
@@ -129,7 +131,8 @@ py::array channel_view(py::object self, int c) {
 class Simulation {
  public:
   Simulation(std::shared_ptr<SystemData> system, const py::object& positions,
-             const py::object& velocities, bool relax, double time, const py::object& orientations)
+             const py::object& velocities, bool relax, double time, const py::object& orientations,
+             const std::optional<double>& dt)
       : system_(std::move(system)), model_(system_->deck.system, system_->deck.dynamics) {
     if (!std::isfinite(time)) throw InputError(fmt::format("time: expected a finite number"));
     const std::size_t nc = model_.coupled_points().size();
@@ -143,8 +146,9 @@ class Simulation {
       r = rotations_from(orientations, system_->deck.system, "orientations");
     channels_ = output_channels(system_->deck);
     py::gil_scoped_release release;
-    state_ = start(model_, system_->deck, p, velocities.is_none() ? nullptr : &v, relax, time,
-                   initial_, r);
+    const double dt_relax = dt ? *dt : model_.mooring_step();
+    state_ = start(model_, system_->deck, p, velocities.is_none() ? nullptr : &v, relax, dt_relax,
+                   time, initial_, r);
   }
 
   py::array orientations() const {
@@ -319,7 +323,8 @@ py::object simulate(const std::shared_ptr<SystemData>& system, const py::object&
   try {
     if (!report.is_none()) report(0.0);
     py::gil_scoped_release release;
-    DynamicState state = start(model, deck, p[0], &v[0], relax, out.time[0], out.initial, r[0]);
+    DynamicState state = start(model, deck, p[0], &v[0], relax, out.time[1] - out.time[0],
+                               out.time[0], out.initial, r[0]);
     CoupledKinematics next;
     for (std::size_t k = 0; k < n; ++k) {
       if (k > 0) {
@@ -457,12 +462,15 @@ A lumped-mass simulation advanced step by step, as a coupled platform code drive
 
 Simulation(system, positions=None, velocities=None, relax=True, time=0.0)
 
-Simulation(system, positions=None, velocities=None, *, relax=True, time=0.0, orientations=None)
+Simulation(system, positions=None, velocities=None, *, relax=True, time=0.0, orientations=None,
+           dt=None)
 
 The state starts on the lines' catenary shapes with the coupled points at `positions` (shape
 (num_coupled, 3) or (3 num_coupled,), world frame, m; None: the deck positions, i.e. the vessel
 at zero offset), at rest. With relax true and a deck that asks for it (TmaxIC > 0), the deck's
-dynamic relaxation runs with the points held. The coupled points then get `velocities` (m/s;
+dynamic relaxation runs with the points held, taking the mooring steps that step(dt) takes (dt:
+the coupling step the run will use, s; None: the deck's dtM, as stepping by dtM would). The
+coupled points then get `velocities` (m/s;
 None: zero) and the clock is set to `time`. Each step() then advances the state by dt with the
 coupled points moving linearly to the given positions.
 
@@ -483,9 +491,9 @@ Raises:
         rejects.
 )doc")
       .def(py::init<std::shared_ptr<SystemData>, const py::object&, const py::object&, bool, double,
-                    const py::object&>(),
+                    const py::object&, const std::optional<double>&>(),
            "system"_a, "positions"_a = py::none(), "velocities"_a = py::none(), py::kw_only(),
-           "relax"_a = true, "time"_a = 0.0, "orientations"_a = py::none(),
+           "relax"_a = true, "time"_a = 0.0, "orientations"_a = py::none(), "dt"_a = py::none(),
            "Starts a simulation of `system` (see the class docstring for the arguments).")
       .def("step", &Simulation::step, "dt"_a, "positions"_a, "velocities"_a = py::none(),
            py::kw_only(), "orientations"_a = py::none(), R"doc(
