@@ -30,6 +30,10 @@
 
 namespace moorsim {
 
+/// Density of the solid rod whose diameter is the seabed-contact width of a line without a
+/// diameter (DynamicModel::LineData::contact_diameter), kg/m^3: steel's.
+inline constexpr double kSteelDensity = 7850.0;
+
 /// Prescribed kinematics of the vessel (coupled) points, in the order they appear in
 /// System::points.
 struct CoupledKinematics {
@@ -297,6 +301,10 @@ class DynamicModel {
     double ea = 0;              ///< N
     double damping = 0;         ///< BA in N s (from the ratio when given negative)
     double diameter = 0;
+    /// Width of the seabed contact (kBot and cBot act per unit area), m: the diameter, or for a
+    /// line without one (MAP's Diam 0, a line given by its weight in water) that of a solid steel
+    /// rod of its mass, sqrt(4 m / (pi kSteelDensity)).
+    double contact_diameter = 0;
     double mass_per_length = 0;
     double added_mass_normal = 0, added_mass_axial = 0;
     double drag_normal = 0, drag_axial = 0;

@@ -378,8 +378,8 @@ void DynamicModel::assemble_jacobian(const DynamicState& out, double drag_scale,
     const double drag_n = drag_scale * 0.5 * rho * d.drag_normal * d.diameter * l0;
     const double drag_t =
         drag_scale * 0.5 * rho * d.drag_axial * std::numbers::pi * d.diameter * l0;
-    const double contact_k = env.seabed_stiffness * d.diameter * l0,
-                 contact_c = env.seabed_damping * d.diameter * l0;
+    const double contact_k = env.seabed_stiffness * d.contact_diameter * l0,
+                 contact_c = env.seabed_damping * d.contact_diameter * l0;
     const double alpha = d.mass_per_length * l0 + rho * area * l0 * d.added_mass_normal;
     const double beta = rho * area * l0 * (d.added_mass_axial - d.added_mass_normal);
     for (int i = 0; i <= n; ++i) {

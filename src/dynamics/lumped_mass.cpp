@@ -121,9 +121,22 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
     if (d.segments < 1)
       throw InputError(l.source, fmt::format("line {}: needs at least one segment", l.id));
     d.segment_length = l.unstretched_length / d.segments;
+    // The nodes' inertia, m + rho A Ca normal and m + rho A CaAx along the line, must not vanish
+    // (a line of Diam 0 has no added mass: its mass alone).
+    const double displaced = env.water_density * std::numbers::pi * t.diameter * t.diameter / 4.0;
+    if (!(t.mass_per_length + displaced * std::min(t.added_mass_normal, t.added_mass_axial) >
+          0.0)) {
+      throw InputError(
+          l.source, fmt::format("line {}: line type '{}' has no inertia (mass per length 0 and no "
+                                "added mass): the dynamic model needs one",
+                                l.id, t.name));
+    }
     d.ea = t.axial_stiffness;
     d.diameter = t.diameter;
     d.mass_per_length = t.mass_per_length;
+    d.contact_diameter =
+        t.diameter > 0.0 ? t.diameter
+                         : std::sqrt(4.0 * t.mass_per_length / (std::numbers::pi * kSteelDensity));
     // eq. 19: internal damping b; a negative input is a damping ratio of the segment's axial mode
     // (MoorDyn's convention): b = zeta * l_segment * sqrt(EA * m).
     d.damping = t.internal_damping >= 0.0 ? t.internal_damping
@@ -498,8 +511,8 @@ void DynamicModel::derivative(double /*t*/, const Eigen::VectorXd& x,
     const double wet_weight = (d.mass_per_length - rho * area) * g;
     const double drag_n = drag_scale * 0.5 * rho * d.drag_normal * d.diameter;
     const double drag_t = drag_scale * 0.5 * rho * d.drag_axial * std::numbers::pi * d.diameter;
-    const double contact_k = env.seabed_stiffness * d.diameter,
-                 contact_c = env.seabed_damping * d.diameter;
+    const double contact_k = env.seabed_stiffness * d.contact_diameter,
+                 contact_c = env.seabed_damping * d.contact_diameter;
 
     // Segments: eq. 16-19 with the unit tangent q = (r_{i+1} - r_i) / |r_{i+1} - r_i|. Each
     // segment's force (tension + internal damping, along q) is added to node i and taken from node
@@ -806,7 +819,7 @@ void DynamicModel::update_friction_anchors(DynamicState& s,
       if (free_offset_[p] >= 0) return s.x.segment<3>(free_offset_[p]);
       return system_.points[p].position;
     };
-    const double k_full = env.seabed_stiffness * d.diameter * d.segment_length;
+    const double k_full = env.seabed_stiffness * d.contact_diameter * d.segment_length;
     for (int i = 0; i <= segs; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const Vec3 r = node(i);
@@ -1042,8 +1055,9 @@ double DynamicModel::stable_step_estimate(std::string* limiting_term) const {
     // Seabed: the contact spring and damper on one node, transverse mass with added mass.
     const double m_normal =
         d.mass_per_length * l0 + env.water_density * area * l0 * d.added_mass_normal;
-    const double h_seabed = stable_step(m_normal, env.seabed_damping * d.diameter * l0,
-                                        env.seabed_stiffness * d.diameter * l0, options_.scheme);
+    const double h_seabed =
+        stable_step(m_normal, env.seabed_damping * d.contact_diameter * l0,
+                    env.seabed_stiffness * d.contact_diameter * l0, options_.scheme);
     // Bending: the highest mode of the discrete beam, the zig-zag r_i = (-1)^i e, whose spline
     // curvature 12 e / l0^2 (three times the finite-difference value) gives a nodal stiffness of
     // 48 EI / l0^3 (docs/theory.md, "Bending stiffness").

@@ -142,7 +142,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const double l0 = d.segment_length;
       const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
       const double wet_weight = (d.mass_per_length - rho * area) * g;
-      const double contact_k = env.seabed_stiffness * d.diameter;
+      const double contact_k = env.seabed_stiffness * d.contact_diameter;
       Place ra = place(u, l, 0);
       // A cable line none of whose segments is taut (a stiff line placed at its unstretched
       // length) has a zero tangent: its segments then get their taut axial stiffness in the Newton
@@ -404,7 +404,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const double l0 = d.segment_length;
       const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
       const double wet_weight = (d.mass_per_length - rho * area) * g;
-      const double contact_k = env.seabed_stiffness * d.diameter;
+      const double contact_k = env.seabed_stiffness * d.contact_diameter;
       Place ra = place(uu, l, 0);
       for (int i = 0; i < d.segments; ++i) {
         const Place rb = place(uu, l, i + 1);

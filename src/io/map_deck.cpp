@@ -261,10 +261,10 @@ std::vector<LineType> read_line_dictionary(const SectionRows& section,
     t.added_mass_normal = v[6];
     t.drag_normal = v[7];
     t.drag_axial = v[8];
-    // LineType::validate() allows a zero diameter; a MAP line needs a positive one (buoyancy and
-    // drag area).
-    if (!(t.diameter > 0.0)) {
-      throw InputError(row.where, fmt::format("line type '{}': Diam must be positive, got {}",
+    // Diam 0 is MAP++'s line given by its weight in water: MassDenInAir * g with no buoyancy (and,
+    // in the dynamic model, no drag or added mass).
+    if (!(t.diameter >= 0.0)) {
+      throw InputError(row.where, fmt::format("line type '{}': Diam must be non-negative, got {}",
                                               t.name, t.diameter));
     }
     types.push_back(std::move(t));

@@ -207,6 +207,24 @@ def test_oc3_reference_position(exe, oc3_deck):
     assert vessel_fz == pytest.approx(load[2], rel=1e-9)
 
 
+def test_oc3_by_weight_in_water(exe, oc3_deck, tmp_path):
+    # moorsim issue 16 (4): Diam 0 with MassDenInAir the wet mass m - rho pi d^2 / 4, as MAP++ accepts it: the
+    # reference figures of the deck with the diameter. A negative Diam stays an error at its line.
+    wet_mass = 77.7066 - 1025.0 * math.pi * 0.09**2 / 4
+
+    def edit(text):
+        return text.replace("0.09      77.7066", f"0         {wet_mass!r}", 1)
+
+    result = statics_json(exe, oc3_copy(oc3_deck, tmp_path, "by_weight.dat", edit))
+    for line in result["lines"]:
+        assert line["fairlead"]["T"] == pytest.approx(OC3_FAIRLEAD_T, rel=FORCE_RTOL), line["id"]
+        assert line["anchor"]["T"] == pytest.approx(OC3_ANCHOR_T, rel=FORCE_RTOL), line["id"]
+        assert line["seabed_length"] == pytest.approx(OC3_SEABED_LENGTH, rel=FORCE_RTOL), line["id"]
+    negative = oc3_copy(oc3_deck, tmp_path, "negative.dat", lambda text: text.replace("0.09  ", "-0.09 ", 1))
+    proc = run(exe, "statics", negative, "--depth", OC3_DEPTH)
+    assert_bad_input(proc, "negative.dat:4: line type 'Material': Diam must be non-negative, got -0.09")
+
+
 def test_oc3_surge_offset(exe, oc3_deck):
     result = statics_json(exe, oc3_deck, "--offset", 10, 0, 0, 0, 0, 0)
     assert result["status"]["converged"] is True

@@ -8,6 +8,10 @@
 #include <cstdio>
 #include <numbers>
 
+#include <fmt/format.h>
+
+#include "io/text.hpp"
+#include "moorsim/dynamics.hpp"
 #include "moorsim/io.hpp"
 #include "moorsim/statics.hpp"
 #include "support/csv.hpp"
@@ -94,6 +98,76 @@ TEST(MapValidation, Oc3ReferenceAndSurge) {
   }
   load << -380665.99384, 0, -1627087.80494, 0, 26014771.6595, 0;
   expect_load(off.vessel_load, load, 1627087.80494);
+}
+
+// moorsim issue 16 (4): OC3 given by its weight in water, as MAP++ accepts it: Diam 0 and
+// MassDenInAir the wet mass m - rho pi d^2 / 4. Statics: MAP++'s figures of the deck with the
+// diameter (REFERENCE.md). Dynamics (no buoyancy, drag or added mass; seabed contact over the
+// steel-rod width of the mass): its lumped-mass equilibrium within kZeroDiameterRtol of the deck's
+// with the diameter, and a run that stays finite.
+TEST(MapValidation, ZeroDiameterLineByItsWeightInWater) {
+  // The seabed contact width differs (0.107 m against 0.09 m); the grounded nodes sink by a few
+  // millimetres less or more, a relative change well below this on the end tensions.
+  constexpr double kZeroDiameterRtol = 1e-3;
+  const std::string path = testing::shared_path("validation/map/OC3Hywind_MAP.dat");
+  std::string text = detail::read_text_file(path);
+  const Deck with_diameter = oc3_deck();
+  const LineType& t = with_diameter.system.line_types[0];
+  const double rho = with_diameter.system.environment.water_density;
+  const double wet_mass = t.mass_per_length - rho * std::numbers::pi * t.diameter * t.diameter / 4;
+  const std::string row = "0.09      77.7066";
+  ASSERT_NE(text.find(row), std::string::npos);
+  text.replace(text.find(row), row.size(), fmt::format("0         {:.17g}", wet_mass));
+  ReadOptions o;
+  o.depth = 320.0;
+  const Deck d = parse_map_deck(text, "oc3_weight_in_water.dat", o);
+  ASSERT_EQ(d.system.line_types[0].diameter, 0.0);
+  const Environment& env = d.system.environment;
+  EXPECT_DOUBLE_EQ(d.system.line_types[0].submerged_weight_per_length(env), wet_mass * env.gravity);
+  const StaticsState ref = solved(d, Pose{});
+  for (int k = 0; k < 3; ++k) {
+    expect_line(ref.lines[k],
+                {736939.29014, 535727.991818, 911089.456952, 736845.19724, 134.7853255},
+                "OC3 by weight line " + std::to_string(k + 1));
+  }
+  const StaticsState off = solved(d, surge(10.0));
+  expect_line(off.lines[0],
+              {523648.149881, 461356.459437, 697894.811227, 523479.685449, 241.3203697},
+              "OC3 by weight +10 m line 1");
+
+  DynamicsOptions options;
+  options.set_mooring_step(0.0);  // automatic steps: the MAP deck sets no dtM
+  const auto lumped_equilibrium = [&](const Deck& deck) {
+    const DynamicModel model(deck.system, options);
+    DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+    const LumpedMassStaticsSummary sum = model.solve_static(st);
+    EXPECT_TRUE(sum.converged()) << sum.message;
+    return st;
+  };
+  const DynamicState a = lumped_equilibrium(d), b = lumped_equilibrium(with_diameter);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double ta = a.node_forces[k].back().norm(), tb = b.node_forces[k].back().norm();
+    EXPECT_NEAR(ta, tb, kZeroDiameterRtol * tb) << "line " << k + 1;
+  }
+  const DynamicModel model(d.system, options);
+  EXPECT_EQ(model.lines()[0].diameter, 0.0);
+  EXPECT_NEAR(model.lines()[0].contact_diameter,
+              std::sqrt(4 * wet_mass / (std::numbers::pi * kSteelDensity)), 1e-12);
+  DynamicState st = a;
+  for (int k = 1; k <= 200; ++k) {
+    const CoupledKinematics next = model.vessel_kinematics(surge(0.01 * k));
+    model.step(st, next, 0.01);
+  }
+  EXPECT_TRUE(st.x.allFinite());
+  // The fairleads start moving at 1 m/s from rest, which excites the line's modes, and without
+  // drag little damps them: at 2 m the tension was 3.8% above the statics there (2026-12-21), so
+  // the bound is loose: it checks that the run stays near the statics, not the transient.
+  constexpr double kPullRtol = 0.1;
+  const double t_dynamic = st.node_forces[0].back().norm();
+  const double t_static = solved(d, surge(2.0)).lines[0].force_on_fairlead.norm();
+  std::printf("OC3 by weight in water: fairlead 1 at 2 m surge after 2 s %.6g N, statics %.6g N\n",
+              t_dynamic, t_static);
+  EXPECT_NEAR(t_dynamic, t_static, kPullRtol * t_static);
 }
 
 TEST(MapValidation, Oc4ReferenceAndSurge) {
