@@ -3,9 +3,9 @@
 # hidden.
 add_library(moorsim_c SHARED moorsim_c.cpp)
 add_library(moorsim::c ALIAS moorsim_c)
+# Public headers only: the C API reaches the library through include/moorsim, never src/.
 target_include_directories(moorsim_c
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # moorsim_io for the deck readers (moorsim_system_create_*), moorsim_module for the dynamics.
 target_link_libraries(moorsim_c PRIVATE moorsim_io moorsim_module moorsim_options)
 target_compile_definitions(moorsim_c PRIVATE MOORSIM_C_BUILDING)

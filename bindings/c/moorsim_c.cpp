@@ -18,7 +18,6 @@
 #include <utility>
 #include <vector>
 
-#include "io/text.hpp"  // detect_deck_format, for decks given as text
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/io.hpp"
@@ -359,18 +358,7 @@ int moorsim_system_create_from_string(const char* text, const char* name, double
     need(text, "text");
     const std::string file = name != nullptr ? name : "<string>";
     const moorsim::ReadOptions options = read_options(depth);
-    const std::string format = moorsim::detail::detect_deck_format(text);
-    if (format == "map") {
-      make_handle(moorsim::parse_map_deck(text, file, options), out);
-    } else if (format == "moordyn") {
-      make_handle(moorsim::parse_moordyn_deck(text, file, options), out);
-    } else {
-      throw moorsim::InputError(
-          moorsim::SourceLocation{file, 0},
-          "unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE "
-          "PROPERTIES, LINE PROPERTIES, SOLVER OPTIONS) or a MoorDyn deck (sections LINE TYPES, "
-          "POINTS, LINES, OPTIONS)");
-    }
+    make_handle(moorsim::parse_deck(text, file, moorsim::DeckFormat::Auto, options), out);
   });
 }
 

@@ -208,6 +208,20 @@ TEST(CApi, DeckErrorsAreInputErrorsWithTheirLocation) {
   o = run([&] { return moorsim_system_create_from_string("hello\nworld\n", "x.dat", kNaN, &h); });
   EXPECT_EQ(o.status, MOORSIM_ERROR_INPUT);
   EXPECT_NE(o.message.find("unrecognised deck format"), std::string::npos) << o.message;
+  // moorsim issue 16 (6): MoorDyn's line types under MAP's LINE DICTIONARY with md_VIV's column
+  // names (cIntDamp) are a MoorDyn deck; they were read as a MAP deck ("unknown section").
+  std::string dictionary = kDeck;
+  dictionary.replace(dictionary.find("LINE TYPES"), 10, "LINE DICTIONARY");
+  const std::string header = "TypeName   Diam    Mass/m     EA         BA/-zeta";
+  dictionary.replace(dictionary.find(header), header.size(),
+                     "LineType   Diam    MassDenInAir EA       cIntDamp");
+  ASSERT_EQ(moorsim_system_create_from_string(dictionary.c_str(), "viv.dat", kNaN, &h), MOORSIM_OK)
+      << moorsim_last_error();
+  int lines = 0;
+  EXPECT_EQ(moorsim_system_line_count(h, &lines), MOORSIM_OK);
+  EXPECT_EQ(lines, 3);
+  EXPECT_EQ(moorsim_system_destroy(h), MOORSIM_OK);
+  h = nullptr;
   std::string bad = kDeck;
   bad.replace(bad.find("902.2     10"), 12, "902.2     ab");
   o = run([&] { return moorsim_system_create_from_string(bad.c_str(), "bad.dat", kNaN, &h); });

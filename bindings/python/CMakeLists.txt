@@ -18,8 +18,6 @@ pybind11_add_module(moorsim_python MODULE NO_EXTRAS
 set_target_properties(moorsim_python PROPERTIES
   OUTPUT_NAME _moorsim
   LIBRARY_OUTPUT_DIRECTORY "${MOORSIM_PYTHON_PACKAGE_DIR}/moorsim")
-# src/ for the io text helpers (deck format detection) the bindings share with read_deck().
-target_include_directories(moorsim_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(moorsim_python PRIVATE moorsim moorsim_options)
 moorsim_unity(moorsim_python)
 

@@ -77,6 +77,32 @@ std::shared_ptr<const SeabedGrid> parse_seabed_grid(std::string_view text, const
 /// go to the first name. For "did you mean" hints (the deck readers' and the CLI's).
 std::string closest_name(std::string_view word, const std::vector<std::string>& names);
 
+/// The layout of a deck: Auto recognises it from the content (detect_deck_format()).
+enum class DeckFormat { Auto, Map, MoorDyn };
+
+/// The format a name selects, ASCII case-insensitive: "auto", "map" or "moordyn" (how the bindings
+/// and the CLI spell DeckFormat); std::nullopt for any other name.
+std::optional<DeckFormat> deck_format_from_name(std::string_view name);
+
+/// Recognises a deck's format (Map or MoorDyn, never Auto) from the whole set of its section names
+/// (rule lines "--- NAME ---"). A section only MoorDyn has (LINE TYPES, POINTS, CONNECTION
+/// PROPERTIES, LINES, OPTIONS, OUTPUTS, RODS, BODIES, ...) makes it a MoorDyn deck; a deck whose
+/// sections are all MAP's (LINE DICTIONARY, NODE PROPERTIES, LINE PROPERTIES, SOLVER OPTIONS),
+/// which MoorDyn's older layout shares, is told apart by its column names (MAP's CB in the line
+/// dictionary; MoorDyn's Can/Cat there or CdA in the node table), then by a title line naming
+/// MoorDyn, else it is MAP. Throws InputError "name:line: ..." for an empty or binary text, for a
+/// mixed deck (one table under a MAP and a MoorDyn name, as NODE PROPERTIES and POINTS, or MAP's
+/// line-dictionary columns with a section only MoorDyn has) and for a text with neither; the
+/// message lists the sections found.
+DeckFormat detect_deck_format(std::string_view text, const std::string& name);
+
+/// Parses deck text of `format` (Auto: detect_deck_format()) with the matching reader; `name`
+/// stands for the file in messages ("name:line: ...") and, for MoorDyn decks, its folder is where
+/// tension-strain files are looked for.
+Deck parse_deck(std::string_view text, const std::string& name,
+                DeckFormat format = DeckFormat::Auto, const ReadOptions& options = {});
+/// Reads a deck file of `format` (Auto: recognised from its content), as parse_deck().
+Deck read_deck(const std::string& path, DeckFormat format, const ReadOptions& options = {});
 /// Reads any supported deck, recognising the format from its content.
 Deck read_deck(const std::string& path, const ReadOptions& options = {});
 

@@ -1,12 +1,15 @@
 // Tests of the MAP deck reader and the text helpers it shares (src/io/text.hpp).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/text.hpp"
@@ -172,17 +175,22 @@ TEST(Text, BinaryContentIsRefusedAtItsLine) {
 }
 
 TEST(Text, DetectsDeckFormats) {
-  EXPECT_EQ(detail::detect_deck_format(slurp(kOc3)), "map");
-  EXPECT_EQ(detail::detect_deck_format(slurp(kOc4)), "map");
-  EXPECT_EQ(detail::detect_deck_format("--------------------- MoorDyn v2 Input File ---------\n"
-                                       "---------------------- LINE TYPES ----------------\n"),
-            "moordyn");
-  EXPECT_EQ(detail::detect_deck_format(
-                "--- LINE DICTIONARY ---\nName Diam\n(-) (m)\n--- NODE PROPERTIES ---\n"
-                "Node Type X Y Z M V FX FY FZ CdA CA\n"),
-            "moordyn");  // MoorDyn v1 shares MAP's section names
-  EXPECT_EQ(detail::detect_deck_format("hello\nworld\n"), "");
-  EXPECT_EQ(detail::detect_deck_format(""), "");
+  EXPECT_EQ(detect_deck_format(slurp(kOc3), kOc3), DeckFormat::Map);
+  EXPECT_EQ(detect_deck_format(slurp(kOc4), kOc4), DeckFormat::Map);
+  EXPECT_EQ(detect_deck_format("--------------------- MoorDyn v2 Input File ---------\n"
+                               "---------------------- LINE TYPES ----------------\n",
+                               "t"),
+            DeckFormat::MoorDyn);
+  EXPECT_EQ(
+      detect_deck_format("--- LINE DICTIONARY ---\nName Diam\n(-) (m)\n--- NODE PROPERTIES ---\n"
+                         "Node Type X Y Z M V FX FY FZ CdA CA\n",
+                         "t"),
+      DeckFormat::MoorDyn);  // MoorDyn v1 shares MAP's section names
+  EXPECT_EQ(error_of([&] { detect_deck_format("hello\nworld\n", "t"); }),
+            "t: unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE "
+            "PROPERTIES, LINE PROPERTIES, SOLVER OPTIONS) or a MoorDyn deck (sections LINE TYPES, "
+            "POINTS, LINES, OPTIONS); no section lines ('--- NAME ---') found");
+  EXPECT_EQ(error_of([&] { detect_deck_format("", "t"); }), "t:1: the deck is empty");
 }
 
 // --- the shared decks
@@ -305,6 +313,187 @@ TEST(MapDeck, ReadDeckRecognisesMap) {
   for (std::size_t i = 0; i < a.system.points.size(); ++i) {
     EXPECT_EQ(a.system.points[i].position, b.system.points[i].position);
   }
+}
+
+// --- format detection (detect_deck_format) and parse_deck
+// -----------------------------------------------------------------------------------------
+
+// A deck of rule lines with the given titles, each followed by `rows` (a column-name row, say).
+std::string sections(std::initializer_list<std::pair<std::string_view, std::string_view>> list) {
+  std::string out;
+  for (const auto& [title, rows] : list) {
+    out += fmt::format("-------- {} --------\n", title);
+    out += rows;
+  }
+  return out;
+}
+
+struct Detection {
+  const char* what;
+  std::string text;
+  DeckFormat expected;
+};
+
+TEST(DeckDetection, EachSectionNameCombination) {
+  const std::string map_types = "LineType Diam MassDenInAir EA CB CIntDamp Ca Cdn Cdt\n";
+  const std::string md_types = "TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx\n";
+  const std::string v1_types = "LineType Diam MassDenInAir EA BA/-zeta Can Cat Cdn Cdt\n";
+  const std::string viv_types = "LineType Diam MassDenInAir EA cIntDamp EI Cd Ca CdAx CaAx Cl\n";
+  const std::string v1_nodes = "Node Type X Y Z M V FX FY FZ CdA CA\n";
+  const std::vector<Detection> cases = {
+      {"MAP's four sections and columns",
+       sections({{"LINE DICTIONARY", map_types},
+                 {"NODE PROPERTIES", ""},
+                 {"LINE PROPERTIES", ""},
+                 {"SOLVER OPTIONS", ""}}),
+       DeckFormat::Map},
+      {"MAP's sections, no column names", "LINE DICTIONARY\nNODE PROPERTIES\nLINE PROPERTIES\n",
+       DeckFormat::Map},
+      {"MAP's sections under a MoorDyn title",
+       "MoorDyn v1 input\n" + sections({{"LINE DICTIONARY", ""}, {"NODE PROPERTIES", ""}}),
+       DeckFormat::MoorDyn},
+      {"MoorDyn v1: MAP's names, MoorDyn's node columns",
+       sections({{"LINE DICTIONARY", ""}, {"NODE PROPERTIES", v1_nodes}}), DeckFormat::MoorDyn},
+      {"MoorDyn v1: MAP's names, MoorDyn's line-type columns",
+       sections({{"LINE DICTIONARY", v1_types}, {"NODE PROPERTIES", ""}}), DeckFormat::MoorDyn},
+      {"MoorDyn v2",
+       sections({{"LINE TYPES", md_types},
+                 {"POINTS", ""},
+                 {"LINES", ""},
+                 {"OPTIONS", ""},
+                 {"OUTPUTS", ""}}),
+       DeckFormat::MoorDyn},
+      {"md_VIV: LINE DICTIONARY with cIntDamp, POINTS, LINES, SOLVER OPTIONS",
+       sections({{"LINE DICTIONARY", viv_types},
+                 {"POINTS", ""},
+                 {"LINES", ""},
+                 {"SOLVER OPTIONS", ""},
+                 {"OUTPUTS", ""}}),
+       DeckFormat::MoorDyn},
+      {"older MoorDyn: CONNECTION PROPERTIES, LINE PROPERTIES",
+       sections({{"LINE TYPES", ""},
+                 {"CONNECTION PROPERTIES", ""},
+                 {"LINE PROPERTIES", ""},
+                 {"SOLVER OPTIONS", ""}}),
+       DeckFormat::MoorDyn},
+  };
+  for (const Detection& c : cases) {
+    SCOPED_TRACE(c.what);
+    EXPECT_EQ(detect_deck_format(c.text, "d.txt"), c.expected);
+  }
+  // Any section only MoorDyn has makes MAP's other names MoorDyn's.
+  for (const std::string_view only :
+       {"LINE TYPES", "POINTS", "POINT PROPERTIES", "CONNECTION PROPERTIES", "CONNECTIONS", "LINES",
+        "LINE ENDS", "OPTIONS", "OUTPUTS", "RODS", "ROD TYPES", "BODIES", "EXTERNAL LOADS",
+        "FAILURE", "CONTROL"}) {
+    SCOPED_TRACE(only);
+    const std::string text = sections({{"LINE DICTIONARY", viv_types}, {only, ""}});
+    const bool same_table = only == "LINE TYPES";  // LINE DICTIONARY's table under MoorDyn's name
+    if (same_table) {
+      EXPECT_NE(error_of([&] { detect_deck_format(text, "d.txt"); }).find("mixes"),
+                std::string::npos);
+    } else {
+      EXPECT_EQ(detect_deck_format(text, "d.txt"), DeckFormat::MoorDyn);
+    }
+  }
+}
+
+TEST(DeckDetection, MixedDecksNameTheSectionsFound) {
+  EXPECT_EQ(error_of([&] {
+              detect_deck_format(
+                  sections({{"LINE DICTIONARY", ""}, {"NODE PROPERTIES", ""}, {"POINTS", ""}}),
+                  "mixed.dat");
+            }),
+            "mixed.dat:3: the deck mixes the MAP and MoorDyn layouts: MAP's section NODE "
+            "PROPERTIES (line 2) and MoorDyn's POINTS (line 3) name the same table; sections "
+            "found: LINE DICTIONARY (line 1), NODE PROPERTIES (line 2), POINTS (line 3)");
+  for (const auto& [map_name, moordyn_name] :
+       {std::pair{"LINE PROPERTIES", "LINES"}, std::pair{"LINE DICTIONARY", "LINE TYPES"},
+        std::pair{"SOLVER OPTIONS", "OPTIONS"},
+        std::pair{"NODE PROPERTIES", "CONNECTION PROPERTIES"}}) {
+    SCOPED_TRACE(moordyn_name);
+    const std::string message = error_of([&] {
+      detect_deck_format(sections({{moordyn_name, ""}, {map_name, ""}}), "m.dat");
+    });
+    EXPECT_EQ(
+        message.rfind("m.dat:2: the deck mixes the MAP and MoorDyn layouts: MAP's section ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find(
+                  fmt::format("sections found: {} (line 1), {} (line 2)", moordyn_name, map_name)),
+              std::string::npos)
+        << message;
+  }
+  // MAP's line-dictionary columns with a section only MoorDyn has (tests/data/map/malformed).
+  const std::string stray = kData + "/malformed/unknown_section.dat";
+  EXPECT_EQ(error_of([&] { read_deck(stray, with_depth(320.0)); }),
+            stray +
+                ":17: the deck mixes the MAP and MoorDyn layouts: MAP's line-dictionary columns "
+                "(CB, line 2) with MoorDyn's section OUTPUTS (line 17); sections found: LINE "
+                "DICTIONARY (line 1), NODE PROPERTIES (line 5), LINE PROPERTIES (line 10), SOLVER "
+                "OPTIONS (line 14), OUTPUTS (line 17)");
+  // ... or with MoorDyn's.
+  EXPECT_NE(
+      error_of([&] {
+        detect_deck_format(
+            sections({{"LINE DICTIONARY", "LineType Diam MassDenInAir EA CB CIntDamp Ca Cdn Cdt\n"},
+                      {"NODE PROPERTIES", "Node Type X Y Z M V CdA CA\n"}}),
+            "c.dat");
+      })
+          .find("c.dat:4: the deck mixes the MAP and MoorDyn layouts: MAP's line-dictionary "
+                "columns (CB, line 2) with MoorDyn's (line 4)"),
+      std::string::npos);
+  // Neither: the sections that were found, unknown ones quoted.
+  EXPECT_EQ(error_of([&] { detect_deck_format("--- WAVES ---\n1 2 3\n", "w.dat"); }),
+            "w.dat: unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE "
+            "PROPERTIES, LINE PROPERTIES, SOLVER OPTIONS) or a MoorDyn deck (sections LINE TYPES, "
+            "POINTS, LINES, OPTIONS); sections found: 'WAVES' (line 1)");
+}
+
+// moorsim issue 16 (6): r-test decks that name MoorDyn's line types LINE DICTIONARY are MoorDyn
+// decks; moorsim read them as MAP decks ("unknown section 'POINTS' (a MAP deck has ...)").
+TEST(DeckDetection, RtestDecksWithALineDictionaryAreMoorDyn) {
+  const std::string rtest = kShared + "/validation/rtest-moordyn";
+  for (const char* name : {"md_VIV", "md_waterkin2", "md_cable"}) {
+    SCOPED_TRACE(name);
+    const std::string path = rtest + "/" + name + "/moordyn.dat";
+    EXPECT_EQ(detect_deck_format(slurp(path), path), DeckFormat::MoorDyn);
+  }
+  // md_waterkin2's rod is refused by the MoorDyn reader, at the section's line.
+  const std::string waterkin2 = rtest + "/md_waterkin2/moordyn.dat";
+  EXPECT_EQ(error_of([&] { read_deck(waterkin2); }),
+            waterkin2 + ":8: section RODS is not supported yet (its data starts at line 11)");
+  // md_VIV gives no WtrDpth; with one it is read (its VIV columns and WaterKin are warnings).
+  const std::string viv = rtest + "/md_VIV/moordyn.dat";
+  EXPECT_EQ(error_of([&] { read_deck(viv); }).rfind(viv + ":", 0), 0u);
+  const Deck d = read_deck(viv, with_depth(10.0));
+  EXPECT_EQ(d.format, "moordyn");
+  EXPECT_EQ(d.system.lines.size(), 1u);
+}
+
+TEST(DeckDetection, ParseDeckNamesTheTextInMessages) {
+  const std::string text = slurp(kOc3);
+  const Deck a = parse_deck(text, "from_text.dat", DeckFormat::Auto, with_depth(320.0));
+  const Deck b = read_deck(kOc3, DeckFormat::Map, with_depth(320.0));
+  EXPECT_EQ(a.format, "map");
+  ASSERT_EQ(a.system.points.size(), b.system.points.size());
+  for (std::size_t i = 0; i < a.system.points.size(); ++i)
+    EXPECT_EQ(a.system.points[i].position, b.system.points[i].position);
+  // Errors carry the name: the reader's ("name:line: ..."), the detection's and the empty text's.
+  EXPECT_EQ(error_of([&] { parse_deck(text, "from_text.dat"); }).rfind("from_text.dat:", 0), 0u);
+  std::string bad = text;
+  bad.replace(bad.find("77.7066"), 7, "77.7x66");
+  EXPECT_EQ(error_of([&] { parse_deck(bad, "bad.dat", DeckFormat::Auto, with_depth(320.0)); }),
+            "bad.dat:4: column MassDenInAir: expected a number, got '77.7x66'");
+  EXPECT_EQ(error_of([&] { parse_deck(" \n", "blank.dat"); }), "blank.dat:1: the deck is empty");
+  EXPECT_EQ(error_of([&] { parse_deck("just prose\n", "prose.txt"); }).rfind("prose.txt: ", 0), 0u);
+  // A format given is not second-guessed: MAP text through the MoorDyn reader fails there.
+  EXPECT_EQ(
+      error_of([&] { parse_deck(text, "as_md.dat", DeckFormat::MoorDyn); }).rfind("as_md.dat:", 0),
+      0u);
+  EXPECT_EQ(deck_format_from_name("MoorDyn"), DeckFormat::MoorDyn);
+  EXPECT_EQ(deck_format_from_name("map"), DeckFormat::Map);
+  EXPECT_EQ(deck_format_from_name("AUTO"), DeckFormat::Auto);
+  EXPECT_EQ(deck_format_from_name("orcaflex"), std::nullopt);
 }
 
 TEST(MapDeck, ReadDeckRefusesUnknownAndMissingFiles) {
@@ -747,7 +936,11 @@ TEST(MapDeck, MalformedDecksFailTheSameThroughReadDeck) {
   for (const Malformed& m : kMalformed) {
     const std::string path = kData + "/malformed/" + m.file;
     const std::string text = slurp(path);
-    if (detail::detect_deck_format(text) != "map") continue;
+    try {
+      if (detect_deck_format(text, path) != DeckFormat::Map) continue;
+    } catch (const InputError&) {
+      continue;  // a MAP deck with a MoorDyn section: mixed (DeckDetection, MapWithAMoorDynSection)
+    }
     SCOPED_TRACE(m.file);
     const ReadOptions options = m.depth ? with_depth(320.0) : ReadOptions{};
     EXPECT_EQ(error_of([&] { read_deck(path, options); }),

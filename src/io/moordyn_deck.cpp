@@ -47,43 +47,11 @@ using detail::trim;
 // --- sections
 // -------------------------------------------------------------------------------------------------
 
-enum class Kind { LineTypes, Points, Lines, LineEnds, Options, Outputs, Unsupported, Other };
-
-struct SectionName {
-  std::string_view name;
-  Kind kind;
-};
-
-// Section names as MoorDyn's readers (v2 C and F, v1 C and F) recognise them.
-constexpr SectionName kSectionNames[] = {
-    {"LINE TYPES", Kind::LineTypes},
-    {"LINE DICTIONARY", Kind::LineTypes},
-    {"POINTS", Kind::Points},
-    {"POINT PROPERTIES", Kind::Points},
-    {"CONNECTION PROPERTIES", Kind::Points},
-    {"NODE PROPERTIES", Kind::Points},
-    {"CONNECTIONS", Kind::Points},
-    {"LINES", Kind::Lines},
-    {"LINE PROPERTIES", Kind::Lines},
-    // moorsim's bending end conditions (docs/user-guide.md).
-    {"LINE ENDS", Kind::LineEnds},
-    {"LINE END CONDITIONS", Kind::LineEnds},
-    {"OPTIONS", Kind::Options},
-    {"SOLVER OPTIONS", Kind::Options},
-    {"OUTPUTS", Kind::Outputs},
-    // MoorDyn v2 sections moorsim does not model yet: refused when they hold data.
-    {"ROD TYPES", Kind::Unsupported},
-    {"RODS", Kind::Unsupported},
-    {"ROD PROPERTIES", Kind::Unsupported},
-    {"ROD LIST", Kind::Unsupported},
-    {"BODIES", Kind::Unsupported},
-    {"BODY PROPERTIES", Kind::Unsupported},
-    {"BODY LIST", Kind::Unsupported},
-    {"EXTERNAL LOADS", Kind::Unsupported},
-    {"FAILURE", Kind::Unsupported},
-    {"CONTROL", Kind::Unsupported},
-    {"SYROPE IC", Kind::Unsupported},
-};
+using Kind = detail::SectionKind;
+using detail::classify_section;
+using detail::has_letter;
+using detail::is_rule;
+using detail::rule_title;
 
 constexpr std::string_view kSectionList =
     "LINE TYPES, POINTS, LINES, OPTIONS, OUTPUTS, moorsim's LINE ENDS (and ROD TYPES, RODS, "
@@ -110,46 +78,6 @@ struct SplitDeck {
   std::vector<Section> sections;
   SourceLocation last_line;
 };
-
-bool has_letter(std::string_view s) {
-  return std::any_of(s.begin(), s.end(),
-                     [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); });
-}
-
-// The words of a rule line without its dashes: "---- LINE  TYPES ---" -> "LINE TYPES".
-std::string rule_title(std::string_view line) {
-  while (!line.empty() && (line.front() == '-' || line.front() == '=' || line.front() == ' ' ||
-                           line.front() == '\t')) {
-    line.remove_prefix(1);
-  }
-  while (!line.empty() && (line.back() == '-' || line.back() == '=' || line.back() == ' ' ||
-                           line.back() == '\t' || line.back() == '\r')) {
-    line.remove_suffix(1);
-  }
-  std::string out;
-  for (const auto f : split_fields(line)) {
-    if (!out.empty()) out += ' ';
-    out += f;
-  }
-  return out;
-}
-
-// The section a title names: an exact match first, else the longest known name it contains.
-const SectionName* classify(std::string_view title) {
-  for (const SectionName& s : kSectionNames) {
-    if (iequals(title, s.name)) return &s;
-  }
-  const SectionName* best = nullptr;
-  for (const SectionName& s : kSectionNames) {
-    if (detail::icontains(title, s.name) && (best == nullptr || s.name.size() > best->name.size()))
-      best = &s;
-  }
-  return best;
-}
-
-bool is_rule(std::string_view t) {
-  return t.size() >= 2 && t[0] == '-' && t[1] == '-';
-}
 
 SplitDeck split_sections(std::string_view text, const std::string& name) {
   const std::vector<detail::TextLine> lines = detail::split_lines(text, name);
@@ -178,7 +106,7 @@ SplitDeck split_sections(std::string_view text, const std::string& name) {
         current = -1;
         continue;
       }
-      const SectionName* known = classify(title);
+      const detail::SectionName* known = classify_section(title);
       if (known == nullptr && deck.sections.empty()) {
         continue;  // a title rule in the preamble ("--- MoorDyn Input File ---")
       }

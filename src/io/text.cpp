@@ -261,53 +261,81 @@ std::string located(const SourceLocation& where, std::string_view message) {
   return prefix.empty() ? std::string(message) : fmt::format("{}: {}", prefix, message);
 }
 
-std::string detect_deck_format(std::string_view text) {
-  bool map_sections = false;
-  bool moordyn_sections = false;
-  bool moordyn_title = false;
-  bool after_node_properties = false;
-  bool after_line_dictionary = false;
-  bool map_columns =
-      false;  // MAP's own line-dictionary columns (CB, CIntDamp): MoorDyn never has them
-  int number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find_first_of("\r\n", start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = trim(text.substr(start, end - start));
-    start = end + 1;
-    ++number;
-    if (line.empty()) continue;
-    if (number <= 5 && icontains(line, "moordyn")) moordyn_title = true;
-    if (after_line_dictionary) {
-      after_line_dictionary = false;
-      if (icontains(line, "CIntDamp")) map_columns = true;
-    }
-    if (after_node_properties) {
-      // MoorDyn v1 shares MAP's section names; its node table has drag columns (CdA, CA) that MAP's
-      // has not.
-      after_node_properties = false;
-      if (icontains(line, "CdA")) moordyn_sections = true;
-    }
-    if (line.size() < 2 || line[0] != '-' || line[1] != '-') continue;
-    if (icontains(line, "LINE TYPES") || icontains(line, "POINTS") ||
-        icontains(line, "CONNECTION PROPERTIES") || icontains(line, "ROD TYPES") ||
-        icontains(line, "BODIES") || icontains(line, "OUTPUTS")) {
-      moordyn_sections = true;
-    }
-    if (icontains(line, "LINE DICTIONARY") || icontains(line, "NODE PROPERTIES") ||
-        icontains(line, "LINE PROPERTIES") || icontains(line, "SOLVER OPTIONS")) {
-      map_sections = true;
-    }
-    if (icontains(line, "NODE PROPERTIES")) after_node_properties = true;
-    if (icontains(line, "LINE DICTIONARY")) after_line_dictionary = true;
+namespace {
+
+// Section names as MoorDyn's readers (v2 C and F, v1 C and F) recognise them.
+constexpr SectionName kSectionNames[] = {
+    {"LINE TYPES", SectionKind::LineTypes},
+    {"LINE DICTIONARY", SectionKind::LineTypes, true},
+    {"POINTS", SectionKind::Points},
+    {"POINT PROPERTIES", SectionKind::Points},
+    {"CONNECTION PROPERTIES", SectionKind::Points},
+    {"NODE PROPERTIES", SectionKind::Points, true},
+    {"CONNECTIONS", SectionKind::Points},
+    {"LINES", SectionKind::Lines},
+    {"LINE PROPERTIES", SectionKind::Lines, true},
+    // moorsim's bending end conditions (docs/user-guide.md).
+    {"LINE ENDS", SectionKind::LineEnds},
+    {"LINE END CONDITIONS", SectionKind::LineEnds},
+    {"OPTIONS", SectionKind::Options},
+    {"SOLVER OPTIONS", SectionKind::Options, true},
+    {"OUTPUTS", SectionKind::Outputs},
+    // MoorDyn v2 sections moorsim does not model yet: refused when they hold data.
+    {"ROD TYPES", SectionKind::Unsupported},
+    {"RODS", SectionKind::Unsupported},
+    {"ROD PROPERTIES", SectionKind::Unsupported},
+    {"ROD LIST", SectionKind::Unsupported},
+    {"BODIES", SectionKind::Unsupported},
+    {"BODY PROPERTIES", SectionKind::Unsupported},
+    {"BODY LIST", SectionKind::Unsupported},
+    {"EXTERNAL LOADS", SectionKind::Unsupported},
+    {"FAILURE", SectionKind::Unsupported},
+    {"CONTROL", SectionKind::Unsupported},
+    {"SYROPE IC", SectionKind::Unsupported},
+};
+
+}  // namespace
+
+std::span<const SectionName> section_names() {
+  return kSectionNames;
+}
+
+const SectionName* classify_section(std::string_view title) {
+  for (const SectionName& s : kSectionNames) {
+    if (iequals(title, s.name)) return &s;
   }
-  if (moordyn_title) return "moordyn";
-  if (map_columns)
-    return "map";  // a MAP deck, even with a stray MoorDyn-like section (the reader names it)
-  if (moordyn_sections) return "moordyn";
-  if (map_sections) return "map";
-  return "";
+  const SectionName* best = nullptr;
+  for (const SectionName& s : kSectionNames) {
+    if (icontains(title, s.name) && (best == nullptr || s.name.size() > best->name.size()))
+      best = &s;
+  }
+  return best;
+}
+
+bool is_rule(std::string_view t) {
+  return t.size() >= 2 && t[0] == '-' && t[1] == '-';
+}
+
+std::string rule_title(std::string_view line) {
+  while (!line.empty() && (line.front() == '-' || line.front() == '=' || line.front() == ' ' ||
+                           line.front() == '\t')) {
+    line.remove_prefix(1);
+  }
+  while (!line.empty() && (line.back() == '-' || line.back() == '=' || line.back() == ' ' ||
+                           line.back() == '\t' || line.back() == '\r')) {
+    line.remove_suffix(1);
+  }
+  std::string out;
+  for (const auto f : split_fields(line)) {
+    if (!out.empty()) out += ' ';
+    out += f;
+  }
+  return out;
+}
+
+bool has_letter(std::string_view s) {
+  return std::any_of(s.begin(), s.end(),
+                     [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); });
 }
 
 void write_whole_file(const std::string& path, std::string_view content) {

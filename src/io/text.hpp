@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -86,10 +87,35 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 /// System::warnings.
 std::string located(const SourceLocation& where, std::string_view message);
 
-/// Recognises a deck format from its content: "map" for a MAP (MAP++) deck, "moordyn" for a MoorDyn
-/// v1 or v2 deck,
-/// "" when it is neither. Looks only at the section lines ("--- NAME ---") and the first lines of
-/// the text.
-std::string detect_deck_format(std::string_view text);
+/// What a section of a deck holds (the MoorDyn reader's view; MAP's four sections are LineTypes,
+/// Points, Lines and Options).
+enum class SectionKind { LineTypes, Points, Lines, LineEnds, Options, Outputs, Unsupported, Other };
+
+/// A section name a deck reader recognises.
+struct SectionName {
+  std::string_view name;
+  SectionKind kind;
+  bool map = false;  ///< one of MAP's four section names (which MoorDyn's older layout shares)
+};
+
+/// The section names of MoorDyn's readers (v2 and v1, C and F: LINE TYPES, LINE DICTIONARY,
+/// POINTS, NODE PROPERTIES, LINES, LINE PROPERTIES, OPTIONS, SOLVER OPTIONS, OUTPUTS, RODS,
+/// BODIES, ...) and moorsim's LINE ENDS; SectionName::map marks MAP's LINE DICTIONARY, NODE
+/// PROPERTIES, LINE PROPERTIES and SOLVER OPTIONS.
+std::span<const SectionName> section_names();
+
+/// The section a section title names: an exact match first, else the longest known name it
+/// contains ("SOLVER OPTIONS---" is SOLVER OPTIONS, not OPTIONS); nullptr for none.
+const SectionName* classify_section(std::string_view title);
+
+/// True for a rule line (its trimmed text starts with "--"), the line that opens a section.
+bool is_rule(std::string_view trimmed);
+
+/// The words of a rule line without its dashes, single-spaced: "---- LINE  TYPES ---" is
+/// "LINE TYPES".
+std::string rule_title(std::string_view line);
+
+/// True when `s` holds an ASCII letter (a rule line with none is a separator, not a section).
+bool has_letter(std::string_view s);
 
 }  // namespace moorsim::detail

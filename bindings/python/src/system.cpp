@@ -8,7 +8,6 @@
 #include <limits>
 
 #include "common.hpp"
-#include "io/text.hpp"
 
 namespace moorsim::python {
 namespace {
@@ -38,30 +37,16 @@ std::shared_ptr<SystemData> from_string(const std::string& text, std::optional<d
                                         std::optional<double> water_density,
                                         const std::string& name,
                                         const std::optional<std::string>& format) {
-  // The same checks and format detection as read_deck(), on text instead of a file.
-  const auto lines = detail::split_lines(text, name);
-  bool empty = true;
-  for (const auto& line : lines)
-    empty = empty && detail::trim(line.text).empty();
-  if (empty) throw InputError(SourceLocation{name, 1}, "the deck is empty");
-  const std::string kind = format ? detail::to_lower(*format) : detail::detect_deck_format(text);
-  const ReadOptions options = read_options(depth, gravity, water_density);
+  DeckFormat kind = DeckFormat::Auto;
+  if (format) {
+    const auto named = deck_format_from_name(*format);
+    if (!named || *named == DeckFormat::Auto)
+      throw InputError(fmt::format("format: expected 'map', 'moordyn' or None, got '{}'", *format));
+    kind = *named;
+  }
   auto data = std::make_shared<SystemData>();
   data->source = name;
-  if (kind == "map") {
-    data->deck = parse_map_deck(text, name, options);
-  } else if (kind == "moordyn") {
-    data->deck = parse_moordyn_deck(text, name, options);
-  } else if (format) {
-    throw InputError(
-        fmt::format("format: expected 'map', 'moordyn' or None, got {}", detail::quoted(*format)));
-  } else {
-    throw InputError(
-        SourceLocation{name, 0},
-        "unrecognised deck format: expected a MAP deck (sections LINE DICTIONARY, NODE "
-        "PROPERTIES, LINE PROPERTIES, SOLVER OPTIONS) or a MoorDyn deck (sections LINE TYPES, "
-        "POINTS, LINES, OPTIONS)");
-  }
+  data->deck = parse_deck(text, name, kind, read_options(depth, gravity, water_density));
   return data;
 }
 
