@@ -424,6 +424,13 @@ TEST(LumpedMass, RejectsNonFiniteInputs) {
   DynamicsOptions o;
   o.time_step = 0.0;
   EXPECT_THROW(DynamicModel(oc3_dynamic(10), o), InputError);
+  // A line with no inertia: no mass and no diameter (so no added mass), or no axial added mass.
+  System weightless = oc3_dynamic(10);
+  weightless.line_types[0].mass_per_length = 0.0;
+  EXPECT_THROW(DynamicModel(weightless, options(1e-3)), InputError);
+  weightless.line_types[0].diameter = 0.0;
+  weightless.line_types[0].added_mass_axial = 1.0;
+  EXPECT_THROW(DynamicModel(weightless, options(1e-3)), InputError);
 }
 
 }  // namespace
