@@ -412,9 +412,9 @@ TEST(DeckDetection, MixedDecksNameTheSectionsFound) {
         std::pair{"SOLVER OPTIONS", "OPTIONS"},
         std::pair{"NODE PROPERTIES", "CONNECTION PROPERTIES"}}) {
     SCOPED_TRACE(moordyn_name);
-    const std::string message = error_of([&] {
-      detect_deck_format(sections({{moordyn_name, ""}, {map_name, ""}}), "m.dat");
-    });
+    // Through a plain string: Clang 14 does not capture structured bindings in a lambda.
+    const std::string text = sections({{moordyn_name, ""}, {map_name, ""}});
+    const std::string message = error_of([&] { detect_deck_format(text, "m.dat"); });
     EXPECT_EQ(
         message.rfind("m.dat:2: the deck mixes the MAP and MoorDyn layouts: MAP's section ", 0), 0u)
         << message;
