@@ -31,6 +31,7 @@ using Vec3 = Eigen::Vector3d;
 /// The opaque handle.
 struct moorsim_system {
   moorsim::Deck deck;
+  std::size_t coupled = 0;                       // the deck's coupled (vessel) points, counted once
   std::vector<moorsim::OutputChannel> channels;  // the deck's, or FAIRTEN/ANCHTEN of every line
   // Quasi-static analysis.
   moorsim::StaticsState statics;
@@ -165,7 +166,7 @@ void write3(const Vec3& v, double* out) {
 }
 
 std::size_t coupled_count(const moorsim_system& s) {
-  return static_cast<std::size_t>(s.deck.system.count(moorsim::PointKind::Vessel));
+  return s.coupled;
 }
 
 const moorsim_system& need_dynamics(const moorsim_system& s) {
@@ -185,6 +186,22 @@ const moorsim_system& need_statics(const moorsim_system& s) {
   return s;
 }
 
+// The vectors of `data` into `out` (sized), failing on the first entry that is not finite.
+void read_finite(const double* data, const char* name, std::vector<Vec3>& out) {
+  bool finite = true;
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    out[j] = Vec3(data[3 * j], data[3 * j + 1], data[3 * j + 2]);
+    finite = finite && out[j].allFinite();
+  }
+  if (finite) return;
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    if (!out[j].allFinite()) {
+      fail(MOORSIM_ERROR_INPUT, fmt::format("argument '{}': entry {} ({}, {}, {}) is not finite",
+                                            name, j, out[j].x(), out[j].y(), out[j].z()));
+    }
+  }
+}
+
 // Coupled kinematics from caller arrays (NULL allowed only without coupled points), with the
 // handle's orientations, into `k`, whose storage is reused (no allocation once sized).
 void read_kinematics(const moorsim_system& s, const double* positions, const double* velocities,
@@ -195,18 +212,8 @@ void read_kinematics(const moorsim_system& s, const double* positions, const dou
   k.orientations.resize(s.orientations.size());
   std::copy(s.orientations.begin(), s.orientations.end(), k.orientations.begin());
   if (nc == 0) return;
-  const std::pair<const double*, const char*> arrays[2] = {
-      {need(positions, "positions"), "positions"}, {need(velocities, "velocities"), "velocities"}};
-  for (const auto& [data, name] : arrays) {
-    std::vector<Vec3>& out = data == arrays[0].first ? k.positions : k.velocities;
-    for (std::size_t j = 0; j < nc; ++j) {
-      out[j] = Vec3(data[3 * j], data[3 * j + 1], data[3 * j + 2]);
-      if (!out[j].allFinite()) {
-        fail(MOORSIM_ERROR_INPUT, fmt::format("argument '{}': entry {} ({}, {}, {}) is not finite",
-                                              name, j, out[j].x(), out[j].y(), out[j].z()));
-      }
-    }
-  }
+  read_finite(need(positions, "positions"), "positions", k.positions);
+  read_finite(need(velocities, "velocities"), "velocities", k.velocities);
 }
 
 // Copies node loads in place (no allocation once sized).
@@ -290,6 +297,7 @@ moorsim::ReadOptions read_options(double depth) {
 void make_handle(moorsim::Deck deck, moorsim_system** out) {
   auto h = std::make_unique<moorsim_system>();
   h->deck = std::move(deck);
+  h->coupled = static_cast<std::size_t>(h->deck.system.count(moorsim::PointKind::Vessel));
   h->channels = moorsim::output_channels(h->deck);
   h->statics = moorsim::make_statics_state(h->deck.system);
   *out = h.release();
