@@ -76,14 +76,15 @@ MotionSeries parse_motion_table(std::string_view text, const std::string& name) 
       continue;
     }
 
-    const SourceLocation where = at(line.number);
+    // The location (a copy of the file name) is formed only for a message.
+    const auto where = [&] { return at(line.number); };
     if (columns == 0) {
       columns = fields.size();
       first_data_line = line.number;
       if (columns < 2) {
-        throw InputError(where, fmt::format("expected at least 2 columns (time and a channel), "
-                                            "found {}",
-                                            columns));
+        throw InputError(where(), fmt::format("expected at least 2 columns (time and a channel), "
+                                              "found {}",
+                                              columns));
       }
       if (row_names && row_names->size() != columns) {
         throw InputError(at(row_names_line),
@@ -100,21 +101,26 @@ MotionSeries parse_motion_table(std::string_view text, const std::string& name) 
           labels.push_back(std::to_string(k + 1));
       }
     } else if (fields.size() != columns) {
-      throw InputError(where, fmt::format("expected {} columns like the first data row (line {}), "
-                                          "found {}",
-                                          columns, first_data_line, fields.size()));
+      throw InputError(where(),
+                       fmt::format("expected {} columns like the first data row (line {}), "
+                                   "found {}",
+                                   columns, first_data_line, fields.size()));
     }
 
     const std::size_t row_start = data.size();
-    for (std::size_t k = 0; k < columns; ++k)
-      data.push_back(detail::require_number(fields[k], where, labels[k]));
+    for (std::size_t k = 0; k < columns; ++k) {
+      double v = 0.0;
+      if (detail::parse_number(fields[k], v) != detail::NumberStatus::Ok)
+        v = detail::require_number(fields[k], where(), labels[k]);  // throws the message
+      data.push_back(v);
+    }
     if (row_start > 0) {
       const double previous = data[row_start - columns];
       const double now = data[row_start];
       if (!(now > previous)) {
-        throw InputError(where, fmt::format("time {} s does not follow the previous row's {} s "
-                                            "(line {}): times must increase strictly",
-                                            now, previous, previous_line));
+        throw InputError(where(), fmt::format("time {} s does not follow the previous row's {} s "
+                                              "(line {}): times must increase strictly",
+                                              now, previous, previous_line));
       }
     }
     previous_line = line.number;

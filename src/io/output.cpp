@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <ctime>
@@ -52,17 +53,23 @@ void append_fortran_es7(fmt::memory_buffer& out, double v, int width) {
     fmt::format_to(std::back_inserter(out), "{:>{}}", v > 0 ? "Infinity" : "-Infinity", width);
     return;
   }
+  // std::to_chars (exact, like fmt's "{:.7E}" and printf's "%.7E") then padded and copied by hand:
+  // the runtime format strings parsed for every value were most of a row's cost.
   char text[32];
-  const auto end = fmt::format_to_n(text, sizeof(text) - 1, "{:.7E}", v).out;
-  std::string_view s(text, static_cast<std::size_t>(end - text));
-  const std::size_t e = s.find('E');
-  if (e != std::string_view::npos && s.size() - e - 2 > 2) {
-    // Three-digit exponent: Fortran drops the E ("1.0000000-100").
-    const std::string joined = std::string(s.substr(0, e)) + std::string(s.substr(e + 1));
-    fmt::format_to(std::back_inserter(out), "{:>{}}", joined, width);
-    return;
+  char* end = std::to_chars(text, text + sizeof(text), v, std::chars_format::scientific, 7).ptr;
+  // d.ddddddde sign digits (or -d.ddddddd...): Fortran writes E, and drops it before a
+  // three-digit exponent ("1.0000000-100").
+  char* e = std::find(text, end, 'e');
+  if (e != end && end - e - 2 > 2) {
+    std::copy(e + 1, end, e);
+    --end;
+  } else if (e != end) {
+    *e = 'E';
   }
-  fmt::format_to(std::back_inserter(out), "{:>{}}", s, width);
+  const auto size = static_cast<int>(end - text);
+  for (int k = size; k < width; ++k)
+    out.push_back(' ');
+  out.append(text, end);
 }
 
 // Fortran F10.4 (widened rather than starred when the number does not fit).
@@ -71,8 +78,14 @@ void append_fortran_f10_4(fmt::memory_buffer& out, double t) {
     fmt::format_to(std::back_inserter(out), "{:>10}", "NaN");
   } else if (std::isinf(t)) {
     fmt::format_to(std::back_inserter(out), "{:>10}", t > 0 ? "Infinity" : "-Infinity");
-  } else {
+  } else if (std::abs(t) >= 1e20) {  // wider than the buffer below
     fmt::format_to(std::back_inserter(out), "{:10.4f}", t);
+  } else {
+    char text[32];
+    char* end = std::to_chars(text, text + sizeof(text), t, std::chars_format::fixed, 4).ptr;
+    for (auto k = end - text; k < 10; ++k)
+      out.push_back(' ');
+    out.append(text, end);
   }
 }
 

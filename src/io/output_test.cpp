@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -234,6 +235,34 @@ TEST(MoorDynLayout, NumberFormats) {
   EXPECT_EQ(format_moordyn_row(-10.0, {}), "  -10.0000");
   // A time that does not fit F10.4 widens the field.
   EXPECT_EQ(format_moordyn_row(123456.0, {}), "123456.0000");
+}
+
+// The row formatter against printf's %10.4f and %15.7E (Fortran's E dropped before a three-digit
+// exponent), one value per row, over random doubles of every magnitude, signed zeros, subnormals
+// and values at the rounding of the last digit.
+TEST(MoorDynLayout, NumbersMatchPrintfAtEveryMagnitude) {
+  std::mt19937_64 random(20261221);
+  std::vector<double> values = {
+      0.0,         -0.0,       5e-324,        -2.2250738585072014e-308, 1.79e308,
+      0.5,         1.00000005, 9.99999995e99, 9.999999949999e-100,      123.45675,
+      -99999999.5, 1e-5};
+  for (int k = 0; k < 4000; ++k) {
+    const double v = std::bit_cast<double>(random());
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  for (int k = 0; k < 2000; ++k)
+    values.push_back(std::ldexp(static_cast<double>(random() >> 11), -53) * 2e4 - 1e4);
+  for (const double v : values) {
+    char time[400];
+    char value[64];
+    std::snprintf(time, sizeof(time), "%10.4f", v);
+    std::snprintf(value, sizeof(value), "%.7E", v);
+    std::string field(value);
+    const std::size_t e = field.rfind('E');
+    if (field.size() - e - 2 > 2) field.erase(e, 1);
+    field.insert(0, 15 - field.size(), ' ');
+    EXPECT_EQ(format_moordyn_row(v, std::vector<double>{v}), std::string(time) + " " + field) << v;
+  }
 }
 
 // --- round trips

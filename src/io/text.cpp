@@ -44,8 +44,13 @@ std::vector<TextLine> split_lines(std::string_view text, const std::string& file
   const std::size_t n = text.size();
   while (start < n) {
     std::size_t end = start;
-    while (end < n && text[end] != '\n' && text[end] != '\r') {
+    while (end < n) {
       const auto c = static_cast<unsigned char>(text[end]);
+      if (c >= 0x20 && c != 0x7f) {  // the common case first: printable ASCII or UTF-8
+        ++end;
+        continue;
+      }
+      if (c == '\n' || c == '\r') break;
       if (is_binary_byte(c)) {
         throw InputError(SourceLocation{file, number},
                          fmt::format("binary data (byte 0x{:02X} at column {}): not a text deck", c,
@@ -106,6 +111,7 @@ std::string read_text_file(const std::string& path) {
 
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;
+  fields.reserve(16);  // one allocation for a table's row rather than one per doubling
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && is_space(line[i]))
