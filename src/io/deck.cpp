@@ -69,6 +69,7 @@ DeckFormat detect_deck_format(std::string_view text, const std::string& name) {
   int map_column = 0, moordyn_column = 0;
   int moordyn_title = 0;                       // a line among the first five naming MoorDyn
   SectionKind header_of = SectionKind::Other;  // the table whose first rows come next
+  bool header_map_name = false;                // ... and whether MAP names it so
   int header_rows = 0;
   for (const detail::TextLine& line : lines) {
     const std::string_view t = detail::trim(line.text);
@@ -86,7 +87,9 @@ DeckFormat detect_deck_format(std::string_view text, const std::string& name) {
       // The first two rows of a table: an optional count row, then the column names.
       --header_rows;
       if (header_of == SectionKind::LineTypes) {
-        if (map_column == 0 && has_column(t, "CB")) map_column = line.number;
+        // CB is MAP's only under a MAP name: in a LINE TYPES table it is the seabed-friction
+        // column that moorsim's deck writer adds (write_moordyn_deck).
+        if (map_column == 0 && header_map_name && has_column(t, "CB")) map_column = line.number;
         if (moordyn_column == 0 && (has_column(t, "Can") || has_column(t, "Cat")))
           moordyn_column = line.number;
       } else if (header_of == SectionKind::Points) {
@@ -100,6 +103,7 @@ DeckFormat detect_deck_format(std::string_view text, const std::string& name) {
     }
     found.push_back({known != nullptr ? std::string(known->name) : title, line.number, known});
     header_of = known != nullptr ? known->kind : SectionKind::Other;
+    header_map_name = known != nullptr && known->map;
     header_rows = 2;
   }
 
