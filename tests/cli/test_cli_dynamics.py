@@ -19,7 +19,6 @@ import shutil
 import stat
 import subprocess
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -48,25 +47,6 @@ OC3_ROWS = 200
 OC3_CHANNELS = ["FAIRTEN1", "ANCHTEN1", "FAIRTEN2", "ANCHTEN2", "FAIRTEN3", "ANCHTEN3"]
 
 
-def _env_path(name):
-    value = os.environ.get(name)
-    if not value:
-        pytest.fail(f"environment variable {name} is not set (run the tests through CTest)")
-    return Path(value)
-
-
-@pytest.fixture(scope="session")
-def exe():
-    path = _env_path("MOORSIM_EXE")
-    assert path.is_file(), f"MOORSIM_EXE={path} does not exist"
-    return path
-
-
-@pytest.fixture(scope="session")
-def validation():
-    return _env_path("MOORSIM_SHARED_DIR") / "validation"
-
-
 @pytest.fixture
 def md_case5(validation, tmp_path):
     """A writable copy of the md_case5 folder; returns its path."""
@@ -87,13 +67,6 @@ def md_case5_short(md_case5):
     assert count == 1, "md_case5's driver no longer has the TMax row 60"
     driver.write_text(text)
     return md_case5
-
-
-@pytest.fixture(scope="session")
-def oc3_deck(validation):
-    path = validation / "oc3-hywind" / "lines.txt"
-    assert path.is_file(), f"missing reference deck {path}"
-    return path
 
 
 @pytest.fixture

@@ -15,10 +15,8 @@ References:
 
 import json
 import math
-import os
 import re
 import subprocess
-from pathlib import Path
 
 import pytest
 
@@ -51,32 +49,6 @@ RTEST_DECKS = {
     "md_cable": [],
     "md_5MW_OC4Semi": ["--depth", "200"],
 }
-
-
-def _env_path(name):
-    value = os.environ.get(name)
-    if not value:
-        pytest.fail(f"environment variable {name} is not set (run the tests through CTest)")
-    return Path(value)
-
-
-@pytest.fixture(scope="session")
-def exe():
-    path = _env_path("MOORSIM_EXE")
-    assert path.is_file(), f"MOORSIM_EXE={path} does not exist"
-    return path
-
-
-@pytest.fixture(scope="session")
-def validation():
-    return _env_path("MOORSIM_SHARED_DIR") / "validation"
-
-
-@pytest.fixture(scope="session")
-def oc3_deck(validation):
-    path = validation / "oc3-hywind" / "lines.txt"
-    assert path.is_file(), f"missing reference deck {path}"
-    return path
 
 
 def run(exe, *args, timeout=120):

@@ -72,13 +72,6 @@ def _env_path(name):
 
 
 @pytest.fixture(scope="session")
-def exe():
-    path = _env_path("MOORSIM_EXE")
-    assert path.is_file(), f"MOORSIM_EXE={path} does not exist"
-    return path
-
-
-@pytest.fixture(scope="session")
 def oc3_deck():
     path = _env_path("MOORSIM_SHARED_DIR") / "validation" / "oc3-hywind" / "lines.txt"
     assert path.is_file(), f"missing reference deck {path}"

@@ -69,13 +69,6 @@ def _env_path(name):
 
 
 @pytest.fixture(scope="session")
-def exe():
-    path = _env_path("MOORSIM_EXE")
-    assert path.is_file(), f"MOORSIM_EXE={path} does not exist"
-    return path
-
-
-@pytest.fixture(scope="session")
 def oc3_deck():
     path = _env_path("MOORSIM_SHARED_DIR") / "validation" / "map" / "OC3Hywind_MAP.dat"
     assert path.is_file(), f"missing reference deck {path}"

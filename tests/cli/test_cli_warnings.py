@@ -9,12 +9,10 @@ kg/m, 0.09 m, lines 902.2 m; its options writeLog and disableOutTime have no eff
 """
 
 import json
-import os
 import re
 import shutil
 import stat
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -27,32 +25,6 @@ OC3_DTM_LINE = 24  # the deck's row "0.002 dtM"
 OC3_LINE_TYPE_LINE = 6  # the deck's line type row "main 0.09 77.7066 384.243E6 ..."
 # A short simulation of OC3 for the tests of messages: catenary start, 0.5 s in coupling steps of 0.05 s.
 SHORT_RUN = ["--tmax", 0.5, "--dt-coupling", 0.05, "--tmax-ic", 0]
-
-
-def _env_path(name):
-    value = os.environ.get(name)
-    if not value:
-        pytest.fail(f"environment variable {name} is not set (run the tests through CTest)")
-    return Path(value)
-
-
-@pytest.fixture(scope="session")
-def exe():
-    path = _env_path("MOORSIM_EXE")
-    assert path.is_file(), f"MOORSIM_EXE={path} does not exist"
-    return path
-
-
-@pytest.fixture(scope="session")
-def validation():
-    return _env_path("MOORSIM_SHARED_DIR") / "validation"
-
-
-@pytest.fixture(scope="session")
-def oc3_deck(validation):
-    path = validation / "oc3-hywind" / "lines.txt"
-    assert path.is_file(), f"missing reference deck {path}"
-    return path
 
 
 def run(exe, *args, cwd=None, timeout=120):
