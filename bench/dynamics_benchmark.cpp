@@ -35,7 +35,7 @@ void BM_Oc3ForceEvaluation(benchmark::State& bench) {
   DynamicState st = model.make_state(bench::oc3_surge_kinematics(model, 0.0));
   for (auto _ : bench) {
     model.evaluate(st);
-    benchmark::DoNotOptimize(st.node_forces.data());
+    benchmark::DoNotOptimize(st.results().node_forces.data());
   }
   bench.SetItemsProcessed(bench.iterations() * 3 * (segments + 1));
 }

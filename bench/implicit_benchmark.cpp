@@ -43,7 +43,7 @@ struct SurgeRun {
       t += dt_coupling;
       model.step(state, bench::oc3_surge_kinematics(model, t), dt_coupling);
       if (t >= 80.0 - 1e-9 && t <= 100.0 + 1e-9) {
-        const double tension = state.node_forces[0].back().norm();
+        const double tension = state.results().node_forces[0].back().norm();
         max_tension = std::max(max_tension, tension);
         min_tension = std::min(min_tension, tension);
       }

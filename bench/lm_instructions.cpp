@@ -59,6 +59,6 @@ int main(int argc, char** argv) {
   for (int k = 1; k <= steps; ++k)
     model.step(st, bench::oc3_surge_kinematics(model, dtc * k), dtc);
   std::printf("%d steps, %d nodes, fairlead tension %.6f N\n", steps, 3 * (segments + 1),
-              st.node_forces[0].back().norm());
+              st.results().node_forces[0].back().norm());
   return 0;
 }

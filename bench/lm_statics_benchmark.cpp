@@ -37,7 +37,7 @@ void BM_Oc3LumpedMassStatics(benchmark::State& bench) {
     DynamicState state = model.make_state(fairleads);
     summary = model.solve_static(state);
     benchmark::DoNotOptimize(state.x.data());
-    fairlead_tension = state.node_forces[0].back().norm();
+    fairlead_tension = state.results().node_forces[0].back().norm();
   }
   bench.counters["residual_N"] = summary.residual;
   bench.counters["iterations"] = summary.iterations;

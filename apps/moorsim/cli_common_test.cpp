@@ -146,7 +146,7 @@ TEST(CliEquilibrium, SolvesOrReturnsTheSummary) {
   const DynamicModel model(deck.system, deck.dynamics);
   const LumpedMassEquilibrium equilibrium = solve_equilibrium("older_small.dat", model);
   EXPECT_TRUE(equilibrium.summary.converged()) << equilibrium.summary.message;
-  ASSERT_EQ(equilibrium.state.node_positions.size(), deck.system.lines.size());
+  ASSERT_EQ(equilibrium.state.results().node_positions.size(), deck.system.lines.size());
 
   // A solve that stops is returned, not thrown (current_small.dat does not converge at its own
   // depth, 150 m).

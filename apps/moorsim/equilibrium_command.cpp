@@ -72,12 +72,12 @@ EquilibriumResult collect(const std::string& deck_path, const Deck& deck, const 
   const std::vector<LineStretch> stretch = model.line_stretch(state);
   for (std::size_t l = 0; l < system.lines.size(); ++l) {
     const DynamicModel::LineData& data = model.lines()[l];
-    const auto& r = state.node_positions[l];
+    const auto& r = state.results().node_positions[l];
     LineResult line;
     line.id = system.lines[l].id;
     line.segments = data.segments;
-    line.anchor_force = state.node_forces[l].front();
-    line.fairlead_force = state.node_forces[l].back();
+    line.anchor_force = state.results().node_forces[l].front();
+    line.fairlead_force = state.results().node_forces[l].back();
     line.stretch = stretch[l];
     OutputChannel channel;
     channel.object = ChannelObject::LineNode;
@@ -93,9 +93,9 @@ EquilibriumResult collect(const std::string& deck_path, const Deck& deck, const 
     const Point& p = system.points[i];
     PointResult point{.id = p.id,
                       .kind = p.kind,
-                      .position = state.point_positions[i],
-                      .net_force = state.point_forces[i],
-                      .line_force = state.point_forces[i] - p.applied_force(env)};
+                      .position = state.results().point_positions[i],
+                      .net_force = state.results().point_forces[i],
+                      .line_force = state.results().point_forces[i] - p.applied_force(env)};
     if (p.kind == PointKind::Vessel) {
       // Moments about the vessel reference point, where the pose's translation puts it.
       result.vessel_load.head<3>() += point.net_force;

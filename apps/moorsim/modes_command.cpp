@@ -394,7 +394,7 @@ int run_modes_command(const ModesArguments& args) {
   report.model = &model;
   report.equilibrium = summary;
   report.offset = offset_values(args.offset);
-  report.nodes = &state.node_positions;
+  report.nodes = &state.results().node_positions;
   report.linearization = linearization;
   const LinearizedModel linear = linearize(model, state, report.linearization);
   report.linear = &linear;

@@ -876,7 +876,7 @@ int moorsim_dynamics_node_position(const moorsim_system* system, int line, int n
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_positions[l][need_node(s, l, node)], position);
+    write3(s.other.work.results().node_positions[l][need_node(s, l, node)], position);
   });
 }
 
@@ -886,7 +886,7 @@ int moorsim_dynamics_node_velocity(const moorsim_system* system, int line, int n
     const auto& s = need_dynamics(need_handle(system));
     need(velocity, "velocity");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_velocities[l][need_node(s, l, node)], velocity);
+    write3(s.other.work.results().node_velocities[l][need_node(s, l, node)], velocity);
   });
 }
 
@@ -896,7 +896,7 @@ int moorsim_dynamics_node_moment(const moorsim_system* system, int line, int nod
     const auto& s = need_dynamics(need_handle(system));
     need(moment, "moment");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_moments[l][need_node(s, l, node)], moment);
+    write3(s.other.work.results().node_moments[l][need_node(s, l, node)], moment);
   });
 }
 
@@ -931,7 +931,8 @@ int moorsim_dynamics_point_force(const moorsim_system* system, int point, double
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(force, "force");
-    write3(s.other.work.point_forces[need_index(point, s.deck.system.points.size(), "point")],
+    write3(s.other.work.results()
+               .point_forces[need_index(point, s.deck.system.points.size(), "point")],
            force);
   });
 }
@@ -940,7 +941,8 @@ int moorsim_dynamics_point_position(const moorsim_system* system, int point, dou
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
-    write3(s.other.work.point_positions[need_index(point, s.deck.system.points.size(), "point")],
+    write3(s.other.work.results()
+               .point_positions[need_index(point, s.deck.system.points.size(), "point")],
            position);
   });
 }
@@ -949,7 +951,8 @@ int moorsim_dynamics_point_velocity(const moorsim_system* system, int point, dou
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(velocity, "velocity");
-    write3(s.other.work.point_velocities[need_index(point, s.deck.system.points.size(), "point")],
+    write3(s.other.work.results()
+               .point_velocities[need_index(point, s.deck.system.points.size(), "point")],
            velocity);
   });
 }
@@ -959,7 +962,7 @@ int moorsim_dynamics_node_force(const moorsim_system* system, int line, int node
     const auto& s = need_dynamics(need_handle(system));
     need(force, "force");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_forces[l][need_node(s, l, node)], force);
+    write3(s.other.work.results().node_forces[l][need_node(s, l, node)], force);
   });
 }
 

@@ -135,15 +135,16 @@ TEST(CApiVersusCpp, StepsOfARollingVesselMatchDynamicModel) {
                                       next.velocities[0].data(), nullptr),
                 MOORSIM_OK);
     }
-    const std::vector<Vec3>& r = state.node_positions[0];
-    const std::vector<Vec3> m = {state.node_moments[0].front(), state.node_moments[0].back(),
-                                 -state.node_moments[0].back()};
+    const std::vector<Vec3>& r = state.results().node_positions[0];
+    const std::vector<Vec3> m = {state.results().node_moments[0].front(),
+                                 state.results().node_moments[0].back(),
+                                 -state.results().node_moments[0].back()};
     EXPECT_LE(relative_difference(c.nodes(), r), kTolerance) << "step " << n;
     EXPECT_LE(relative_difference(c.moments(), m), kTolerance) << "step " << n;
     // ... and the turned vessel's riser is not the unturned one's.
     EXPECT_GT(relative_difference(unturned.moments(), m), 1e-3) << "step " << n;
   }
-  EXPECT_GT((unturned.nodes()[29] - state.node_positions[0][29]).norm(), 1e-4);
+  EXPECT_GT((unturned.nodes()[29] - state.results().node_positions[0][29]).norm(), 1e-4);
 }
 
 TEST(CApiVersusCpp, ModuleUpdateStatesAndCalcOutputMatchTheModule) {

@@ -135,26 +135,18 @@ struct FailureEvent {
   bool operator==(const FailureEvent&) const = default;
 };
 
-/// Everything that changes during a simulation. Made by DynamicModel::make_state().
-struct DynamicState {
-  double time = 0.0;  ///< s
-  /// Continuous states (paper eq. 35): per line, the interior node positions then velocities (3
-  /// (N-1) each); then per free point its position and velocity; then per viscoelastic line the
-  /// strain of each segment's static spring (N values, docs/theory.md, Section 18); then per VIV
-  /// line the phase of the lift on each interior node (N-1 values, rad, docs/theory.md, Section
-  /// 21); then per System::failures entry the position and velocity of the free end it makes (zero
-  /// until it fails).
-  Eigen::VectorXd x;
-  CoupledKinematics coupled;  ///< coupled-point kinematics at `time`
-
-  // Results of the last force evaluation (at `time`, `x`, `coupled`), for outputs.
+/// Results of the last force evaluation of a DynamicState (at its time, x and coupled kinematics),
+/// for outputs: derived from the state and rewritten by every evaluation (evaluate, step, relax,
+/// solve_static, state_derivative), so not part of the state (not checkpointed, not compared).
+/// Sized by DynamicModel::make_state; read through DynamicState::results().
+struct DynamicResults {
   std::vector<std::vector<Eigen::Vector3d>> node_positions;   ///< per line, N+1 nodes
   std::vector<std::vector<Eigen::Vector3d>> node_velocities;  ///< per line
-  std::vector<std::vector<Eigen::Vector3d>>
-      node_accelerations;                                 ///< per line (zero at prescribed ends)
+  /// Per line (zero at prescribed ends).
+  std::vector<std::vector<Eigen::Vector3d>> node_accelerations;
   std::vector<std::vector<Eigen::Vector3d>> node_forces;  ///< per line: net force on each node, N
-  std::vector<std::vector<double>>
-      segment_tensions;  ///< per line: (tension + damping) along each segment, N
+  /// Per line: (tension + damping) along each segment, N.
+  std::vector<std::vector<double>> segment_tensions;
   /// Per line, N+1 nodes: the bending moment vector (world frame, N m; EI times the curvature
   /// vector of the spline through the nodes, eq. 21-24). Zero for lines without bending stiffness.
   /// Entry 0 is the moment at the line root (end A), eq. 33.
@@ -167,6 +159,23 @@ struct DynamicState {
   std::vector<Eigen::Vector3d> point_accelerations;  ///< per point, m/s^2
   std::vector<BodyResult> bodies;                    ///< per System::bodies entry
   std::vector<RodResult> rods;                       ///< per System::rods entry
+};
+
+/// The state of a simulation: time, continuous states x, coupled kinematics (and the optional
+/// external node loads, an input like them) and the discrete states. A copy of these members
+/// continues bit for bit. Attached to it, and not part of it: the results of its last evaluation
+/// (results()), what the integrator did (integrator) and the work storage (workspace). Made by
+/// DynamicModel::make_state().
+struct DynamicState {
+  double time = 0.0;  ///< s
+  /// Continuous states (paper eq. 35): per line, the interior node positions then velocities (3
+  /// (N-1) each); then per free point its position and velocity; then per viscoelastic line the
+  /// strain of each segment's static spring (N values, docs/theory.md, Section 18); then per VIV
+  /// line the phase of the lift on each interior node (N-1 values, rad, docs/theory.md, Section
+  /// 21); then per System::failures entry the position and velocity of the free end it makes (zero
+  /// until it fails).
+  Eigen::VectorXd x;
+  CoupledKinematics coupled;  ///< coupled-point kinematics at `time`
 
   /// Optional external loads on the line nodes (the hydrodynamic loads h of paper eq. 32, computed
   /// by another code): per line, N+1 forces in N (world frame), added to each node's net force in
@@ -182,12 +191,23 @@ struct DynamicState {
   /// A discrete state, changed only at the end of a coupling step (DynamicModel::step); empty
   /// before the first failure.
   std::vector<FailureEvent> failures;
-  /// Per line, the points its ends A and B hang on now (indices into the point arrays above: a
+  /// Per line, the points its ends A and B hang on now (indices into the DynamicResults point arrays: a
   /// detached end's is its failure's free end). Follows from `failures` (DynamicModel::
   /// attach_line_ends); empty when the model has no failures.
   std::vector<std::array<int, 2>> line_ends;
   /// GenAlpha: the integrator's discrete states (see GenAlphaHistory).
   GenAlphaHistory genalpha;
+
+  /// The results of the last force evaluation (DynamicResults; empty before make_state).
+  const DynamicResults& results() const {
+    const DynamicResults* r = results_.get();
+    return r != nullptr ? *r : no_results();
+  }
+  DynamicResults& results() {
+    DynamicResults* r = results_.get();
+    return r != nullptr ? *r : results_.ensure();
+  }
+
   /// What the time integrator did: steps taken, Newton work, step halvings (GenAlpha).
   IntegratorLog integrator;
   /// Work storage of the integrators and of the force evaluation (the Runge-Kutta stages, the last
@@ -195,6 +215,10 @@ struct DynamicState {
   /// workspace.hpp), so that a step allocates nothing. Not part of the state: a state whose
   /// workspace is empty steps bit for bit as one whose workspace is filled.
   detail::DeepHandle<detail::DynamicWorkspace> workspace;
+
+ private:
+  static const DynamicResults& no_results();
+  detail::DeepHandle<DynamicResults> results_;
 };
 
 struct ForceJacobian;  // moorsim/force_jacobian.hpp
@@ -269,10 +293,10 @@ class DynamicModel {
   InitialConditionSummary initialize(DynamicState& state, double dt_coupling) const;
 
   /// Evaluates the state derivative at (state.time, state.x, state.coupled) and fills the state's
-  /// output fields.
+  /// results().
   void evaluate(DynamicState& state) const;
 
-  /// evaluate(), unless the output fields already are those of (state.x, state.coupled): the last
+  /// evaluate(), unless the results already are those of (state.x, state.coupled): the last
   /// force evaluation of `state` was an evaluate() (or the end of a step()) at bitwise the same x
   /// and coupled kinematics, without external node forces then and now (DynamicState::evaluated_).
   /// Returns true when it evaluated. What calc_output at the inputs of the last step needs.
@@ -280,7 +304,7 @@ class DynamicModel {
 
   /// The state derivative dx/dt (paper eq. 36 for the line nodes, and the free points) at time `t`
   /// for the states `x` and the coupled kinematics `coupled`, with the external node forces of
-  /// `work` and unscaled drag. `work` is a state made by make_state() for this model; its output
+  /// `work` and unscaled drag. `work` is a state made by make_state() for this model; its results
   /// fields are overwritten with this evaluation, `dxdt` is resized to state_size(). Throws
   /// InputError for inputs of the wrong size.
   void state_derivative(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
@@ -334,7 +358,7 @@ class DynamicModel {
   /// (and the tension curve; zero in compression), internal damping, Morison drag normal and
   /// tangential relative to the current, seabed contact (flat, sloped, grid) and the sticking
   /// friction spring; weight and external loads have none. Sliding friction and bending stiffness
-  /// are not in it. Evaluates `state` first (its output fields are refreshed).
+  /// are not in it. Evaluates `state` first (its results are refreshed).
   ForceJacobian force_jacobian(DynamicState& state) const;
 
   /// Value of an output channel from the last evaluation of `state`. Throws InputError for a

@@ -27,10 +27,10 @@ double axial_strain_energy(const DynamicModel::LineData& line, double strain) {
 }
 
 void set_viscoelastic_rest(const std::vector<DynamicModel::LineData>& lines, DynamicState& s) {
-  for (std::size_t l = 0; l < lines.size() && l < s.node_positions.size(); ++l) {
+  for (std::size_t l = 0; l < lines.size() && l < s.results().node_positions.size(); ++l) {
     const DynamicModel::LineData& d = lines[l];
     if (d.viscoelastic_offset < 0) continue;
-    const auto& r = s.node_positions[l];
+    const auto& r = s.results().node_positions[l];
     for (int i = 0; i < d.segments; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const double strain = (r[k + 1] - r[k]).norm() / d.segment_length - 1.0;

@@ -203,7 +203,7 @@ TEST(Bending, SwitchedOffOrZeroStiffnessEqualsTheCableModel) {
   bending.state_derivative(0.0, s0.x, k, d2, s2);
   EXPECT_EQ((d0 - d1).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_GT((d0 - d2).cwiseAbs().maxCoeff(), 1e-6);  // bending does act when on
-  for (const auto& line : s1.node_moments) {
+  for (const auto& line : s1.results().node_moments) {
     for (const Vec3& m : line)
       EXPECT_EQ(m.norm(), 0.0);
   }

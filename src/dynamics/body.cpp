@@ -186,7 +186,7 @@ void RigidSystem::at_rest(Eigen::VectorXd& x) const {
   }
 }
 
-void RigidSystem::resize(DynamicState& s) const {
+void RigidSystem::resize(DynamicResults& s) const {
   s.bodies.assign(bodies_.size(), BodyResult{});
   s.rods.assign(rods_.size(), RodResult{});
   for (std::size_t r = 0; r < rods_.size(); ++r) {
@@ -198,7 +198,7 @@ void RigidSystem::resize(DynamicState& s) const {
   }
 }
 
-void RigidSystem::kinematics(const Eigen::VectorXd& x, DynamicState& out) const {
+void RigidSystem::kinematics(const Eigen::VectorXd& x, DynamicResults& out) const {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const BodyData& d = bodies_[b];
     BodyResult& o = out.bodies[b];
@@ -261,7 +261,7 @@ void RigidSystem::kinematics(const Eigen::VectorXd& x, DynamicState& out) const 
   }
 }
 
-void RigidSystem::add_rod(std::size_t index, const DynamicState& out, Lumped6& into) const {
+void RigidSystem::add_rod(std::size_t index, const DynamicResults& out, Lumped6& into) const {
   const RodData& d = rods_[index];
   const RodResult& o = out.rods[index];
   const auto n = o.node_positions.size() - 1;
@@ -277,7 +277,7 @@ void RigidSystem::add_rod(std::size_t index, const DynamicState& out, Lumped6& i
   into.add_inertia(d.radial_inertia * (Mat3::Identity() - kk) + d.axial_inertia * kk);
 }
 
-void RigidSystem::dynamics(const Eigen::VectorXd& x, Eigen::VectorXd& dxdt, DynamicState& out,
+void RigidSystem::dynamics(const Eigen::VectorXd& x, Eigen::VectorXd& dxdt, DynamicResults& out,
                            const std::vector<Mat3>& point_mass, double drag_scale, double t) const {
   (void)x;
   const Environment& env = system_.environment;
@@ -496,7 +496,7 @@ Eigen::Vector3d roll_pitch_yaw(const Mat3& r) {
   return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
 }
 
-double RigidSystem::channel_value(const DynamicState& s, const OutputChannel& c) const {
+double RigidSystem::channel_value(const DynamicResults& s, const OutputChannel& c) const {
   using Q = ChannelQuantity;
   const auto component = [&](const Vec3& v, Q base) {
     return v[static_cast<int>(c.quantity) - static_cast<int>(base)];

@@ -54,17 +54,17 @@ class RigidSystem {
   /// Sets the bodies' and rods' velocities in x to zero (the end of a dynamic relaxation).
   void at_rest(Eigen::VectorXd& x) const;
   /// Sizes the state's body and rod results.
-  void resize(DynamicState& s) const;
+  void resize(DynamicResults& s) const;
   /// Body and rod kinematics from x; positions and velocities of the attached points.
-  void kinematics(const Eigen::VectorXd& x, DynamicState& out) const;
+  void kinematics(const Eigen::VectorXd& x, DynamicResults& out) const;
   /// Rod and body loads (with the attached points' loads and masses in out.point_forces and
   /// `point_mass`), accelerations, the rigid part of dxdt and the attached points' accelerations.
   /// `t`: the time, s (for the waves).
-  void dynamics(const Eigen::VectorXd& x, Eigen::VectorXd& dxdt, DynamicState& out,
+  void dynamics(const Eigen::VectorXd& x, Eigen::VectorXd& dxdt, DynamicResults& out,
                 const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale,
                 double t = 0.0) const;
   /// Value of a Body, Rod or RodNode channel.
-  double channel_value(const DynamicState& s, const OutputChannel& c) const;
+  double channel_value(const DynamicResults& s, const OutputChannel& c) const;
   /// "body 2" or "rod 1" for the state entry k of x, "" when k is not a rigid state.
   std::string describe_state(Eigen::Index k) const;
 
@@ -87,10 +87,10 @@ class RigidSystem {
     std::vector<int> points_a, points_b;               ///< points standing for end A / end B
   };
   // The rod's node loads and masses, its end moments (rod.cpp).
-  void rod_loads(std::size_t index, DynamicState& out,
+  void rod_loads(std::size_t index, DynamicResults& out,
                  const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale, double t) const;
   // Adds rod `index` (its nodes, end moments and rotating inertia) to `into`.
-  void add_rod(std::size_t index, const DynamicState& out, Lumped6& into) const;
+  void add_rod(std::size_t index, const DynamicResults& out, Lumped6& into) const;
 
   System system_;  // a copy: the model may be copied and this shared
   bool moordyn_ = false;

@@ -99,7 +99,7 @@ bool DynamicModel::apply_failures(DynamicState& s) const {
       const int end = lines_[li].anchor == f.point ? 0 : 1;
       if (s.line_ends[li][static_cast<std::size_t>(end)] != f.point) continue;
       ++detachable;
-      const auto& forces = s.node_forces[li];
+      const auto& forces = s.results().node_forces[li];
       const double tension = (end == 0 ? forces.front() : forces.back()).norm();
       reached = reached || (f.tension > 0.0 && tension >= f.tension);
     }
@@ -107,15 +107,15 @@ bool DynamicModel::apply_failures(DynamicState& s) const {
     // The free end starts where the point is, moving with it: the end nodes keep their momentum.
     const Eigen::Index off = free_offset_[np + k];
     const auto p = static_cast<std::size_t>(f.point);
-    s.x.segment<3>(off) = s.point_positions[p];
-    s.x.segment<3>(off + 3) = s.point_velocities[p];
+    s.x.segment<3>(off) = s.results().point_positions[p];
+    s.x.segment<3>(off + 3) = s.results().point_velocities[p];
     for (const int l : f.lines) {
       const auto li = static_cast<std::size_t>(l);
       const int end = lines_[li].anchor == f.point ? 0 : 1;
       auto& at = s.line_ends[li][static_cast<std::size_t>(end)];
       if (at != f.point) continue;
       at = static_cast<int>(np + k);
-      const auto& forces = s.node_forces[li];
+      const auto& forces = s.results().node_forces[li];
       s.failures.push_back(FailureEvent{static_cast<int>(k), l, end == 1, s.time,
                                         (end == 0 ? forces.front() : forces.back()).norm()});
     }

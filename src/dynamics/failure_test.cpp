@@ -73,16 +73,16 @@ double node_mass(std::size_t k) {
 Vec3 momentum(const DynamicState& s) {
   Vec3 p = Vec3::Zero();
   for (std::size_t k = 0; k <= kSegments; ++k)
-    p += node_mass(k) * s.node_velocities[0][k];
+    p += node_mass(k) * s.results().node_velocities[0][k];
   return p;
 }
 
 // Kinetic, gravitational and elastic energy, J.
 double energy(const DynamicState& s, double ea, double g) {
   double e = 0.0;
-  const auto& r = s.node_positions[0];
+  const auto& r = s.results().node_positions[0];
   for (std::size_t k = 0; k <= kSegments; ++k)
-    e += node_mass(k) * (0.5 * s.node_velocities[0][k].squaredNorm() + g * r[k].z());
+    e += node_mass(k) * (0.5 * s.results().node_velocities[0][k].squaredNorm() + g * r[k].z());
   const double l0 = kLength / kSegments;
   for (std::size_t k = 0; k < kSegments; ++k) {
     const double strain = std::max((r[k + 1] - r[k]).norm() / l0 - 1.0, 0.0);
@@ -100,7 +100,7 @@ TEST(LineFailure, ChainReleasedFromRestFallsFreely) {
   const InitialConditionSummary ic = model.initialize(s, dt);
   ASSERT_TRUE(ic.converged) << ic.message;
   EXPECT_LT(momentum(s).norm(), 1e-9);
-  const double z0 = s.node_positions[0].back().z();
+  const double z0 = s.results().node_positions[0].back().z();
   model.step(s, {}, dt);  // held, at rest: the top detaches at the step's end
   ASSERT_EQ(s.failures.size(), 1u);
   const FailureEvent& e = s.failures[0];
@@ -113,15 +113,15 @@ TEST(LineFailure, ChainReleasedFromRestFallsFreely) {
   EXPECT_NEAR(e.tension, weight, 1e-6 * weight);
   // Nothing moved while it was held; the detached end starts at the anchor, at rest.
   EXPECT_LT(momentum(s).norm(), 1e-6 * weight * dt);
-  EXPECT_EQ(s.node_positions[0].back(), Vec3(0.0, 0.0, -10.0));
-  EXPECT_EQ(s.node_velocities[0].back(), Vec3::Zero());
-  EXPECT_EQ(s.point_forces[0], Vec3::Zero());  // the anchor lets go
+  EXPECT_EQ(s.results().node_positions[0].back(), Vec3(0.0, 0.0, -10.0));
+  EXPECT_EQ(s.results().node_velocities[0].back(), Vec3::Zero());
+  EXPECT_EQ(s.results().point_forces[0], Vec3::Zero());  // the anchor lets go
   const Vec3 p0 = momentum(s);
   const double e0 = energy(s, ea, g);
   const double m = kMass * kLength;
   Vec3 cm0 = Vec3::Zero();
   for (std::size_t k = 0; k <= kSegments; ++k)
-    cm0 += node_mass(k) * s.node_positions[0][k] / m;
+    cm0 += node_mass(k) * s.results().node_positions[0][k] / m;
   // Free fall for 1 s: the centre of mass falls by g t^2 / 2, the momentum grows by m g t (the
   // internal forces cancel: RK2 integrates the constant total force exactly), the energy is kept.
   double worst_energy = 0.0;
@@ -135,7 +135,7 @@ TEST(LineFailure, ChainReleasedFromRestFallsFreely) {
     if (k % 250 != 0) continue;
     Vec3 cm = Vec3::Zero();
     for (std::size_t j = 0; j <= kSegments; ++j)
-      cm += node_mass(j) * s.node_positions[0][j] / m;
+      cm += node_mass(j) * s.results().node_positions[0][j] / m;
     EXPECT_NEAR(cm.z(), cm0.z() - 0.5 * g * t * t, 1e-9 * 0.5 * g) << t;
   }
   // The energy drifts only by RK2's error on the chain's axial vibration (the elastic energy
@@ -143,7 +143,7 @@ TEST(LineFailure, ChainReleasedFromRestFallsFreely) {
   std::printf("chain released from rest: energy within %.3g J over 1 s (gravity's work %.3g J)\n",
               worst_energy, m * g * 0.5 * g);
   EXPECT_LT(worst_energy, 0.1);
-  EXPECT_LT(s.node_positions[0].back().z(), z0 - 4.0);  // it fell
+  EXPECT_LT(s.results().node_positions[0].back().z(), z0 - 4.0);  // it fell
   EXPECT_EQ(s.failures.size(), 1u);                     // once
 }
 
@@ -204,7 +204,7 @@ TEST(LineFailure, SeveralFailuresOneRunAndMomentumAtTheDetachedEnd) {
     const DynamicModel m(sys, rk2(2e-3));
     DynamicState s = m.make_state(m.vessel_kinematics(Pose{}));
     m.initialize(s, dt);
-    static_tension = s.node_forces[1].front().norm();
+    static_tension = s.results().node_forces[1].front().norm();
   }
   sys.failures[1].tension = 1.05 * static_tension;
   const DynamicModel model(sys, rk2(2e-3));
@@ -221,7 +221,7 @@ TEST(LineFailure, SeveralFailuresOneRunAndMomentumAtTheDetachedEnd) {
       next.positions[c] += v * (k * dt);
       next.velocities[c] = v;
     }
-    tension_before = s.node_forces[1].front().norm();
+    tension_before = s.results().node_forces[1].front().norm();
     before = s;
     model.step(s, next, dt);
     for (std::size_t j = before.failures.size(); j < s.failures.size(); ++j) {
@@ -230,8 +230,8 @@ TEST(LineFailure, SeveralFailuresOneRunAndMomentumAtTheDetachedEnd) {
         // Line 1's fairlead: the free end where the vessel point was, at its velocity.
         EXPECT_NEAR(e.time, 0.3, 1e-12);
         EXPECT_TRUE(e.end_b);
-        EXPECT_EQ(s.node_velocities[0].back(), v);
-        EXPECT_EQ(s.node_positions[0].back(), next.positions[0]);
+        EXPECT_EQ(s.results().node_velocities[0].back(), v);
+        EXPECT_EQ(s.results().node_positions[0].back(), next.positions[0]);
         EXPECT_EQ(s.line_ends[0][1], 6);  // the first free end, after the six points
       } else {
         // Line 2's anchor, found at the first step whose tension reached the limit (the surge's
@@ -242,7 +242,7 @@ TEST(LineFailure, SeveralFailuresOneRunAndMomentumAtTheDetachedEnd) {
         EXPECT_GE(e.tension, sys.failures[1].tension);
         EXPECT_LT(tension_before, sys.failures[1].tension);
         EXPECT_EQ(s.line_ends[1][0], 7);
-        EXPECT_EQ(s.node_velocities[1].front(), Vec3::Zero());  // the anchor did not move
+        EXPECT_EQ(s.results().node_velocities[1].front(), Vec3::Zero());  // the anchor did not move
       }
     }
   }
@@ -256,7 +256,7 @@ TEST(LineFailure, SeveralFailuresOneRunAndMomentumAtTheDetachedEnd) {
   EXPECT_EQ(before.failures, s.failures);
   EXPECT_EQ(before.x, s.x);
   // Stepping on: the anchor that let go carries no line.
-  EXPECT_EQ(s.point_forces[2], Vec3::Zero());
+  EXPECT_EQ(s.results().point_forces[2], Vec3::Zero());
 }
 
 TEST(LineFailure, RefusedWhereTheModelCannotDetach) {

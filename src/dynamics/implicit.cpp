@@ -17,10 +17,17 @@
 #include "moorsim/error.hpp"
 
 namespace moorsim {
+
+const DynamicResults& DynamicState::no_results() {
+  static const DynamicResults none;
+  return none;
+}
+
 namespace detail {
 
 template class DeepHandle<DynamicWorkspace>;
 template class DeepHandle<GenAlphaMemory>;
+template class DeepHandle<DynamicResults>;
 
 DynamicWorkspace::DynamicWorkspace() = default;
 DynamicWorkspace::~DynamicWorkspace() = default;

@@ -96,13 +96,13 @@ Eigen::VectorXd unknown_forces(const DynamicModel& model, const DynamicState& st
   for (std::size_t l = 0; l < model.lines().size(); ++l) {
     for (int i = 1; i < model.lines()[l].segments; ++i) {
       for (int c = 0; c < 3; ++c)
-        f.push_back(st.node_forces[l][static_cast<std::size_t>(i)][c]);
+        f.push_back(st.results().node_forces[l][static_cast<std::size_t>(i)][c]);
     }
   }
   for (std::size_t p = 0; p < model.system().points.size(); ++p) {
     if (model.system().points[p].kind != PointKind::Free) continue;
     for (int c = 0; c < 3; ++c)
-      f.push_back(st.point_forces[p][c]);
+      f.push_back(st.results().point_forces[p][c]);
   }
   return Eigen::Map<Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
 }
@@ -166,9 +166,10 @@ TEST(ImplicitJacobian, AgreesWithFiniteDifferences) {
       st.x.segment<3>(d.offset + 3) = n1 + 0.4 * (n2 - n1);
     }
     model.evaluate(st);
-    if (c.variant == Variant::Friction) st.friction_anchors = st.node_positions;  // sticking
+    if (c.variant == Variant::Friction)
+      st.friction_anchors = st.results().node_positions;  // sticking
     int grounded = 0;
-    for (const auto& line : st.node_positions) {
+    for (const auto& line : st.results().node_positions) {
       for (const auto& r : line)
         grounded += r.z() < model.system().environment.seabed_height(r.x(), r.y()) ? 1 : 0;
     }
@@ -263,7 +264,7 @@ double fairlead_after_surge(const DynamicModel& model, double seconds,
   for (int k = 1; k <= steps; ++k)
     model.step(st, surge(model, 0.01 * k, 5.0), 0.01);
   if (out) *out = st;
-  return st.node_forces[0].back().norm();
+  return st.results().node_forces[0].back().norm();
 }
 
 TEST(GenAlpha, AgreesWithRk4OnOc3Surge) {
@@ -399,12 +400,13 @@ TEST(GenAlpha, ModifiedNewtonAgreesWithATightlyConvergedRun) {
     const CoupledKinematics next = surge(loose_model, 0.02 * k, 5.0);
     loose_model.step(loose, next, 0.02);
     tight_model.step(tight, next, 0.02);
-    const double t = tight.node_forces[0].back().norm();
-    tension = std::max(tension, std::abs(loose.node_forces[0].back().norm() - t) / t);
-    for (std::size_t l = 0; l < loose.node_positions.size(); ++l) {
-      for (std::size_t i = 0; i < loose.node_positions[l].size(); ++i) {
-        position =
-            std::max(position, (loose.node_positions[l][i] - tight.node_positions[l][i]).norm());
+    const double t = tight.results().node_forces[0].back().norm();
+    tension = std::max(tension, std::abs(loose.results().node_forces[0].back().norm() - t) / t);
+    for (std::size_t l = 0; l < loose.results().node_positions.size(); ++l) {
+      for (std::size_t i = 0; i < loose.results().node_positions[l].size(); ++i) {
+        position = std::max(
+            position,
+            (loose.results().node_positions[l][i] - tight.results().node_positions[l][i]).norm());
       }
     }
   }
@@ -485,16 +487,19 @@ TEST(GenAlpha, ReusedOutputsEqualAFreshEvaluation) {
     DynamicState fresh = st;
     model.evaluate(fresh);
     double worst = 0.0, scale = 0.0;
-    for (std::size_t l = 0; l < st.node_forces.size(); ++l) {
-      for (std::size_t i = 0; i < st.node_forces[l].size(); ++i) {
-        worst = std::max(worst, (st.node_forces[l][i] - fresh.node_forces[l][i]).norm());
-        scale = std::max(scale, fresh.node_forces[l][i].norm());
+    for (std::size_t l = 0; l < st.results().node_forces.size(); ++l) {
+      for (std::size_t i = 0; i < st.results().node_forces[l].size(); ++i) {
+        worst = std::max(
+            worst, (st.results().node_forces[l][i] - fresh.results().node_forces[l][i]).norm());
+        scale = std::max(scale, fresh.results().node_forces[l][i].norm());
       }
     }
     EXPECT_LE(worst, 1e-9 * scale) << "rho_infinity " << rho;
-    EXPECT_EQ(st.point_forces.size(), fresh.point_forces.size());
-    for (std::size_t i = 0; i < st.point_forces.size(); ++i)
-      EXPECT_LE((st.point_forces[i] - fresh.point_forces[i]).norm(), 1e-9 * scale) << i;
+    EXPECT_EQ(st.results().point_forces.size(), fresh.results().point_forces.size());
+    for (std::size_t i = 0; i < st.results().point_forces.size(); ++i)
+      EXPECT_LE((st.results().point_forces[i] - fresh.results().point_forces[i]).norm(),
+                1e-9 * scale)
+          << i;
   }
 }
 

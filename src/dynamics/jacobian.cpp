@@ -283,7 +283,7 @@ bool seabed_contact_changed(const DynamicModel& model, const DynamicState& evalu
     for (int i = 0; i <= d.segments; ++i) {
       if (w.node_block(static_cast<int>(l), i, d.segments, d.anchor, d.fairlead) < 0) continue;
       const auto k = static_cast<std::size_t>(i);
-      const char now = touches_seabed(env, evaluated.node_positions[l][k]) ? 1 : 0;
+      const char now = touches_seabed(env, evaluated.results().node_positions[l][k]) ? 1 : 0;
       if (now != w.jacobian->on_seabed[node_offset + k]) return true;
     }
     node_offset += static_cast<std::size_t>(d.segments) + 1;
@@ -293,8 +293,9 @@ bool seabed_contact_changed(const DynamicModel& model, const DynamicState& evalu
 
 }  // namespace detail
 
-void DynamicModel::assemble_jacobian(const DynamicState& out, double drag_scale,
+void DynamicModel::assemble_jacobian(const DynamicState& evaluated, double drag_scale,
                                      detail::ImplicitWork& w) const {
+  const DynamicResults& out = evaluated.results();
   const Environment& env = system_.environment;
   const double rho = env.water_density;
   const bool has_friction = env.friction_transverse > 0.0 || env.friction_axial > 0.0;
@@ -312,8 +313,8 @@ void DynamicModel::assemble_jacobian(const DynamicState& out, double drag_scale,
 
   // Points: their own drag (0.5 rho CdA |u| u, u = U(z) - v) and their mass (at the evaluation of
   // `out`, which made its workspace).
-  const std::vector<Mat3>& point_mass = out.workspace.get()->point_mass;
-  const std::vector<WaveTrack>& wave_tracks = out.workspace.get()->wave_tracks;
+  const std::vector<Mat3>& point_mass = evaluated.workspace.get()->point_mass;
+  const std::vector<WaveTrack>& wave_tracks = evaluated.workspace.get()->wave_tracks;
   for (std::size_t i = 0; i < system_.points.size(); ++i) {
     const int pb = w.point_block[i];
     if (pb < 0) continue;
@@ -454,7 +455,8 @@ void DynamicModel::assemble_jacobian(const DynamicState& out, double drag_scale,
         Vec3 qa = tangential * q;
         const double qa_norm = qa.norm();
         qa = qa_norm > 1e-9 ? Vec3(qa / qa_norm) : Vec3::Zero();
-        const Vec3 disp = tangential * (r[k] - out.friction_anchors[l][k]), vel = tangential * v[k];
+        const Vec3 disp = tangential * (r[k] - evaluated.friction_anchors[l][k]),
+                   vel = tangential * v[k];
         const double kt = contact_k * scale, ct = contact_c * scale;
         const Mat3 p_axial = qa * qa.transpose(), p_trans = tangential - p_axial;
         const auto sticks = [&](const Mat3& p, double mu) {

@@ -372,23 +372,24 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
     }
   }
   DynamicState s;
+  DynamicResults& res = s.results();
   s.x.setZero(state_size_);
   s.coupled = coupled;
   const Environment& env = system_.environment;
   if (rigid_) {
     // Bodies and rods at their deck poses, and the points they carry with them.
     rigid_->initial_state(s.x);
-    rigid_->resize(s);
-    s.point_positions.assign(system_.points.size(), Vec3::Zero());
-    s.point_velocities.assign(system_.points.size(), Vec3::Zero());
-    rigid_->kinematics(s.x, s);
+    rigid_->resize(res);
+    res.point_positions.assign(system_.points.size(), Vec3::Zero());
+    res.point_velocities.assign(system_.points.size(), Vec3::Zero());
+    rigid_->kinematics(s.x, res);
   }
   // Where the points start: fixed and free at their deck positions, coupled as given.
   std::vector<Vec3> at(system_.points.size());
   for (std::size_t i = 0; i < system_.points.size(); ++i) {
     at[i] = coupled_index_[i] >= 0 ? coupled.positions[static_cast<std::size_t>(coupled_index_[i])]
                                    : system_.points[i].position;
-    if (system_.points[i].attached()) at[i] = s.point_positions[i];
+    if (system_.points[i].attached()) at[i] = res.point_positions[i];
     if (free_offset_[i] >= 0) s.x.segment<3>(free_offset_[i]) = at[i];
   }
   int straight = 0;
@@ -431,27 +432,27 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
   }
   // Work storage and output arrays.
   const auto nl = lines_.size();
-  s.node_positions.resize(nl);
-  s.node_velocities.resize(nl);
-  s.node_accelerations.resize(nl);
-  s.node_forces.resize(nl);
-  s.segment_tensions.resize(nl);
+  res.node_positions.resize(nl);
+  res.node_velocities.resize(nl);
+  res.node_accelerations.resize(nl);
+  res.node_forces.resize(nl);
+  res.segment_tensions.resize(nl);
   for (std::size_t l = 0; l < nl; ++l) {
     const auto n = static_cast<std::size_t>(lines_[l].segments);
-    s.node_positions[l].assign(n + 1, Vec3::Zero());
-    s.node_velocities[l].assign(n + 1, Vec3::Zero());
-    s.node_accelerations[l].assign(n + 1, Vec3::Zero());
-    s.node_forces[l].assign(n + 1, Vec3::Zero());
-    s.segment_tensions[l].assign(n, 0.0);
+    res.node_positions[l].assign(n + 1, Vec3::Zero());
+    res.node_velocities[l].assign(n + 1, Vec3::Zero());
+    res.node_accelerations[l].assign(n + 1, Vec3::Zero());
+    res.node_forces[l].assign(n + 1, Vec3::Zero());
+    res.segment_tensions[l].assign(n, 0.0);
   }
-  s.node_moments.resize(nl);
+  res.node_moments.resize(nl);
   for (std::size_t l = 0; l < nl; ++l)
-    s.node_moments[l].assign(static_cast<std::size_t>(lines_[l].segments) + 1, Vec3::Zero());
+    res.node_moments[l].assign(static_cast<std::size_t>(lines_[l].segments) + 1, Vec3::Zero());
   const auto np = system_.points.size() + system_.failures.size();  // failures' free ends after
-  s.point_forces.assign(np, Vec3::Zero());
-  s.point_positions.assign(np, Vec3::Zero());
-  s.point_velocities.assign(np, Vec3::Zero());
-  s.point_accelerations.assign(np, Vec3::Zero());
+  res.point_forces.assign(np, Vec3::Zero());
+  res.point_positions.assign(np, Vec3::Zero());
+  res.point_velocities.assign(np, Vec3::Zero());
+  res.point_accelerations.assign(np, Vec3::Zero());
   s.workspace.reset();
   (void)detail::workspace(*this, s);  // sized for this model
   s.friction_anchors.resize(nl);
@@ -462,7 +463,7 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
   attach_line_ends(s);
   evaluate(s);
   detail::set_viscoelastic_rest(lines_, s);
-  s.friction_anchors = s.node_positions;  // every grounded node starts stuck where it is
+  s.friction_anchors = res.node_positions;  // every grounded node starts stuck where it is
   evaluate(s);
   return s;
 }
@@ -543,12 +544,13 @@ void DynamicModel::state_derivative(double t, const Eigen::VectorXd& x,
     throw InputError(fmt::format("coupled kinematics for {} points given, the system has {}",
                                  coupled.positions.size(), coupled_points_.size()));
   }
-  if (work.node_positions.size() != lines_.size() ||
-      work.point_positions.size() != system_.points.size() + system_.failures.size()) {
+  if (work.results().node_positions.size() != lines_.size() ||
+      work.results().point_positions.size() != system_.points.size() + system_.failures.size()) {
     throw InputError("work state was not made by make_state() for this model");
   }
   for (std::size_t l = 0; l < lines_.size(); ++l) {
-    if (work.node_positions[l].size() != static_cast<std::size_t>(lines_[l].segments) + 1) {
+    if (work.results().node_positions[l].size() !=
+        static_cast<std::size_t>(lines_[l].segments) + 1) {
       throw InputError("work state was not made by make_state() for this model");
     }
   }
@@ -579,10 +581,11 @@ void DynamicModel::check_external_forces(const DynamicState& state) const {
 }
 
 void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
-                              Eigen::VectorXd& dxdt, DynamicState& out, double drag_scale) const {
-  detail::DynamicWorkspace& space = detail::workspace(*this, out);
-  space.evaluated = false;  // the output fields and k-vectors are about to change
-  ++out.integrator.force_evaluations;
+                              Eigen::VectorXd& dxdt, DynamicState& state, double drag_scale) const {
+  detail::DynamicWorkspace& space = detail::workspace(*this, state);
+  space.evaluated = false;  // the results and k-vectors are about to change
+  ++state.integrator.force_evaluations;
+  DynamicResults& out = state.results();
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
   const bool sloped = !env.seabed_is_flat();
@@ -655,8 +658,8 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
     auto& seg = out.segment_tensions[l];
     // External node loads (eq. 32's h), when the caller provides them.
     const std::vector<Vec3>* ext =
-        out.external_node_forces.empty() ? nullptr : &out.external_node_forces[l];
-    const std::array<int, 2> at = line_end_points(d, l, out);
+        state.external_node_forces.empty() ? nullptr : &state.external_node_forces[l];
+    const std::array<int, 2> at = line_end_points(d, l, state);
     const auto ia = static_cast<std::size_t>(at[0]), ib = static_cast<std::size_t>(at[1]);
     r[0] = out.point_positions[ia];
     v[0] = out.point_velocities[ia];
@@ -804,7 +807,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
         }
       }
       if (has_friction && normal_force > 0.0) {
-        fi += friction_force(rk, vk, q, out.friction_anchors[l][k], normal_force,
+        fi += friction_force(rk, vk, q, state.friction_anchors[l][k], normal_force,
                              contact_k_full * scale, contact_c_full * scale, local_normal);
       }
       if constexpr (decltype(viv)::value) return CrossFlow{un, un_norm};
@@ -912,7 +915,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
   // End-node accelerations follow their points.
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     auto& a = out.node_accelerations[l];
-    const std::array<int, 2> ends = line_end_points(lines_[l], l, out);
+    const std::array<int, 2> ends = line_end_points(lines_[l], l, state);
     a.front() = out.point_accelerations[static_cast<std::size_t>(ends[0])];
     a.back() = out.point_accelerations[static_cast<std::size_t>(ends[1])];
   }
@@ -1220,7 +1223,7 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling)
   // Tensions at both ends of every line, compared between checks dtIC apart.
   const auto end_tensions = [&] {
     std::vector<double> t;
-    for (const auto& f : s.node_forces) {
+    for (const auto& f : s.results().node_forces) {
       t.push_back(f.front().norm());
       t.push_back(f.back().norm());
     }
@@ -1367,16 +1370,17 @@ std::vector<LineStretch> DynamicModel::line_stretch(const DynamicState& state) c
 }
 
 void DynamicModel::line_stretch(const DynamicState& state, std::vector<LineStretch>& out) const {
+  const DynamicResults& res = state.results();
   const Environment& env = system_.environment;
   // A flat seabed (the common case) is one comparison: -depth + 0 x + 0 y is -depth, bitwise.
   const bool flat = !env.seabed_grid && env.seabed_gradient.x() == 0.0 &&
                     env.seabed_gradient.y() == 0.0 && env.depth != 0.0;
   const double flat_height = -env.depth;
-  const std::size_t nl = std::min(lines_.size(), state.node_positions.size());
+  const std::size_t nl = std::min(lines_.size(), res.node_positions.size());
   out.resize(nl);
   for (std::size_t l = 0; l < nl; ++l) {
     const double segment_length = lines_[l].segment_length;
-    const std::vector<Vec3>& r = state.node_positions[l];
+    const std::vector<Vec3>& r = res.node_positions[l];
     // Accumulated in locals (the stores into `out` would otherwise be reloaded after each one). The
     // largest strain is that of the longest segment (length / l0 - 1 rises with the length, also
     // in floating point), so a segment costs one division less.
@@ -1403,8 +1407,8 @@ void DynamicModel::line_stretch(const DynamicState& state, std::vector<LineStret
       segments([&env](const Vec3& p) { return p.z() <= env.seabed_height(p.x(), p.y()); });
     }
     const double strain = n > 1 ? std::max(0.0, longest / segment_length - 1.0) : 0.0;
-    if (l < state.segment_tensions.size()) {
-      for (const double t : state.segment_tensions[l])
+    if (l < res.segment_tensions.size()) {
+      for (const double t : res.segment_tensions[l])
         tension = std::max(tension, t);
     }
     LineStretch& s = out[l];
@@ -1420,6 +1424,7 @@ void DynamicModel::line_stretch(const DynamicState& state, std::vector<LineStret
 }
 
 double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c) const {
+  const DynamicResults& res = s.results();
   const auto component = [&](const Vec3& v, ChannelQuantity base, ChannelQuantity q) {
     return v[static_cast<int>(q) - static_cast<int>(base)];
   };
@@ -1465,14 +1470,14 @@ double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c
     if (!rigid_)
       throw InputError(c.source,
                        fmt::format("channel {}: the system has no bodies or rods", c.name));
-    return rigid_->channel_value(s, c);
+    return rigid_->channel_value(res, c);
   }
   if (c.object == ChannelObject::Point) {
     const int i = system_.point_index(c.id);
     if (i < 0) throw InputError(c.source, fmt::format("channel {}: no point {}", c.name, c.id));
     const auto k = static_cast<std::size_t>(i);
-    return pick(s.point_positions[k], s.point_velocities[k], s.point_accelerations[k],
-                s.point_forces[k], s.point_forces[k].norm());
+    return pick(res.point_positions[k], res.point_velocities[k], res.point_accelerations[k],
+                res.point_forces[k], res.point_forces[k].norm());
   }
   std::size_t l = 0;
   while (l < system_.lines.size() && system_.lines[l].id != c.id)
@@ -1486,17 +1491,18 @@ double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c
                      fmt::format("channel {}: line {} has nodes 0 to {}", c.name, c.id, n));
   }
   const auto k = static_cast<std::size_t>(node);
-  if (c.quantity == ChannelQuantity::BendingMoment) return s.node_moments[l][k].norm();
-  const auto& r = s.node_positions[l];
+  if (c.quantity == ChannelQuantity::BendingMoment) return res.node_moments[l][k].norm();
+  const auto& r = res.node_positions[l];
   double tension;
   if (node == 0 || node == n) {
-    tension = s.node_forces[l][k].norm();  // net force on the end node
+    tension = res.node_forces[l][k].norm();  // net force on the end node
   } else {
     // Average of the (tension + damping) vectors of the two segments meeting at the node.
     const Vec3 qa = (r[k] - r[k - 1]).normalized(), qb = (r[k + 1] - r[k]).normalized();
-    tension = (0.5 * (s.segment_tensions[l][k - 1] * qa + s.segment_tensions[l][k] * qb)).norm();
+    tension =
+        (0.5 * (res.segment_tensions[l][k - 1] * qa + res.segment_tensions[l][k] * qb)).norm();
   }
-  return pick(r[k], s.node_velocities[l][k], s.node_accelerations[l][k], s.node_forces[l][k],
+  return pick(r[k], res.node_velocities[l][k], res.node_accelerations[l][k], res.node_forces[l][k],
               tension);
 }
 

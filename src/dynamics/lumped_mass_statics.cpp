@@ -555,7 +555,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       if (!accepted) {
         // At the round-off floor no step lowers the energy: converged as far as doubles allow.
         double scale = 0.0;
-        for (const auto& nf : state.node_forces) {
+        for (const auto& nf : state.results().node_forces) {
           for (const Vec3& v : nf)
             scale = std::max(scale, v.norm());
         }

@@ -103,7 +103,7 @@ TEST(LumpedMass, TangentVectorsAgreeWithEulerAngles) {
   const Eigen::Vector3d mid(430.0, 300.0, -195.0);  // both segments taut, in a general direction
   st.x.segment<3>(0) = mid;
   model.evaluate(st);
-  const auto& r = st.node_positions[0];
+  const auto& r = st.results().node_positions[0];
   const double l0 = model.lines()[0].segment_length, ea = model.lines()[0].ea;
   // eq. 17-18 on node 1: +T_0 R_0 e_z from element 0 (nodes 0-1) and -T_1 R_1 e_z from element 1
   // (nodes 1-2).
@@ -113,7 +113,7 @@ TEST(LumpedMass, TangentVectorsAgreeWithEulerAngles) {
   const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d expected = tension(0) * (euler_rotation(r[0], r[1]) * ez) -
                                    tension(1) * (euler_rotation(r[1], r[2]) * ez);
-  EXPECT_LE((st.node_forces[0][1] - expected).norm(), 1e-9 * expected.norm());
+  EXPECT_LE((st.results().node_forces[0][1] - expected).norm(), 1e-9 * expected.norm());
 }
 
 // Largest acceleration of a suspended interior node (more than 1 m above the seabed) in the
@@ -123,10 +123,10 @@ double worst_suspended_acceleration(int segments) {
   const DynamicModel model(s, options(2e-3));
   const DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
   double worst = 0.0;
-  for (std::size_t l = 0; l < st.node_accelerations.size(); ++l) {
-    for (std::size_t k = 1; k + 1 < st.node_accelerations[l].size(); ++k) {
-      if (st.node_positions[l][k].z() > -s.environment.depth + 1.0) {
-        worst = std::max(worst, st.node_accelerations[l][k].norm());
+  for (std::size_t l = 0; l < st.results().node_accelerations.size(); ++l) {
+    for (std::size_t k = 1; k + 1 < st.results().node_accelerations[l].size(); ++k) {
+      if (st.results().node_positions[l][k].z() > -s.environment.depth + 1.0) {
+        worst = std::max(worst, st.results().node_accelerations[l][k].norm());
       }
     }
   }
@@ -191,9 +191,9 @@ TEST(LumpedMass, FreePointHangsUnderItsLine) {
   const double line_weight = (5.0 - rho * area) * g * 50.0;
   // The top node's net force (its own half segment's weight included, as MoorDyn's FAIRTEN): the
   // whole line and the point.
-  const double top_force = st.node_forces[0].back().norm();
+  const double top_force = st.results().node_forces[0].back().norm();
   EXPECT_NEAR(top_force, point_weight + line_weight, 1e-4 * top_force);
-  EXPECT_NEAR(st.point_forces[1].z(), 0.0, 1e-3 * point_weight);
+  EXPECT_NEAR(st.results().point_forces[1].z(), 0.0, 1e-3 * point_weight);
 }
 
 // Issue 16: the chain hanging freely from one fixed point (EA 1e10 N, the bottom a free point)
@@ -252,8 +252,9 @@ TEST(LumpedMass, ContinuationTakesOverWhenNewtonStalls) {
   EXPECT_LE(c.iterations, stalling.max_iterations);
   // Both solve the same equations to a residual of 1e-4 N or less over EA / l0 = 1.25e12 N/m.
   constexpr double kSameEquilibrium = 1e-9;  // m
-  for (std::size_t i = 0; i < plain.node_positions[0].size(); ++i)
-    EXPECT_LE((st.node_positions[0][i] - plain.node_positions[0][i]).norm(), kSameEquilibrium);
+  for (std::size_t i = 0; i < plain.results().node_positions[0].size(); ++i)
+    EXPECT_LE((st.results().node_positions[0][i] - plain.results().node_positions[0][i]).norm(),
+              kSameEquilibrium);
 
   stalling.continuation = false;
   DynamicState no = model.make_state({});
@@ -281,7 +282,8 @@ TEST(LumpedMass, Rk2AndRk4Agree) {
     rk2.step(a, next, 0.01);
     rk4.step(b, next, 0.01);
   }
-  const double ta = a.node_forces[0].back().norm(), tb = b.node_forces[0].back().norm();
+  const double ta = a.results().node_forces[0].back().norm(),
+               tb = b.results().node_forces[0].back().norm();
   EXPECT_NEAR(ta, tb, 1e-3 * tb);
 }
 
@@ -305,7 +307,7 @@ TEST(LumpedMass, TheLastEvaluationIsReusedOnlyForUnchangedInputs) {
   model.evaluate(b);
   DynamicState c = a;
   EXPECT_TRUE(model.ensure_evaluated(c));
-  EXPECT_EQ(c.node_forces[0][5], b.node_forces[0][5]);
+  EXPECT_EQ(c.results().node_forces[0][5], b.results().node_forces[0][5]);
   model.step(a, next, 0.01);
   model.step(b, next, 0.01);
   EXPECT_EQ(a.x, b.x) << "the first stage saw the loads";
@@ -382,9 +384,11 @@ TEST(LumpedMass, AutomaticStepsFollowTheDragLimit) {
   EXPECT_EQ(b.integrator.min_step, b.integrator.max_step);  // a fixed step stays fixed
   const DynamicState start = thrown(reference);
   double worst = 0.0, travel = 0.0;
-  for (std::size_t i = 0; i < a.node_positions[0].size(); ++i) {
-    worst = std::max(worst, (a.node_positions[0][i] - b.node_positions[0][i]).norm());
-    travel = std::max(travel, (b.node_positions[0][i] - start.node_positions[0][i]).norm());
+  for (std::size_t i = 0; i < a.results().node_positions[0].size(); ++i) {
+    worst = std::max(worst,
+                     (a.results().node_positions[0][i] - b.results().node_positions[0][i]).norm());
+    travel = std::max(
+        travel, (b.results().node_positions[0][i] - start.results().node_positions[0][i]).norm());
   }
   std::printf(
       "drag limit: min step %.3g s, %ld steps; nodes moved %.3g m, %.3g m from the "
@@ -491,7 +495,7 @@ TEST(LumpedMass, MorisonForceOnAFixedVerticalCylinderInARegularWave) {
     st.time = m * sea->kinematics_step();
     model.evaluate(st);
     double fx = 0.0;
-    for (const Eigen::Vector3d& f : st.node_forces[0])
+    for (const Eigen::Vector3d& f : st.results().node_forces[0])
       fx += f.x();
     lumped.push_back(fx);
     // Simpson over [-20, eta] of the Morison load per unit length.

@@ -51,7 +51,7 @@ Vec3 current_velocity(const Environment& env, double z) {
 
 }  // namespace
 
-void RigidSystem::rod_loads(std::size_t index, DynamicState& out,
+void RigidSystem::rod_loads(std::size_t index, DynamicResults& out,
                             const std::vector<Mat3>& point_mass, double drag_scale,
                             double t) const {
   const RodData& d = rods_[index];

@@ -198,14 +198,16 @@ TEST(BendingDeck, GenAlphaAtRhoZeroGivesTheOutputsOfTheTurnedEnd) {
     model.step(st, next, 0.01);
     DynamicState fresh = st;
     model.evaluate(fresh);
-    for (std::size_t i = 0; i < st.node_moments[0].size(); ++i) {
+    for (std::size_t i = 0; i < st.results().node_moments[0].size(); ++i) {
       worst_moment =
-          std::max(worst_moment, (st.node_moments[0][i] - fresh.node_moments[0][i]).norm());
-      moment_scale = std::max(moment_scale, fresh.node_moments[0][i].norm());
+          std::max(worst_moment,
+                   (st.results().node_moments[0][i] - fresh.results().node_moments[0][i]).norm());
+      moment_scale = std::max(moment_scale, fresh.results().node_moments[0][i].norm());
     }
-    for (std::size_t i = 0; i < st.node_forces[0].size(); ++i) {
-      worst_force = std::max(worst_force, (st.node_forces[0][i] - fresh.node_forces[0][i]).norm());
-      force_scale = std::max(force_scale, fresh.node_forces[0][i].norm());
+    for (std::size_t i = 0; i < st.results().node_forces[0].size(); ++i) {
+      worst_force = std::max(
+          worst_force, (st.results().node_forces[0][i] - fresh.results().node_forces[0][i]).norm());
+      force_scale = std::max(force_scale, fresh.results().node_forces[0][i].norm());
     }
   }
   ASSERT_GT(moment_scale, 0.0);

@@ -237,7 +237,7 @@ TEST(BodiesDynamics, PinnedRodPendulumPeriodSmallAndLargeAmplitude) {
     const DynamicModel model(d.system, d.dynamics);
     DynamicState s = model.make_state({});
     const auto crossings = upward_crossings(model, s, 25.0, 0.01, [](const DynamicState& st) {
-      return st.rods[0].node_positions.back().x();
+      return st.results().rods[0].node_positions.back().x();
     });
     ASSERT_GE(crossings.size(), 3u);
     const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
@@ -264,8 +264,9 @@ TEST(BodiesDynamics, FloatingBodyHeavePeriod) {
       deck("Can 1.0 100 0 1.0 0 1.0\n", bodies, "1 Can Body1 0 0 -5 0 0 5 10 -\n"), "h.dat");
   const DynamicModel model(d.system, d.dynamics);
   DynamicState s = model.make_state({});
-  const auto crossings = upward_crossings(
-      model, s, 40.0, 0.01, [](const DynamicState& st) { return st.bodies[0].position.z(); });
+  const auto crossings = upward_crossings(model, s, 40.0, 0.01, [](const DynamicState& st) {
+    return st.results().bodies[0].position.z();
+  });
   ASSERT_GE(crossings.size(), 3u);
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
   const double added = rho * 1.0 * std::numbers::pi * dia * dia * dia / 12.0;
@@ -292,10 +293,10 @@ TEST(BodiesDynamics, FreeRodTerminalVelocity) {
     model.step(s, {}, 0.01);  // 30 s: about 18 time constants of the approach
   model.evaluate(s);
   const double exact = std::sqrt((per_length - rho * area) * length * g / (rho * cd_end * area));
-  const double v = -s.rods[0].node_velocities[0].z();
+  const double v = -s.results().rods[0].node_velocities[0].z();
   std::printf("free rod sinking: %.9f m/s, drag balance %.9f m/s\n", v, exact);
   EXPECT_NEAR(v, exact, 1e-9 * exact);
-  EXPECT_NEAR(s.rods[0].node_velocities[0].x(), 0.0, 1e-12);
+  EXPECT_NEAR(s.results().rods[0].node_velocities[0].x(), 0.0, 1e-12);
 }
 
 // Issue 19, theory (W13): a fixed vertical rod under water in a regular wave carries the horizontal

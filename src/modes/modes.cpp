@@ -37,18 +37,21 @@ struct DofSlot {
 // The force the model puts on a block, from the last evaluation of `work`.
 Vec3 block_force(const DofBlock& b, const DynamicState& work) {
   if (b.line >= 0)
-    return work.node_forces[static_cast<std::size_t>(b.line)][static_cast<std::size_t>(b.node)];
-  return work.point_forces[static_cast<std::size_t>(b.point)];
+    return work.results()
+        .node_forces[static_cast<std::size_t>(b.line)][static_cast<std::size_t>(b.node)];
+  return work.results().point_forces[static_cast<std::size_t>(b.point)];
 }
 
 void check_state(const DynamicModel& model, const DynamicState& s) {
   const System& system = model.system();
-  bool ok = s.x.size() == model.state_size() && s.node_positions.size() == system.lines.size() &&
-            s.point_positions.size() == system.points.size() &&
+  bool ok = s.x.size() == model.state_size() &&
+            s.results().node_positions.size() == system.lines.size() &&
+            s.results().point_positions.size() == system.points.size() &&
             s.coupled.positions.size() == model.coupled_points().size() &&
             s.coupled.velocities.size() == model.coupled_points().size();
   for (std::size_t l = 0; ok && l < system.lines.size(); ++l) {
-    ok = s.node_positions[l].size() == static_cast<std::size_t>(model.lines()[l].segments) + 1;
+    ok = s.results().node_positions[l].size() ==
+         static_cast<std::size_t>(model.lines()[l].segments) + 1;
   }
   if (!ok) throw InputError("linearize: the state was not made by make_state() for this model");
   if (!s.x.allFinite()) throw InputError("linearize: the state holds non-finite values");
@@ -174,16 +177,16 @@ LinearizedModel linearize(const DynamicModel& model, const DynamicState& equilib
     v.setZero();
   Eigen::VectorXd dxdt;
   model.state_derivative(equilibrium.time, x, coupled, dxdt, work);
-  work.friction_anchors = work.node_positions;
+  work.friction_anchors = work.results().node_positions;
   model.state_derivative(equilibrium.time, x, coupled, dxdt, work);
 
   // Geometry of the blocks at the equilibrium.
   for (DofBlock& b : lin.blocks) {
     if (b.line < 0) {
-      b.position = work.point_positions[static_cast<std::size_t>(b.point)];
+      b.position = work.results().point_positions[static_cast<std::size_t>(b.point)];
       continue;
     }
-    const auto& r = work.node_positions[static_cast<std::size_t>(b.line)];
+    const auto& r = work.results().node_positions[static_cast<std::size_t>(b.line)];
     const auto k = static_cast<std::size_t>(b.node);
     b.position = r[k];
     const Vec3 t = r[k + 1] - r[k - 1];
@@ -196,7 +199,7 @@ LinearizedModel linearize(const DynamicModel& model, const DynamicState& equilib
     b.plane_normal = Vec3::UnitZ().cross(along);
   }
   for (const int p : model.coupled_points())
-    lin.coupled_forces.push_back(work.point_forces[static_cast<std::size_t>(p)]);
+    lin.coupled_forces.push_back(work.results().point_forces[static_cast<std::size_t>(p)]);
 
   const auto gather = [&](Eigen::VectorXd& f) {
     for (std::size_t b = 0; b < lin.blocks.size(); ++b)
@@ -260,9 +263,10 @@ LinearizedModel linearize(const DynamicModel& model, const DynamicState& equilib
   double scale = 1.0;
   for (std::size_t b = 0; b < unknown_blocks; ++b) {
     const DofBlock& blk = lin.blocks[b];
-    base[b] = blk.line >= 0 ? work.node_accelerations[static_cast<std::size_t>(blk.line)]
+    base[b] = blk.line >= 0
+                  ? work.results().node_accelerations[static_cast<std::size_t>(blk.line)]
                                                      [static_cast<std::size_t>(blk.node)]
-                            : work.point_accelerations[static_cast<std::size_t>(blk.point)];
+                  : work.results().point_accelerations[static_cast<std::size_t>(blk.point)];
     scale = std::max(scale, block_force(blk, work).norm());
   }
   // One attached end node per free point: (line, node).
@@ -295,10 +299,10 @@ LinearizedModel linearize(const DynamicModel& model, const DynamicState& equilib
     model.state_derivative(equilibrium.time, x, coupled, dxdt, work);
     for (std::size_t b = 0; b < unknown_blocks; ++b) {
       const DofBlock& blk = lin.blocks[b];
-      const Vec3 acc = blk.line >= 0
-                           ? work.node_accelerations[static_cast<std::size_t>(blk.line)]
-                                                    [static_cast<std::size_t>(blk.node)]
-                           : work.point_accelerations[static_cast<std::size_t>(blk.point)];
+      const Vec3 acc =
+          blk.line >= 0 ? work.results().node_accelerations[static_cast<std::size_t>(blk.line)]
+                                                           [static_cast<std::size_t>(blk.node)]
+                        : work.results().point_accelerations[static_cast<std::size_t>(blk.point)];
       inverse_mass[b].col(dir) = (acc - base[b]) / scale;
     }
   }

@@ -60,7 +60,7 @@ TEST(Linearize, StiffnessMatchesTheAnalyticTangentStiffness) {
   const Oc3 c = oc3_equilibrium();
   const LinearizedModel lin = linearize(c.model, c.state);
   const auto& d = c.model.lines()[0];
-  const auto& r = c.state.node_positions[0];
+  const auto& r = c.state.results().node_positions[0];
   const Environment& env = c.model.system().environment;
   ASSERT_EQ(lin.unknown_dofs, 3 * 3 * (d.segments - 1));
   ASSERT_EQ(lin.coupled_dofs, 9);
@@ -92,7 +92,7 @@ TEST(Linearize, MassIsTheModelsNodalMassWithAddedMass) {
   const Oc3 c = oc3_equilibrium();
   const LinearizedModel lin = linearize(c.model, c.state);
   const auto& d = c.model.lines()[1];
-  const auto& r = c.state.node_positions[1];
+  const auto& r = c.state.results().node_positions[1];
   const double rho = c.model.system().environment.water_density;
   const double v0 = std::numbers::pi * d.diameter * d.diameter / 4.0 * d.segment_length;
   const Eigen::Index first = 3 * (d.segments - 1);  // line 2's first interior node
@@ -156,7 +156,7 @@ TEST(Linearize, FreePointMassIncludesHalfOfEachAttachedSegment) {
     Mat3 expected = (p.mass + rho * p.volume * p.added_mass) * Mat3::Identity();
     for (std::size_t l = 0; l < s.lines.size(); ++l) {
       const auto& d = model.lines()[l];
-      const auto& r = st.node_positions[l];
+      const auto& r = st.results().node_positions[l];
       Vec3 q;
       if (d.anchor == blk.point) {
         q = (r[1] - r[0]).normalized();
@@ -208,7 +208,7 @@ TEST(Linearize, DampingOfTheSegments) {
   const LinearizedModel lin = linearize(c.model, c.state, options);
   ASSERT_EQ(lin.damping.rows(), lin.stiffness.rows());
   const auto& d = c.model.lines()[0];
-  const auto& r = c.state.node_positions[0];
+  const auto& r = c.state.results().node_positions[0];
   // Internal damping between two suspended nodes: -B / l0 q q^T off the diagonal (no drag at
   // rest).
   const int i = d.segments - 2;

@@ -143,7 +143,7 @@ TEST(ModuleBending, ClampedEndsPassTheirMomentToThePoint) {
   ASSERT_EQ(clamped.y.coupled_moments.size(), 1u);
   const Vec3 top = clamped.y.coupled_moments[0];
   EXPECT_GT(top.norm(), 100.0);
-  EXPECT_EQ(top, -clamped.other.work.node_moments[0].back());
+  EXPECT_EQ(top, -clamped.other.work.results().node_moments[0].back());
   // Offset in +x: the riser leans toward +x, and the moment turns the vessel about y.
   EXPECT_GT(std::abs(top.y()), 0.99 * top.norm());
   // A pinned top carries none.

@@ -182,7 +182,7 @@ void load_states(const Parameters& p, double t, const ContinuousStates& x, const
   }
   // No anchors given: every node sticks where it is (make_state's start).
   p.model->evaluate(w);
-  w.friction_anchors = w.node_positions;
+  w.friction_anchors = w.results().node_positions;
   forget_evaluation(w);  // evaluated with other anchors
 }
 
@@ -255,7 +255,7 @@ void check_inputs(const Parameters& p, const Inputs& u, const InputLabel& label)
 
 DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& other) {
   if (other.model_identity != p.model_identity || other.work.x.size() != p.model->state_size() ||
-      other.work.node_positions.size() != p.model->lines().size()) {
+      other.work.results().node_positions.size() != p.model->lines().size()) {
     other.work = p.model->make_state(u.coupled);
     other.model_identity = p.model_identity;
   }
@@ -269,7 +269,7 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y, bool n
   y.coupled_forces.resize(coupled.size());
   y.coupled_moments.resize(coupled.size());
   for (std::size_t k = 0; k < coupled.size(); ++k) {
-    y.coupled_forces[k] = w.point_forces[static_cast<std::size_t>(coupled[k])];
+    y.coupled_forces[k] = w.results().point_forces[static_cast<std::size_t>(coupled[k])];
     y.coupled_moments[k].setZero();
   }
   // A clamped end passes its bending moment to the point: at end A the line's internal moment m_0
@@ -277,7 +277,7 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y, bool n
   const auto& lines = m.lines();
   y.root_moments.resize(lines.size());
   for (std::size_t l = 0; l < lines.size(); ++l) {
-    const auto& mom = w.node_moments[l];
+    const auto& mom = w.results().node_moments[l];
     y.root_moments[l] = mom.front();
     for (std::size_t k = 0; k < coupled.size(); ++k) {
       const int pt = coupled[k];
@@ -288,8 +288,8 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y, bool n
     }
   }
   if (nodes) {
-    copy_values(w.node_positions, y.node_positions);
-    copy_values(w.node_velocities, y.node_velocities);
+    copy_values(w.results().node_positions, y.node_positions);
+    copy_values(w.results().node_velocities, y.node_velocities);
   }
   y.channels.resize(p.channels.size());
   for (std::size_t c = 0; c < p.channels.size(); ++c)
@@ -304,7 +304,7 @@ void constraint_states(const Parameters& p, const DynamicState& w, ConstraintSta
     auto& elements = z.splines[l];
     elements.clear();  // capacity kept: no allocation once sized
     if (space == nullptr || space->spline_second[l].empty()) continue;
-    const auto& r = w.node_positions[l];
+    const auto& r = w.results().node_positions[l];
     const auto& m2 = space->spline_second[l];
     for (std::size_t i = 0; i + 1 < r.size(); ++i) {
       SplineElement e;

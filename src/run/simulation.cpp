@@ -110,16 +110,17 @@ void write_node_rows(const Environment& env, const DynamicState& st, std::vector
     buffer.clear();
     for (const char c : f.letters) {
       if (c == 'U') {
-        for (const Vec3& r : st.node_positions[f.line]) {
+        for (const Vec3& r : st.results().node_positions[f.line]) {
           const Vec3 u = fluid_velocity(env, r, st.time);
           buffer.insert(buffer.end(), {u.x(), u.y(), u.z()});
         }
       } else if (c == 'p' || c == 'v') {
-        const auto& nodes = c == 'p' ? st.node_positions[f.line] : st.node_velocities[f.line];
+        const auto& nodes =
+            c == 'p' ? st.results().node_positions[f.line] : st.results().node_velocities[f.line];
         for (const Vec3& r : nodes)
           buffer.insert(buffer.end(), {r.x(), r.y(), r.z()});
       } else {
-        const auto& seg = st.segment_tensions[f.line];
+        const auto& seg = st.results().segment_tensions[f.line];
         buffer.insert(buffer.end(), seg.begin(), seg.end());
       }
     }
@@ -131,13 +132,13 @@ void write_snapshot(const DynamicModel& model, const DynamicState& st, const fs:
                     const std::string& stem, int index, PvdWriter& pvd) {
   std::vector<std::vector<double>> tensions;
   std::vector<int> ids;
-  for (std::size_t l = 0; l < st.node_positions.size(); ++l) {
-    const auto& r = st.node_positions[l];
-    const auto& seg = st.segment_tensions[l];
+  for (std::size_t l = 0; l < st.results().node_positions.size(); ++l) {
+    const auto& r = st.results().node_positions[l];
+    const auto& seg = st.results().segment_tensions[l];
     std::vector<double> t(r.size());
     for (std::size_t k = 0; k < r.size(); ++k) {
       if (k == 0 || k + 1 == r.size()) {
-        t[k] = st.node_forces[l][k].norm();
+        t[k] = st.results().node_forces[l][k].norm();
       } else {
         t[k] = 0.5 * (seg[k - 1] + seg[k]);
       }
@@ -146,7 +147,7 @@ void write_snapshot(const DynamicModel& model, const DynamicState& st, const fs:
     ids.push_back(model.system().lines[l].id);
   }
   const std::string name = fmt::format("{}_{:06d}.vtp", stem, index);
-  write_vtp((dir / name).string(), st.node_positions, tensions, ids);
+  write_vtp((dir / name).string(), st.results().node_positions, tensions, ids);
   pvd.add(st.time, name);
 }
 

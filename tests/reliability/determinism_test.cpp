@@ -66,8 +66,8 @@ std::vector<double> oc3_dynamic_run(const DynamicModel& model, int steps) {
   for (int k = 1; k <= steps; ++k) {
     model.step(state, kinematics(k * dt), dt);
     history.insert(history.end(), state.x.data(), state.x.data() + state.x.size());
-    for (std::size_t l = 0; l < state.node_forces.size(); ++l)
-      history.push_back(state.node_forces[l].back().norm());
+    for (std::size_t l = 0; l < state.results().node_forces.size(); ++l)
+      history.push_back(state.results().node_forces[l].back().norm());
   }
   return history;
 }

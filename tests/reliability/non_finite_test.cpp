@@ -142,9 +142,10 @@ TEST(NonFinite, DynamicKinematics) {
     EXPECT_TRUE(
         refused(input_error([&] { oc3.model->step(state, oc3.at_rest(), bad); }), "finite"));
     // External node loads (eq. 32's h) set directly on the state.
-    state.external_node_forces.assign(state.node_forces.size(), {});
-    for (std::size_t l = 0; l < state.node_forces.size(); ++l)
-      state.external_node_forces[l].assign(state.node_forces[l].size(), Eigen::Vector3d::Zero());
+    state.external_node_forces.assign(state.results().node_forces.size(), {});
+    for (std::size_t l = 0; l < state.results().node_forces.size(); ++l)
+      state.external_node_forces[l].assign(state.results().node_forces[l].size(),
+                                           Eigen::Vector3d::Zero());
     state.external_node_forces[1][3].x() = bad;
     EXPECT_TRUE(refused(input_error([&] { oc3.model->evaluate(state); }), "non-finite external"));
     EXPECT_TRUE(refused(input_error([&] { oc3.model->step(state, oc3.at_rest(), 0.01); }),

@@ -44,11 +44,11 @@ inline HangingChainResult solve_hanging_chain(const HangingChain& c,
   DynamicState st = model.make_state({});
   HangingChainResult r;
   r.summary = model.solve_static(st, options);
-  r.top_tension = st.node_forces[0].front().norm();
+  r.top_tension = st.results().node_forces[0].front().norm();
   const double w = c.weight(s.environment.gravity), l0 = c.length / c.segments;
   for (int i = 0; i <= c.segments; ++i) {
     const double arc = i * l0;
-    const Eigen::Vector3d at = st.node_positions[0][static_cast<std::size_t>(i)];
+    const Eigen::Vector3d at = st.results().node_positions[0][static_cast<std::size_t>(i)];
     const Eigen::Vector3d rigid = c.top - arc * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d elastic =
         rigid - w * (c.length * arc - 0.5 * arc * arc) / c.ea * Eigen::Vector3d::UnitZ();

@@ -61,7 +61,7 @@ System beam(bool cantilever, int segments, double ea) {
 
 // Deflection (downward, m) of the node nearest x.
 double deflection_at(const DynamicState& s, double x) {
-  const auto& r = s.node_positions[0];
+  const auto& r = s.results().node_positions[0];
   std::size_t best = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (std::abs(r[i].x() - x) < std::abs(r[best].x() - x)) best = i;
@@ -119,12 +119,12 @@ TEST(BeamValidation, CantileverUnderItsOwnWeight) {
   EXPECT_NEAR(tip, tip_theory, 0.02 * tip_theory);
   // The root moment (eq. 33) carries the whole beam's weight times half its length.
   const double root_theory = w * kLength * kLength / 2.0;
-  EXPECT_NEAR(s.node_moments[0][0].norm(), root_theory, 0.02 * root_theory);
+  EXPECT_NEAR(s.results().node_moments[0][0].norm(), root_theory, 0.02 * root_theory);
   std::printf(
       "cantilever N=%d: tip %.6f m (theory %.6f, %+.3f%%), root moment %.1f N m (theory "
       "%.1f, %+.3f%%)\n",
-      n, tip, tip_theory, 100.0 * (tip / tip_theory - 1.0), s.node_moments[0][0].norm(),
-      root_theory, 100.0 * (s.node_moments[0][0].norm() / root_theory - 1.0));
+      n, tip, tip_theory, 100.0 * (tip / tip_theory - 1.0), s.results().node_moments[0][0].norm(),
+      root_theory, 100.0 * (s.results().node_moments[0][0].norm() / root_theory - 1.0));
   // First natural frequency: (1.8751^2 / 2 pi) sqrt(EI / (m L^4)).
   const double beta = 1.87510407;
   const double f_theory =
@@ -153,10 +153,10 @@ TEST(BeamValidation, SimplySupportedBeamUnderItsOwnWeight) {
   const double mid_theory = 5.0 * w * std::pow(kLength, 4) / (384.0 * kEI);
   const double mid = deflection_at(s, kLength / 2);
   EXPECT_NEAR(mid, mid_theory, 0.02 * mid_theory);
-  EXPECT_EQ(s.node_moments[0].front().norm(), 0.0);  // pinned
-  EXPECT_EQ(s.node_moments[0].back().norm(), 0.0);
+  EXPECT_EQ(s.results().node_moments[0].front().norm(), 0.0);  // pinned
+  EXPECT_EQ(s.results().node_moments[0].back().norm(), 0.0);
   const double mmax_theory = w * kLength * kLength / 8.0;
-  EXPECT_NEAR(s.node_moments[0][static_cast<std::size_t>(n / 2)].norm(), mmax_theory,
+  EXPECT_NEAR(s.results().node_moments[0][static_cast<std::size_t>(n / 2)].norm(), mmax_theory,
               0.02 * mmax_theory);
   std::printf("simply supported N=%d: midspan %.6f m (theory %.6f, %+.3f%%)\n", n, mid, mid_theory,
               100.0 * (mid / mid_theory - 1.0));
@@ -179,8 +179,8 @@ TEST(LoweLangleyValidation, StaticEndForces) {
   ASSERT_GE(top, 0);
   // README: the force each end exerts on the line (end node included), kN.
   const Vec3 top_ref(11.40, 0.0, 45.71), bottom_ref(-11.40, 0.0, 24.04);
-  const Vec3 top_force = -1e-3 * s.point_forces[static_cast<std::size_t>(top)];
-  const Vec3 bottom_force = -1e-3 * s.node_forces[0].front();
+  const Vec3 top_force = -1e-3 * s.results().point_forces[static_cast<std::size_t>(top)];
+  const Vec3 bottom_force = -1e-3 * s.results().node_forces[0].front();
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(top_force[k], top_ref[k], 0.2) << k;
     EXPECT_NEAR(bottom_force[k], bottom_ref[k], 0.2) << k;

@@ -57,7 +57,8 @@ struct EndTensions {
 EndTensions static_end_tensions_kN(const Deck& deck) {
   const DynamicModel model(deck.system, deck.dynamics);
   const DynamicState st = static_state(model);
-  return {st.node_forces[0].back().norm() / 1e3, st.node_forces[0].front().norm() / 1e3};
+  return {st.results().node_forces[0].back().norm() / 1e3,
+          st.results().node_forces[0].front().norm() / 1e3};
 }
 
 TEST(DynamicCases, OrcaFlexChainStaticTensions) {
@@ -156,7 +157,7 @@ HeaveRun heave_run(const ChainCase& c, const char* motion_name, const HeaveSetup
       read_motion_file(testing::shared_path(std::string("validation/orcaflex-chain/QuasiStatic/") +
                                             c.name + "_Chain_" + motion_name + ".txt"));
   DynamicState st = static_state(model);
-  const double t_static = st.node_forces[0].back().norm();
+  const double t_static = st.results().node_forces[0].back().norm();
   // Columns of the motion: t, x, y, z of the fairlead, ... (offsets from its deck position),
   // from t = -10 s.
   const Eigen::Vector3d fair0 =
@@ -186,7 +187,7 @@ HeaveRun heave_run(const ChainCase& c, const char* motion_name, const HeaveSetup
     EXPECT_TRUE(st.x.allFinite()) << c.name << " " << motion_name << " t = " << t << " s";
     if (!st.x.allFinite()) break;
     if (std::abs(t - ref_t[r]) < 1e-6) {
-      const double ours = (st.node_forces[0].back().norm() - t_static) / 1e3;
+      const double ours = (st.results().node_forces[0].back().norm() - t_static) / 1e3;
       const double theirs = ref_tension[r] - c.fairlead_kN;
       EXPECT_TRUE(std::isfinite(ours)) << c.name << " " << motion_name << " t = " << t << " s";
       run.worst = std::max(run.worst, std::abs(ours - theirs));
@@ -376,7 +377,7 @@ TEST(DynamicCases, Oc3SurgeReport) {
     for (int k = 1; k <= 10000; ++k) {
       const double t = 0.01 * k;
       model.step(st, at(t), 0.01);
-      const double tension = st.node_forces[0].back().norm();
+      const double tension = st.results().node_forces[0].back().norm();
       if (k % 500 == 0 && (k <= 2000 || k % 2500 == 0)) report += fmt_value(t, tension);
       if (t >= 80.0 - 1e-9) {
         tmax = std::max(tmax, tension);

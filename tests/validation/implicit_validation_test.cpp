@@ -62,7 +62,7 @@ Extrema oc3_surge(TimeScheme scheme, double dt_mooring, double dt_coupling, bool
   for (int k = 1; k <= steps; ++k) {
     const double t = dt_coupling * k;
     model.step(st, at(t), dt_coupling);
-    const double tension = st.node_forces[0].back().norm();
+    const double tension = st.results().node_forces[0].back().norm();
     EXPECT_TRUE(std::isfinite(tension));
     if (t >= 80.0 - 1e-9) {
       e.max = std::max(e.max, tension);

@@ -84,14 +84,14 @@ CaseRun run_case(int id, const Stepping& stepping) {
   const std::size_t n = static_cast<std::size_t>(deck.system.lines[0].segments);
   std::size_t next = 0;
   CaseRun run;
-  double previous = s.node_forces[0][n].norm();
+  double previous = s.results().node_forces[0][n].norm();
   bool finite = true;
   while (next < reference.size() && finite) {
     const double t0 = s.time;
     model.step(s, kinematics(t0 + dt), dt);
     finite = s.x.allFinite();
     EXPECT_TRUE(finite) << "case " << id << " at t = " << s.time << " s";
-    const double now = s.node_forces[0][n].norm();
+    const double now = s.results().node_forces[0][n].norm();
     // Samples in (t0, t0 + dt] after the ramp, by linear interpolation between the steps.
     while (next < reference.size() && reference[next].first + ramp <= s.time) {
       const double f = (reference[next].first + ramp - t0) / dt;

@@ -61,7 +61,7 @@ double measured_frequency(const testing::TautLine& t, bool transverse, double am
   for (int k = 0; k * dt < duration; ++k) {
     model.step(st, {}, dt);
     times.push_back(st.time);
-    const Eigen::Vector3d r = st.node_positions[0][static_cast<std::size_t>(mid)];
+    const Eigen::Vector3d r = st.results().node_positions[0][static_cast<std::size_t>(mid)];
     signal.push_back(transverse ? r.y() : r.x() - 0.5 * t.span);
   }
   return zero_crossing_frequency(times, signal);
@@ -114,7 +114,7 @@ double lumped_mass_sag(testing::TautLine c, int segments) {
   EXPECT_LE(sum.residual, 1e-9 * c.mass * c.gravity * c.length);
   // Sag at mid-span: the middle node (even N) sits at x = span / 2 by symmetry.
   return s.points[0].position.z() -
-         st.node_positions[0][static_cast<std::size_t>(segments / 2)].z();
+         st.results().node_positions[0][static_cast<std::size_t>(segments / 2)].z();
 }
 
 TEST(LumpedMassValidation, VacuumCatenarySagConvergesAsNGrows) {
@@ -163,7 +163,7 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
     ASSERT_TRUE(sum.converged()) << sum.message;
     // FAIRTEN includes the end node's half segment of weight; the catenary tension at the fairlead
     // does not.
-    const double t = st.node_forces[0].back().norm();
+    const double t = st.results().node_forces[0].back().norm();
     const double err = std::abs(t - t_qs) / t_qs;
     std::printf(
         "OC3 lumped-mass statics N=%d: fairlead tension %.3f N (catenary %.3f N, %+.4f%%), "
@@ -176,7 +176,7 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
     // whose round-off (about 1e-13 m at 900 m) times EA / l0 bounds what a re-evaluation shows.
     EXPECT_LT(sum.residual, 1e-6) << "N = " << n;
     double stored = 0.0;
-    for (const auto& line : st.node_forces) {
+    for (const auto& line : st.results().node_forces) {
       for (std::size_t k = 1; k + 1 < line.size(); ++k)
         stored = std::max(stored, line[k].norm());
     }
@@ -239,16 +239,18 @@ TEST(LumpedMassValidation, LongChainHangsAndLiesOnTheSeabed) {
     ASSERT_TRUE(sum.converged()) << sum.message;
     const double w = c.weight(s.environment.gravity), l0 = c.length / c.segments;
     const double rest = w / (s.environment.seabed_stiffness * c.diameter);
-    const double top = st.node_forces[0].front().norm();
+    const double top = st.results().node_forces[0].front().norm();
     double lying_tension = 0.0, lying_z = 0.0;
     int lying = 0;
     for (int i = 1; i < c.segments; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      if (st.node_positions[0][k].z() > -500.0 + 0.5 * l0) continue;
+      if (st.results().node_positions[0][k].z() > -500.0 + 0.5 * l0) continue;
       ++lying;
-      lying_tension = std::max(lying_tension, st.segment_tensions[0][k]);
-      if (st.segment_tensions[0][k - 1] == 0.0 && st.segment_tensions[0][k] == 0.0)
-        lying_z = std::max(lying_z, std::abs(st.node_positions[0][k].z() - (-500.0 - rest)));
+      lying_tension = std::max(lying_tension, st.results().segment_tensions[0][k]);
+      if (st.results().segment_tensions[0][k - 1] == 0.0 &&
+          st.results().segment_tensions[0][k] == 0.0)
+        lying_z =
+            std::max(lying_z, std::abs(st.results().node_positions[0][k].z() - (-500.0 - rest)));
     }
     std::printf(
         "chain from %.0f m above the seabed: %d iterations, top %.3f N (w h %.3f N), %d "
@@ -275,7 +277,8 @@ TEST(LumpedMassValidation, SlopedSeabedLine) {
   DynamicState st = model.make_state({});
   const LumpedMassStaticsSummary sum = model.solve_static(st);
   ASSERT_TRUE(sum.converged()) << sum.message;
-  const Eigen::Vector3d fa = st.node_forces[0].front(), fb = st.node_forces[0].back();
+  const Eigen::Vector3d fa = st.results().node_forces[0].front(),
+                        fb = st.results().node_forces[0].back();
   std::printf(
       "sloped seabed, N=100: force on A (%.3f, %.3f) N (exact 670.840, 118.287), on B (%.3f, %.3f) "
       "N (exact "
@@ -341,7 +344,7 @@ TEST(LumpedMassValidation, DraggedLineCarriesKineticFriction) {
     next.velocities[0] = {speed, 0.0, 0.0};
     model.step(st, next, 0.01);
     if (k > 1000) {  // steady sliding over the last 10 s
-      sum += st.node_forces[0].back().x();
+      sum += st.results().node_forces[0].back().x();
       ++count;
     }
   }
@@ -381,13 +384,14 @@ TEST(LumpedMassValidation, StaticFrictionHoldsASmallerPull) {
       settle.step(st, {}, 0.01);
     s.points[1].external_force = {share_of_static * ratio * mu * wet_weight, 0.0, 0.0};
     const DynamicModel model(s, o);
-    const double x0 = st.point_positions[1].x();
+    const double x0 = st.results().point_positions[1].x();
     double x5 = 0.0;
     for (int k = 0; k < 1000; ++k) {  // 10 s of pull
       model.step(st, {}, 0.01);
-      if (k == 499) x5 = st.point_positions[1].x();
+      if (k == 499) x5 = st.results().point_positions[1].x();
     }
-    const double moved = st.point_positions[1].x() - x0, creep = st.point_positions[1].x() - x5;
+    const double moved = st.results().point_positions[1].x() - x0,
+                 creep = st.results().point_positions[1].x() - x5;
     std::printf(
         "pull %.0f%% of the static friction limit: the end moved %.4f m in 10 s, %.2e m in the "
         "last 5 s\n",
@@ -430,7 +434,7 @@ TEST(LumpedMassValidation, GriddedSeabedEqualsItsPlane) {
     const DynamicModel model(s, o);
     DynamicState st = model.make_state({});
     EXPECT_TRUE(model.solve_static(st).converged());
-    return st.node_forces[0].back();
+    return st.results().node_forces[0].back();
   };
   const Eigen::Vector3d plane = solve(false), gridded = solve(true);
   EXPECT_LE((plane - gridded).norm(), 1e-6 * plane.norm());
@@ -500,7 +504,7 @@ void drive_segment(const System& system, double e1_start, double duration, doubl
   const int steps = static_cast<int>(std::lround(duration / dt));
   for (int k = 1; k <= steps; ++k) {
     model.step(st, at(k * dt), dt);
-    check(st.time, st.segment_tensions[0][0], st.x[0]);
+    check(st.time, st.results().segment_tensions[0][0], st.x[0]);
   }
 }
 

@@ -146,7 +146,8 @@ TEST(MapValidation, ZeroDiameterLineByItsWeightInWater) {
   };
   const DynamicState a = lumped_equilibrium(d), b = lumped_equilibrium(with_diameter);
   for (std::size_t k = 0; k < 3; ++k) {
-    const double ta = a.node_forces[k].back().norm(), tb = b.node_forces[k].back().norm();
+    const double ta = a.results().node_forces[k].back().norm(),
+                 tb = b.results().node_forces[k].back().norm();
     EXPECT_NEAR(ta, tb, kZeroDiameterRtol * tb) << "line " << k + 1;
   }
   const DynamicModel model(d.system, options);
@@ -163,7 +164,7 @@ TEST(MapValidation, ZeroDiameterLineByItsWeightInWater) {
   // drag little damps them: at 2 m the tension was 3.8% above the statics there (2026-12-21), so
   // the bound is loose: it checks that the run stays near the statics, not the transient.
   constexpr double kPullRtol = 0.1;
-  const double t_dynamic = st.node_forces[0].back().norm();
+  const double t_dynamic = st.results().node_forces[0].back().norm();
   const double t_static = solved(d, surge(2.0)).lines[0].force_on_fairlead.norm();
   std::printf("OC3 by weight in water: fairlead 1 at 2 m surge after 2 s %.6g N, statics %.6g N\n",
               t_dynamic, t_static);

@@ -199,10 +199,10 @@ Vector6d lumped_mass_load(const DynamicModel& model, DynamicState state, const P
   EXPECT_TRUE(sum.converged()) << sum.message;
   Vector6d load = Vector6d::Zero();
   for (const int i : model.coupled_points()) {
-    const Eigen::Vector3d f = state.point_forces[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d f = state.results().point_forces[static_cast<std::size_t>(i)];
     load.head<3>() += f;
     load.tail<3>() +=
-        (state.point_positions[static_cast<std::size_t>(i)] - pose.translation).cross(f);
+        (state.results().point_positions[static_cast<std::size_t>(i)] - pose.translation).cross(f);
   }
   return load;
 }

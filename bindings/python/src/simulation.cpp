@@ -202,7 +202,7 @@ class Simulation {
     for (const int i : model_.coupled_points()) {
       Vec3 sum = Vec3::Zero();
       for (std::size_t l = 0; l < lines.size(); ++l) {
-        const auto& mom = state().node_moments[l];
+        const auto& mom = state().results().node_moments[l];
         if (lines[l].end_a.condition == EndCondition::Clamped && lines[l].anchor == i)
           sum += mom.front();
         if (lines[l].end_b.condition == EndCondition::Clamped && lines[l].fairlead == i)
@@ -216,14 +216,14 @@ class Simulation {
   py::array coupled_forces() const {
     std::vector<Vec3> f;
     for (const int i : model_.coupled_points())
-      f.push_back(state().point_forces[static_cast<std::size_t>(i)]);
+      f.push_back(state().results().point_forces[static_cast<std::size_t>(i)]);
     return copy_rows(f);
   }
 
   py::array end_tensions(bool fairlead) const {
-    py::array_t<double> out(static_cast<py::ssize_t>(state().node_forces.size()));
-    for (std::size_t l = 0; l < state().node_forces.size(); ++l) {
-      const auto& f = state().node_forces[l];
+    py::array_t<double> out(static_cast<py::ssize_t>(state().results().node_forces.size()));
+    for (std::size_t l = 0; l < state().results().node_forces.size(); ++l) {
+      const auto& f = state().results().node_forces[l];
       out.mutable_at(static_cast<py::ssize_t>(l)) = (fairlead ? f.back() : f.front()).norm();
     }
     return out;
@@ -237,7 +237,7 @@ class Simulation {
   }
 
   std::size_t line(py::ssize_t index) const {
-    const auto n = static_cast<py::ssize_t>(state().node_positions.size());
+    const auto n = static_cast<py::ssize_t>(state().results().node_positions.size());
     if (index < 0) index += n;
     if (index < 0 || index >= n) {
       throw py::index_error(
@@ -576,7 +576,7 @@ Raises:
           "node_positions",
           [](py::object self, py::ssize_t line) {
             const auto& s = self.cast<const Simulation&>();
-            return view(s.state().node_positions[s.line(line)], self);
+            return view(s.state().results().node_positions[s.line(line)], self);
           },
           "line"_a,
           "Positions of the nodes of a line (0-based index), node 0 at end A: a live view of "
@@ -585,21 +585,21 @@ Raises:
           "node_velocities",
           [](py::object self, py::ssize_t line) {
             const auto& s = self.cast<const Simulation&>();
-            return view(s.state().node_velocities[s.line(line)], self);
+            return view(s.state().results().node_velocities[s.line(line)], self);
           },
           "line"_a, "Velocities of the nodes of a line: a live view of shape (N+1, 3), m/s.")
       .def(
           "node_forces",
           [](py::object self, py::ssize_t line) {
             const auto& s = self.cast<const Simulation&>();
-            return view(s.state().node_forces[s.line(line)], self);
+            return view(s.state().results().node_forces[s.line(line)], self);
           },
           "line"_a, "Net force on each node of a line: a live view of shape (N+1, 3), N.")
       .def(
           "node_moments",
           [](py::object self, py::ssize_t line) {
             const auto& s = self.cast<const Simulation&>();
-            return view(s.state().node_moments[s.line(line)], self);
+            return view(s.state().results().node_moments[s.line(line)], self);
           },
           "line"_a,
           "Bending moment vector at each node of a line (EI times the curvature vector of the "
@@ -609,7 +609,7 @@ Raises:
           "segment_tensions",
           [](py::object self, py::ssize_t line) {
             const auto& s = self.cast<const Simulation&>();
-            return view(s.state().segment_tensions[s.line(line)], self);
+            return view(s.state().results().segment_tensions[s.line(line)], self);
           },
           "line"_a,
           "Tension plus internal damping along each segment of a line: a live view of shape "
@@ -617,13 +617,13 @@ Raises:
       .def_property_readonly(
           "point_positions",
           [](py::object self) {
-            return view(self.cast<const Simulation&>().state().point_positions, self);
+            return view(self.cast<const Simulation&>().state().results().point_positions, self);
           },
           "World positions of every point: a live view of shape (num_points, 3), m.")
       .def_property_readonly(
           "point_forces",
           [](py::object self) {
-            return view(self.cast<const Simulation&>().state().point_forces, self);
+            return view(self.cast<const Simulation&>().state().results().point_forces, self);
           },
           "Net force on every point: a live view of shape (num_points, 3), N.")
       .def_property_readonly(

@@ -243,10 +243,10 @@ EquilibriumResult equilibrium(const std::shared_ptr<SystemData>& data, const py:
     const DynamicModel model(data->deck.system, data->deck.dynamics);
     DynamicState state = model.make_state(model.vessel_kinematics(pose_from_offset(r.offset)));
     r.summary = model.solve_static(state, options);
-    r.node_positions = std::move(state.node_positions);
-    r.node_forces = std::move(state.node_forces);
-    r.point_positions = std::move(state.point_positions);
-    r.point_forces = std::move(state.point_forces);
+    r.node_positions = std::move(state.results().node_positions);
+    r.node_forces = std::move(state.results().node_forces);
+    r.point_positions = std::move(state.results().point_positions);
+    r.point_forces = std::move(state.results().point_forces);
   }
   const auto n = static_cast<Eigen::Index>(r.node_forces.size());
   r.fairlead_tension.resize(n);
