@@ -84,8 +84,8 @@ std::string statics_text_report(const StaticsReport& report) {
   line_headers.insert(line_headers.end(), kStretchHeaders.begin(), kStretchHeaders.end());
   Table lines(std::move(line_headers),
               {false, false, false, false, false, false, false, false, true});
-  for (std::size_t i = 0; i < system.lines.size() && i < state.lines.size(); ++i) {
-    const LineStatics& line = state.lines[i];
+  for (std::size_t i = 0; i < system.lines.size() && i < state.results().lines.size(); ++i) {
+    const LineStatics& line = state.results().lines[i];
     std::vector<std::string> row = line_cells(system.lines[i].id, line.force_on_fairlead,
                                               line.force_on_anchor, line.catenary.seabed_length);
     row.push_back(to_string(line.catenary.kind));
@@ -123,7 +123,7 @@ std::string statics_text_report(const StaticsReport& report) {
     Table load({"Fx", "Fy", "Fz", "Mx", "My", "Mz"});
     std::vector<std::string> row;
     for (int k = 0; k < 6; ++k)
-      row.push_back(number_text(state.vessel_load[k], kTextDigits));
+      row.push_back(number_text(state.results().vessel_load[k], kTextDigits));
     load.add_row(std::move(row));
     out += load.str();
   }
@@ -191,8 +191,8 @@ std::string statics_json_report(const StaticsReport& report) {
   json.end_object();
 
   json.key("lines").begin_array();
-  for (std::size_t i = 0; i < system.lines.size() && i < state.lines.size(); ++i) {
-    const LineStatics& line = state.lines[i];
+  for (std::size_t i = 0; i < system.lines.size() && i < state.results().lines.size(); ++i) {
+    const LineStatics& line = state.results().lines[i];
     json.begin_object();
     json.key("id").value(system.lines[i].id);
     json.key("fairlead");
@@ -215,14 +215,16 @@ std::string statics_json_report(const StaticsReport& report) {
     vec3(json,
          i < state.point_positions.size() ? state.point_positions[i] : Eigen::Vector3d::Zero());
     json.key("force");
-    vec3(json, i < state.point_forces.size() ? state.point_forces[i] : Eigen::Vector3d::Zero());
+    vec3(json, i < state.results().point_forces.size() ? state.results().point_forces[i]
+                                                       : Eigen::Vector3d::Zero());
     json.end_object();
   }
   json.end_array();
 
-  const std::array<double, 6> load = {state.vessel_load[0], state.vessel_load[1],
-                                      state.vessel_load[2], state.vessel_load[3],
-                                      state.vessel_load[4], state.vessel_load[5]};
+  const std::array<double, 6> load = {
+      state.results().vessel_load[0], state.results().vessel_load[1],
+      state.results().vessel_load[2], state.results().vessel_load[3],
+      state.results().vessel_load[4], state.results().vessel_load[5]};
   json.key("vessel_load").array(load);
 
   if (report.stiffness_requested) {

@@ -32,7 +32,7 @@ std::string initial_condition_text(const InitialConditionSummary& ic) {
   std::string text;
   if (!ic.relaxed) {
     text = "catenary start, no dynamic relaxation";
-  } else if (ic.converged) {
+  } else if (ic.converged()) {
     text = fmt::format("dynamic relaxation converged after {:g} s", ic.simulated_time);
   } else {
     text = fmt::format("dynamic relaxation did not converge in {:g} s (TmaxIC)", ic.simulated_time);
@@ -115,7 +115,7 @@ void print_run_warnings(const SimulationResult& result, std::size_t printed) {
     print_warnings(std::vector<std::string>(
         result.warnings.begin() + static_cast<std::ptrdiff_t>(printed), result.warnings.end()));
   }
-  if (result.initial.relaxed && !result.initial.converged) {
+  if (result.initial.relaxed && !result.initial.converged()) {
     fmt::print(stderr,
                "warning: the dynamic relaxation did not settle to threshIC within TmaxIC = {:g} s; "
                "the run started from its last state\n",

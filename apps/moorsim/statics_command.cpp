@@ -31,7 +31,7 @@ int run_platform(const StaticsArguments& args, const Deck& deck, const Pose& sta
   const StaticsReport report{.deck_path = args.deck,
                              .deck = deck,
                              .state = eq.statics,
-                             .summary = eq.statics.summary,
+                             .summary = eq.statics.results().summary,
                              .offset_cli = offset,
                              .stiffness = eq.mooring_stiffness,
                              .stiffness_requested = true,

@@ -635,7 +635,8 @@ int moorsim_statics_fairlead_tension(const moorsim_system* system, int line, dou
   return guarded(__func__, [&] {
     const auto& s = need_statics(need_handle(system));
     need(tension, "tension");
-    *tension = s.statics.lines[need_index(line, s.deck.system.lines.size(), "line")]
+    *tension = s.statics.results()
+                   .lines[need_index(line, s.deck.system.lines.size(), "line")]
                    .force_on_fairlead.norm();
   });
 }
@@ -644,7 +645,8 @@ int moorsim_statics_anchor_tension(const moorsim_system* system, int line, doubl
   return guarded(__func__, [&] {
     const auto& s = need_statics(need_handle(system));
     need(tension, "tension");
-    *tension = s.statics.lines[need_index(line, s.deck.system.lines.size(), "line")]
+    *tension = s.statics.results()
+                   .lines[need_index(line, s.deck.system.lines.size(), "line")]
                    .force_on_anchor.norm();
   });
 }
@@ -663,7 +665,7 @@ int moorsim_statics_vessel_load(const moorsim_system* system, double load[6]) {
     const auto& s = need_statics(need_handle(system));
     need(load, "load");
     for (int k = 0; k < 6; ++k)
-      load[k] = s.statics.vessel_load[k];
+      load[k] = s.statics.results().vessel_load[k];
   });
 }
 
@@ -779,7 +781,7 @@ int moorsim_dynamics_relaxation(const moorsim_system* system, int* relaxed, int*
     need(converged, "converged");
     need(simulated_time, "simulated_time");
     *relaxed = s.init_out.initial.relaxed ? 1 : 0;
-    *converged = s.init_out.initial.converged ? 1 : 0;
+    *converged = s.init_out.initial.converged() ? 1 : 0;
     *simulated_time = s.init_out.initial.simulated_time;
   });
 }

@@ -21,7 +21,7 @@ int main() {
     moorsim::StaticsState state = moorsim::make_statics_state(system);
     moorsim::solve_statics(system, moorsim::Pose{}, state);
     std::printf("L = %.1f m: fairlead tension %.1f kN\n", length,
-                state.lines[0].catenary.tension_b() / 1e3);
+                state.results().lines[0].catenary.tension_b() / 1e3);
   }
 
   // Errors name the item and the setting.

@@ -59,6 +59,18 @@ enum class SolverStatus {
 
 /// Text name of a status ("converged", ...).
 const char* to_string(SolverStatus status);
+
+/// The summary every solve returns (Ceres style): how it ended, the iterations it took, the
+/// residual it reached (in the measure each solve names) and, unless it converged, why.
+/// StaticsSummary, LumpedMassStaticsSummary, PlatformSummary, InitialConditionSummary and
+/// CatenarySolution are this shape with their own additions.
+struct SolverSummary {
+  SolverStatus status = SolverStatus::InvalidInput;
+  int iterations = 0;     ///< Newton iterations (or the solve's own count, which it names)
+  double residual = 0.0;  ///< where the solve stopped, in the units it names
+  std::string message;    ///< empty on success; else what failed
+  bool converged() const { return status == SolverStatus::Converged; }
+};
 /// Text name of a profile kind ("suspended", ...).
 const char* to_string(CatenaryProfileKind kind);
 
@@ -73,12 +85,9 @@ struct CatenaryOptions {
   void validate() const;
 };
 
-/// Result of solve_catenary. Forces are in plane coordinates (horizontal toward B, vertical up).
-struct CatenarySolution {
-  SolverStatus status = SolverStatus::InvalidInput;
-  int iterations = 0;
-  double residual = 0.0;  ///< max |span error|, m
-  std::string message;    ///< empty on success
+/// Result of solve_catenary: its summary (residual: max |span error|, m) and the solution. Forces
+/// are in plane coordinates (horizontal toward B, vertical up).
+struct CatenarySolution : SolverSummary {
   CatenaryProfileKind kind = CatenaryProfileKind::Suspended;
 
   double horizontal_tension = 0.0;  ///< H >= 0: horizontal tension component at end B
@@ -100,7 +109,6 @@ struct CatenarySolution {
   /// warm-start a nearby problem.
   Eigen::Vector3d unknowns = Eigen::Vector3d::Zero();
 
-  bool converged() const { return status == SolverStatus::Converged; }
   double tension_a() const { return force_on_a.norm(); }
   double tension_b() const { return force_on_b.norm(); }
 };

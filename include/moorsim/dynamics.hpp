@@ -223,13 +223,16 @@ struct DynamicState {
 
 struct ForceJacobian;  // moorsim/force_jacobian.hpp
 
-/// Summary of the initial-condition phase.
-struct InitialConditionSummary {
+/// Summary of the initial-condition phase. Of the dynamic relaxation: status Converged when it met
+/// threshIC before TmaxIC, MaxIterations when TmaxIC passed first; iterations are its checks dtIC
+/// apart and the residual the largest relative change of an end tension between the last two (-).
+/// Of the static start (InitialCondition::Static) that converged: the static solve's status,
+/// Newton iterations and residual (N). InvalidInput (the default) when neither ran (a catenary
+/// start, or TmaxIC 0).
+struct InitialConditionSummary : SolverSummary {
   bool relaxed = false;       ///< dynamic relaxation ran
-  bool converged = false;     ///< it met threshIC before TmaxIC
   double simulated_time = 0;  ///< s of relaxation
   int lines_straight = 0;     ///< lines whose catenary start failed and started straight
-  std::string message;
 };
 
 /// Settings of the static solve of the lumped-mass model (paper Section 3.4).
@@ -243,17 +246,15 @@ struct LumpedMassStaticsOptions {
   /// Start from catenary shapes whose chords match the stretched segment lengths (see
   /// docs/theory.md); off: start from the state's positions as they are.
   bool taut_start = true;
+  /// Throws InputError naming the violated setting (DynamicModel::solve_static calls it first).
+  void validate() const;
 };
 
-/// Summary of a static solve of the lumped-mass model.
-struct LumpedMassStaticsSummary {
-  SolverStatus status = SolverStatus::InvalidInput;
-  int iterations = 0;  ///< Newton iterations
-  int continuation_steps =
-      0;                  ///< values of beta (eq. 27) solved for; 0 when plain Newton converged
-  double residual = 0.0;  ///< max |net force| on a free node or point, N
-  std::string message;
-  bool converged() const { return status == SolverStatus::Converged; }
+/// Summary of a static solve of the lumped-mass model: Newton iterations, and the residual the
+/// largest |net force| on a free node or point, N.
+struct LumpedMassStaticsSummary : SolverSummary {
+  /// Values of beta (eq. 27) solved for; 0 when plain Newton converged.
+  int continuation_steps = 0;
 };
 
 /// The immutable lumped-mass model of a system. Thread-compatible: many states may be advanced

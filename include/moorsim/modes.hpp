@@ -7,8 +7,8 @@
 // interior nodes 1..N-1, then the free points). The *coupled* DOFs are the positions of the vessel
 // (coupled) points, in the order of DynamicModel::coupled_points(). Fixed points have none.
 //
-// Matrices. With F the net nodal forces of the model (DynamicState::node_forces of the interior
-// nodes, DynamicState::point_forces of the free and coupled points) at rest:
+// Matrices. With F the net nodal forces of the model (DynamicResults::node_forces of the interior
+// nodes, DynamicResults::point_forces of the free and coupled points) at rest:
 //   K = -dF/dr (stiffness), C = -dF/dv (damping, optional), M (nodal mass: structural + added
 //   mass, normal Ca and axial CaAx along the node's tangent, the 3x3 blocks the model itself uses).
 // K and C are central finite differences of the model's forces, so every force term the model

@@ -239,7 +239,7 @@ void end(Parameters& p, Inputs& u, ContinuousStates& x, ConstraintStates& z, Oth
          Outputs& y);
 
 /// Settings of linearize().
-struct LinearizationOptions {
+struct StateSpaceLinearizationOptions {
   /// Central differences: every entry v of x and u is perturbed by +-h with
   /// h = relative_step * max(1, |v|) (v in m, m/s or N), and the columns are (f(v+h) -
   /// f(v-h))/(2h).
@@ -271,7 +271,7 @@ struct Linearization {
 /// used). x and u are not modified. Throws InputError.
 Linearization linearize(double t, const Inputs& u, const Parameters& p, const ContinuousStates& x,
                         const ConstraintStates& z, OtherStates& other,
-                        const LinearizationOptions& options = {});
+                        const StateSpaceLinearizationOptions& options = {});
 
 /// Flat inputs and outputs in the layouts of Linearization (unpack_inputs gives no orientations).
 Eigen::VectorXd pack_inputs(const Parameters& p, const Inputs& u);

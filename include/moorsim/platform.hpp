@@ -71,14 +71,11 @@ struct PlatformOptions {
   void validate() const;
 };
 
-/// Summary of a platform solve (Ceres style).
-struct PlatformSummary {
-  SolverStatus status = SolverStatus::InvalidInput;
-  int iterations = 0;            ///< Newton iterations
+/// Summary of a platform solve: Newton iterations, and the residual the larger of the two below
+/// (N or N m).
+struct PlatformSummary : SolverSummary {
   double force_residual = 0.0;   ///< largest |net force| on the body, N
   double moment_residual = 0.0;  ///< largest |net moment| on the body, N m
-  std::string message;           ///< empty on success; else what failed
-  bool converged() const { return status == SolverStatus::Converged; }
 };
 
 /// The platform at its equilibrium (or where the solve stopped).

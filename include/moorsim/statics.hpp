@@ -54,14 +54,10 @@ struct StaticsOptions {
   void validate() const;
 };
 
-/// Summary of a network solve.
-struct StaticsSummary {
-  SolverStatus status = SolverStatus::InvalidInput;
-  int iterations = 0;     ///< outer (network) Newton iterations
-  double residual = 0.0;  ///< max |net force| on a free point, N (0 when there are no free points)
-  std::string message;    ///< empty on success; else what failed (which line, which point)
-  bool converged() const { return status == SolverStatus::Converged; }
-};
+/// Summary of a network solve: iterations are the outer (network) Newton iterations, the residual
+/// the largest |net force| on a free point, N (0 when there are no free points); the message says
+/// which line or point failed.
+struct StaticsSummary : SolverSummary {};
 
 /// The solved state of one line in the world.
 struct LineStatics {
@@ -78,25 +74,45 @@ struct LineStatics {
   bool swapped = false;
 };
 
-/// The state of the network (the pose, the point positions and which free points are grounded),
-/// with the results of its last solve (forces, the lines' solutions, which are also the warm start
-/// of the next solve, and the summary). Make it with make_statics_state().
-struct StaticsState {
-  Pose pose;
-  std::vector<Eigen::Vector3d> point_positions;  ///< world positions of every point, m
+/// Results of the last solve of a StaticsState (solve_statics): the forces, the lines' solutions
+/// (which are also the warm start of the next solve) and the summary. Read through
+/// StaticsState::results().
+struct StaticsResults {
   std::vector<Eigen::Vector3d> point_forces;  ///< net force of the lines on each point (world), N
   std::vector<LineStatics> lines;
   Vector6d vessel_load = Vector6d::Zero();  ///< see the header comment
   StaticsSummary summary;
+};
+
+/// The state of the network: the pose, the point positions and which free points are grounded.
+/// Attached to it, and not part of it: the results of its last solve (results()) and the solver's
+/// work storage (workspace). Make it with make_statics_state().
+struct StaticsState {
+  Pose pose;
+  std::vector<Eigen::Vector3d> point_positions;  ///< world positions of every point, m
 
   /// Per point (only free points can be true): true when it rests on the seabed (z held at -depth,
   /// sliding freely).
   std::vector<bool> point_grounded;
 
+  /// The results of the last solve (StaticsResults; empty before make_statics_state).
+  const StaticsResults& results() const {
+    const StaticsResults* r = results_.get();
+    return r != nullptr ? *r : no_results();
+  }
+  StaticsResults& results() {
+    StaticsResults* r = results_.get();
+    return r != nullptr ? *r : results_.ensure();
+  }
+
   /// Work storage of the solver (the Jacobian and its LU, the Newton step, the line search's trial
   /// lines; src/statics/network_detail.hpp), kept so that a warm re-solve allocates nothing. Not
   /// part of the state: made and sized by make_statics_state or the first solve.
   detail::DeepHandle<detail::StaticsWorkspace> workspace;
+
+ private:
+  static const StaticsResults& no_results();
+  detail::DeepHandle<StaticsResults> results_;
 };
 
 /// A state with every point at its deck position (free points at their initial guesses). Validates

@@ -424,6 +424,9 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
     // A step converged to below this fraction of the tolerance needs no closing correction.
     constexpr double kClosingThreshold = 0.1;
     constexpr int kMaxAssemblies = 3, kLineSearchTrials = 6;
+    // Sufficient decrease of the line search: the residual must fall by this share of the step
+    // taken (Armijo's customary 1e-4), so that a step that barely moves it is halved.
+    constexpr double kArmijo = 1e-4;
     bool fresh = false;  // the Jacobian is from the current iterate
     assembled_here = false;
     last_iterations = 0;
@@ -480,7 +483,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
       for (int ls = 0; ls < kLineSearchTrials; ++ls) {
         w.a_trial = w.a_new + lambda * w.correction;
         trial_rel = residual(w.a_trial, trial_norm);
-        if (trial_norm < (1.0 - 1e-4 * lambda) * norm2) {
+        if (trial_norm < (1.0 - kArmijo * lambda) * norm2) {
           decreased = true;
           break;
         }
@@ -571,12 +574,14 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
     // Automatic steps: the local error estimate of the Newmark family, h^2 |beta - 1/6| |a_(n+1)
     // - a_n| (max over the nodes), against step_tolerance; never beyond the coupling step, and
     // the last step of a coupling step lands on its end.
+    // Sums of steps equal to the span to within this share are the span (the steps' round-off).
+    constexpr double kSpanRoundOff = 1e-12;
     const double err_coef = std::abs(ga.beta - 1.0 / 6.0);
     double h = m.next_step > 0.0 ? m.next_step : options_.time_step;
     h = std::min(h, span);
     const double h_min = span * std::ldexp(1.0, -options_.max_step_halvings - 10);
     double tau = 0.0;
-    while (tau < span * (1.0 - 1e-12)) {
+    while (tau < span * (1.0 - kSpanRoundOff)) {
       const double remaining = span - tau;
       double hh = std::min(h, remaining);
       if (remaining - hh < 0.05 * hh) hh = remaining;  // no sliver step before the boundary
@@ -599,7 +604,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
       tau += hh;
       // A step cut short by the boundary does not shrink the next one.
       double h_next = hh * factor;
-      if (hh < h * (1.0 - 1e-12) && factor >= 1.0) h_next = std::max(h_next, h);
+      if (hh < h * (1.0 - kSpanRoundOff) && factor >= 1.0) h_next = std::max(h_next, h);
       h = std::min(h_next, span);
       m.next_step = h;
     }

@@ -1192,7 +1192,9 @@ InitialConditionSummary DynamicModel::initialize(DynamicState& s, double dt_coup
       const LumpedMassStaticsSummary st = solve_static(s);
       InitialConditionSummary sum;
       if (st.converged()) {
-        sum.converged = true;
+        sum.status = st.status;
+        sum.iterations = st.iterations;
+        sum.residual = st.residual;
         sum.message =
             fmt::format("static equilibrium in {} Newton iterations (force residual {:.3g} N)",
                         st.iterations, st.residual);
@@ -1209,6 +1211,16 @@ InitialConditionSummary DynamicModel::initialize(DynamicState& s, double dt_coup
   }
   return {};
 }
+
+namespace {
+/// Dynamic relaxation has settled after this many checks in a row (dtIC apart) whose end tensions
+/// changed by less than threshIC: one calm check may fall on a turning point of an oscillation.
+constexpr int kCalmChecks = 2;
+/// TmaxIC counts as reached within this time (s): the sum of the dtIC chunks rounds.
+constexpr double kRelaxTimeRoundOff = 1e-9;
+/// The smallest end tension a relative change is taken of (N): a slack end's tension is 0.
+constexpr double kRelaxTensionFloor = 1e-9;
+}  // namespace
 
 InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling) const {
   InitialConditionSummary sum;
@@ -1240,7 +1252,7 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling)
   derivative(s.time, s.x, s.coupled, space.k4, s, options_.ic_drag_scale);
   std::vector<double> previous = end_tensions();
   int calm_checks = 0;
-  while (sum.simulated_time < options_.ic_max_time - 1e-9) {
+  while (sum.simulated_time < options_.ic_max_time - kRelaxTimeRoundOff) {
     const double chunk =
         std::min(options_.ic_check_interval, options_.ic_max_time - sum.simulated_time);
     integrate(s, held, chunk, dt_coupling, options_.ic_drag_scale);
@@ -1249,17 +1261,21 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling)
     const std::vector<double> now = end_tensions();
     double change = 0.0;
     for (std::size_t k = 0; k < now.size(); ++k) {
-      change = std::max(change, std::abs(now[k] - previous[k]) / std::max(now[k], 1e-9));
+      change =
+          std::max(change, std::abs(now[k] - previous[k]) / std::max(now[k], kRelaxTensionFloor));
     }
     previous = now;
+    ++sum.iterations;
+    sum.residual = change;
     calm_checks = change < options_.ic_threshold ? calm_checks + 1 : 0;
-    if (calm_checks >= 2) {
-      sum.converged = true;
+    if (calm_checks >= kCalmChecks) {
+      sum.status = SolverStatus::Converged;
       break;
     }
   }
+  if (!sum.converged()) sum.status = SolverStatus::MaxIterations;
   sum.message =
-      sum.converged
+      sum.converged()
           ? fmt::format("relaxed in {:.4g} s", sum.simulated_time)
           : fmt::format("relaxation stopped at TmaxIC = {:.4g} s before settling to threshIC",
                         options_.ic_max_time);

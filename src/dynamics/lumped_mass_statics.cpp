@@ -22,7 +22,47 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Triplet = Eigen::Triplet<double>;
 
+/// The round-off floor of the nodal forces as a share of the largest one (a segment of tension T
+/// carries errors of a few eps T): a residual below it is converged whatever the force tolerance.
+constexpr double kStaticRoundOffShare = 1e-11;
+/// Below this share of the energy (or 8 eps T l per segment) an energy change is round-off, and
+/// the force residual decides whether a trial step is better.
+constexpr double kStaticEnergyNoiseShare = 1e-11;
+/// Armijo's sufficient decrease: a step must lower the merit by this share of its first-order
+/// prediction (the customary value, Nocedal and Wright, Section 3.1).
+constexpr double kStaticArmijo = 1e-4;
+/// The smallest Levenberg shift after a failed step, as a share of the stiffness scale: small
+/// enough to leave a well-conditioned Newton step as it is.
+constexpr double kStaticMinShift = 1e-8;
+/// Levenberg shifts tried per iteration (each 4x the last: 4^12 = 1.7e7 times the first) before
+/// the iteration counts as not accepted.
+constexpr int kStaticShiftAttempts = 12;
+/// Backtracking halvings: after 2^-30 (1e-9) of the step the trial is the start to round-off.
+constexpr int kStaticLineSearchHalvings = 30;
+/// No node moves more than this share of the shortest segment in one step, so that no segment
+/// folds over within a step.
+constexpr double kStaticMaxMoveShare = 0.25;
+/// The continuation gives up when its step in beta (eq. 27) falls below this: 20 halvings of the
+/// first step without progress.
+constexpr double kStaticMinContinuationStep = 1e-6;
+
 }  // namespace
+
+void LumpedMassStaticsOptions::validate() const {
+  if (!(force_tolerance > 0.0) || !std::isfinite(force_tolerance)) {
+    throw InputError(
+        fmt::format("LumpedMassStaticsOptions::force_tolerance must be positive and finite, got {}",
+                    force_tolerance));
+  }
+  if (max_iterations < 1) {
+    throw InputError(fmt::format(
+        "LumpedMassStaticsOptions::max_iterations must be at least 1, got {}", max_iterations));
+  }
+  if (stall_iterations < 1) {
+    throw InputError(fmt::format(
+        "LumpedMassStaticsOptions::stall_iterations must be at least 1, got {}", stall_iterations));
+  }
+}
 
 LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                                                     const LumpedMassStaticsOptions& opt) const {
@@ -31,10 +71,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         "the lumped-mass static solve with bodies or rods is not supported yet (give "
         "TmaxIC 0 to start from the deck's poses)");
   }
-  if (opt.stall_iterations < 1) {
-    throw InputError(fmt::format("lumped-mass statics: stall_iterations must be at least 1, got {}",
-                                 opt.stall_iterations));
-  }
+  opt.validate();
   LumpedMassStaticsSummary sum;
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
@@ -502,10 +539,10 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const double e0 = merit(u);
       // Below this the energy change is round-off: 8 eps T l per segment, or 1e-11 of the energy.
       const double energy_noise =
-          std::max(1e-11 * (std::abs(e0) + 1.0),
+          std::max(kStaticEnergyNoiseShare * (std::abs(e0) + 1.0),
                    8.0 * std::numeric_limits<double>::epsilon() * energy_scale);
       bool accepted = false;
-      for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+      for (int attempt = 0; attempt < kStaticShiftAttempts && !accepted; ++attempt) {
         system_matrix = -jac + mu * identity;
         lu.compute(system_matrix);
         if (lu.info() == Eigen::Success)
@@ -516,7 +553,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                              : has_bending ? -f.dot(jac * step)
                                            : step.dot(f);
         if (lu.info() != Eigen::Success || !step.allFinite() || !(slope > 0.0)) {
-          mu = std::max(4.0 * mu, 1e-8 * shift_scale);
+          mu = std::max(4.0 * mu, kStaticMinShift * shift_scale);
           continue;
         }
         // Armijo backtracking on the energy, with no node moving more than a quarter of a segment.
@@ -526,14 +563,15 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         double alpha = 1.0;
         for (Eigen::Index b = 0; b < n / 3; ++b) {
           const double move = step.segment<3>(3 * b).norm();
-          if (alpha * move > 0.25 * min_l0) alpha = 0.25 * min_l0 / move;
+          if (alpha * move > kStaticMaxMoveShare * min_l0)
+            alpha = kStaticMaxMoveShare * min_l0 / move;
         }
-        for (int ls = 0; ls < 30; ++ls) {
+        for (int ls = 0; ls < kStaticLineSearchHalvings; ++ls) {
           trial = u + alpha * step;
           const double e1 = merit(trial);
           // Near the solution the energy change falls below its round-off: then the force residual
           // decides.
-          bool better = std::isfinite(e1) && e1 <= e0 - 1e-4 * alpha * slope;
+          bool better = std::isfinite(e1) && e1 <= e0 - kStaticArmijo * alpha * slope;
           if (!better && std::isfinite(e1) && std::abs(e1 - e0) <= energy_noise) {
             residual(trial, ftrial, nullptr);
             ftrial -= beta * f0;
@@ -549,7 +587,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
         if (accepted) {
           mu = alpha == 1.0 ? 0.25 * mu : mu;
         } else {
-          mu = std::max(4.0 * mu, 1e-8 * shift_scale);
+          mu = std::max(4.0 * mu, kStaticMinShift * shift_scale);
         }
       }
       if (!accepted) {
@@ -559,7 +597,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
           for (const Vec3& v : nf)
             scale = std::max(scale, v.norm());
         }
-        return rnorm <= 1e-11 * scale + opt.force_tolerance;
+        return rnorm <= kStaticRoundOffShare * scale + opt.force_tolerance;
       }
     }
   };
@@ -589,7 +627,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       } else {
         u = saved;
         delta *= 0.5;
-        if (delta < 1e-6) {
+        if (delta < kStaticMinContinuationStep) {
           ok = false;
           break;
         }

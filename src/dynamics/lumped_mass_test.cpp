@@ -9,6 +9,7 @@
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/waves.hpp"
+#include "support/errors.hpp"
 #include "support/hanging_chain.hpp"
 #include "support/systems.hpp"
 
@@ -184,7 +185,20 @@ TEST(LumpedMass, FreePointHangsUnderItsLine) {
   const DynamicModel model(s, o);
   DynamicState st = model.make_state({});
   const InitialConditionSummary ic = model.relax(st, model.mooring_step());  // no run follows
-  EXPECT_TRUE(ic.converged) << ic.message;
+  EXPECT_TRUE(ic.converged()) << ic.message;
+  // The relaxation's summary in the solvers' shape: its checks dtIC apart and the last relative
+  // change of the end tensions; stopped by TmaxIC after one check, MaxIterations.
+  EXPECT_EQ(ic.status, SolverStatus::Converged);
+  EXPECT_GE(ic.iterations, 2);
+  EXPECT_NEAR(ic.simulated_time, ic.iterations * o.ic_check_interval, 1e-9);
+  EXPECT_LT(ic.residual, o.ic_threshold);
+  o.ic_max_time = o.ic_check_interval;
+  const DynamicModel brief(s, o);
+  DynamicState early = brief.make_state({});
+  const InitialConditionSummary stopped = brief.relax(early, brief.mooring_step());
+  EXPECT_EQ(stopped.status, SolverStatus::MaxIterations);
+  EXPECT_EQ(stopped.iterations, 1);
+  EXPECT_GT(stopped.residual, o.ic_threshold);
   const double g = s.environment.gravity, rho = s.environment.water_density;
   const double area = std::numbers::pi * 0.05 * 0.05 / 4;
   const double point_weight = (1000.0 - rho * 0.1) * g;
@@ -602,6 +616,30 @@ TEST(LumpedMass, ACopiedStateInWavesStepsAsTheOriginal) {
   for (Eigen::Index i = 0; i < a.x.size(); ++i)
     EXPECT_EQ(a.x[i], b.x[i]) << "state " << i;
   EXPECT_GT((a.x - c.x).norm(), 0.0);
+}
+
+// The dynamics' options name their bad setting: DynamicsOptions when the model is made,
+// LumpedMassStaticsOptions when solve_static starts.
+TEST(LumpedMass, BadOptionsNameTheSetting) {
+  const System s = oc3_dynamic(10);
+  DynamicsOptions o = options(1e-3, TimeScheme::RK2);
+  o.rho_infinity = 2.0;
+  EXPECT_EQ(testing::input_error_message([&] { const DynamicModel model(s, o); }),
+            "DynamicsOptions::rho_infinity must be in [0, 1], got 2");
+  o.rho_infinity = 0.5;
+  o.ic_threshold = 0.0;
+  EXPECT_EQ(testing::input_error_message([&] { const DynamicModel model(s, o); }),
+            "DynamicsOptions::ic_threshold (threshIC) must be positive and finite, got 0");
+  const DynamicModel model(s, options(1e-3, TimeScheme::RK2));
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  LumpedMassStaticsOptions lo;
+  lo.stall_iterations = 0;
+  EXPECT_EQ(testing::input_error_message([&] { (void)model.solve_static(st, lo); }),
+            "LumpedMassStaticsOptions::stall_iterations must be at least 1, got 0");
+  lo = {};
+  lo.force_tolerance = std::nan("");
+  EXPECT_EQ(testing::input_error_message([&] { (void)model.solve_static(st, lo); }),
+            "LumpedMassStaticsOptions::force_tolerance must be positive and finite, got nan");
 }
 
 }  // namespace

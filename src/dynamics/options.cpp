@@ -43,28 +43,31 @@ void DynamicsOptions::validate() const {
       throw InputError(fmt::format("{} must be non-negative and finite, got {}", name, v));
     }
   };
-  positive("mooring time step dtM", time_step);
-  positive("relaxation check interval dtIC", ic_check_interval);
-  non_negative("relaxation time TmaxIC", ic_max_time);
-  positive("relaxation drag scale CdScaleIC", ic_drag_scale);
-  positive("relaxation threshold threshIC", ic_threshold);
-  non_negative("output interval dtOut", output_interval);
+  // Each message names the setting; the deck readers add MoorDyn's name (dtM, TmaxIC, ...).
+  positive("DynamicsOptions::time_step (dtM)", time_step);
+  positive("DynamicsOptions::ic_check_interval (dtIC)", ic_check_interval);
+  non_negative("DynamicsOptions::ic_max_time (TmaxIC)", ic_max_time);
+  positive("DynamicsOptions::ic_drag_scale (CdScaleIC)", ic_drag_scale);
+  positive("DynamicsOptions::ic_threshold (threshIC)", ic_threshold);
+  non_negative("DynamicsOptions::output_interval (dtOut)", output_interval);
   if (!(auto_step_safety > 0.0 && auto_step_safety <= 1.0)) {
-    throw InputError(
-        fmt::format("automatic step safety factor must be in (0, 1], got {}", auto_step_safety));
+    throw InputError(fmt::format("DynamicsOptions::auto_step_safety must be in (0, 1], got {}",
+                                 auto_step_safety));
   }
-  positive("automatic step tolerance", step_tolerance);
+  positive("DynamicsOptions::step_tolerance", step_tolerance);
   if (!(rho_infinity >= 0.0 && rho_infinity <= 1.0)) {
-    throw InputError(fmt::format("GenAlpha rho_infinity must be in [0, 1], got {}", rho_infinity));
+    throw InputError(
+        fmt::format("DynamicsOptions::rho_infinity must be in [0, 1], got {}", rho_infinity));
   }
-  positive("GenAlpha Newton tolerance", newton_tolerance);
+  positive("DynamicsOptions::newton_tolerance", newton_tolerance);
   if (newton_max_iterations < 1) {
-    throw InputError(fmt::format("GenAlpha Newton iterations must be at least 1, got {}",
-                                 newton_max_iterations));
+    throw InputError(
+        fmt::format("DynamicsOptions::newton_max_iterations must be at least 1, got {}",
+                    newton_max_iterations));
   }
   if (max_step_halvings < 0 || max_step_halvings > 40) {
-    throw InputError(
-        fmt::format("GenAlpha step halvings must be in [0, 40], got {}", max_step_halvings));
+    throw InputError(fmt::format("DynamicsOptions::max_step_halvings must be in [0, 40], got {}",
+                                 max_step_halvings));
   }
 }
 

@@ -1021,7 +1021,7 @@ const Malformed kMalformed[] = {
     {"option_without_name.dat", 17,
      R"(^expected an option row 'value name \[comment\]', found only '0\.002'$)"},
     {"option_out_of_range.dat", 17,
-     R"(^option 'dtM': mooring time step dtM must be positive and finite, got -0\.002$)"},
+     R"(^option 'dtM': DynamicsOptions::time_step \(dtM\) must be positive and finite, got -0\.002$)"},
     {"rods_section.dat", 19,
      R"(^rod 1: unknown rod type 'Can' \(the rod types section defines none\)$)"},
     {"unknown_section.dat", 19,

@@ -135,17 +135,20 @@ void expect_same_statics(const System& a, const System& b, const StaticsOptions&
   StaticsState sa = make_statics_state(a), sb = make_statics_state(b);
   solve_statics(a, Pose{}, sa, options);
   solve_statics(b, Pose{}, sb, options);
-  EXPECT_EQ(sa.summary.status, sb.summary.status) << sa.summary.message;
-  for (std::size_t l = 0; l < sa.lines.size(); ++l) {
-    EXPECT_PRED2(close, sa.lines[l].catenary.tension_b(), sb.lines[l].catenary.tension_b());
-    EXPECT_PRED2(close, sa.lines[l].catenary.tension_a(), sb.lines[l].catenary.tension_a());
+  EXPECT_EQ(sa.results().summary.status, sb.results().summary.status)
+      << sa.results().summary.message;
+  for (std::size_t l = 0; l < sa.results().lines.size(); ++l) {
+    EXPECT_PRED2(close, sa.results().lines[l].catenary.tension_b(),
+                 sb.results().lines[l].catenary.tension_b());
+    EXPECT_PRED2(close, sa.results().lines[l].catenary.tension_a(),
+                 sb.results().lines[l].catenary.tension_a());
   }
   for (std::size_t i = 0; i < sa.point_positions.size(); ++i) {
     for (int k = 0; k < 3; ++k)
       EXPECT_PRED2(close, sa.point_positions[i][k], sb.point_positions[i][k]);
   }
   for (int k = 0; k < 6; ++k)
-    EXPECT_PRED2(close, sa.vessel_load[k], sb.vessel_load[k]);
+    EXPECT_PRED2(close, sa.results().vessel_load[k], sb.results().vessel_load[k]);
 }
 
 fs::path scratch(const std::string& name, const std::string& folder = "moorsim_writer_test") {

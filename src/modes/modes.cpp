@@ -61,16 +61,18 @@ void check_state(const DynamicModel& model, const DynamicState& s) {
 
 void LinearizationOptions::validate() const {
   if (!(relative_step > 0.0 && relative_step <= 1e-2)) {
-    throw InputError(
-        fmt::format("linearization: relative_step must be in (0, 0.01], got {}", relative_step));
+    throw InputError(fmt::format("LinearizationOptions::relative_step must be in (0, 0.01], got {}",
+                                 relative_step));
   }
-  if (max_dofs < 1)
-    throw InputError(fmt::format("linearization: max_dofs must be at least 1, got {}", max_dofs));
+  if (max_dofs < 1) {
+    throw InputError(
+        fmt::format("LinearizationOptions::max_dofs must be at least 1, got {}", max_dofs));
+  }
 }
 
 void ModalOptions::validate() const {
   if (count < 1)
-    throw InputError(fmt::format("modal analysis: count must be at least 1, got {}", count));
+    throw InputError(fmt::format("ModalOptions::count must be at least 1, got {}", count));
 }
 
 const char* to_string(ModeKind kind) {

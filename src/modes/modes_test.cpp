@@ -10,6 +10,7 @@
 #include <string>
 
 #include "moorsim/error.hpp"
+#include "support/errors.hpp"
 #include "support/pattern.hpp"
 #include "support/systems.hpp"
 
@@ -244,7 +245,8 @@ TEST(Linearize, Errors) {
   }
   o = {};
   o.relative_step = 0.0;
-  EXPECT_THROW((void)linearize(c.model, c.state, o), InputError);
+  EXPECT_EQ(testing::input_error_message([&] { (void)linearize(c.model, c.state, o); }),
+            "LinearizationOptions::relative_step must be in (0, 0.01], got 0");
   DynamicState foreign = oc3_equilibrium(5).state;
   EXPECT_THROW((void)linearize(c.model, foreign, {}), InputError);
   ModalOptions mo;
@@ -252,7 +254,8 @@ TEST(Linearize, Errors) {
   EXPECT_THROW((void)modal_analysis(c.model, c.state, mo), InputError);
   mo.line = -1;
   mo.count = 0;
-  EXPECT_THROW((void)modal_analysis(c.model, c.state, mo), InputError);
+  EXPECT_EQ(testing::input_error_message([&] { (void)modal_analysis(c.model, c.state, mo); }),
+            "ModalOptions::count must be at least 1, got 0");
 }
 
 TEST(ModalAnalysis, LineModesAreHeldAtTheEndsAndOrdered) {

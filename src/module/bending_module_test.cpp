@@ -123,7 +123,7 @@ void expect_spline_through_nodes(const ConstraintStates& z, const Outputs& y) {
 
 TEST(ModuleBending, ConstraintStatesAreTheSplineThroughTheNodes) {
   Riser m(true);
-  EXPECT_TRUE(m.info.initial.converged) << m.info.initial.message;
+  EXPECT_TRUE(m.info.initial.converged()) << m.info.initial.message;
   expect_spline_through_nodes(m.z, m.y);
   // A step returns z at the new time, consistent with the new x.
   const Inputs u1 = m.u;
@@ -177,7 +177,7 @@ TEST(ModuleBending, TheVesselOrientationTurnsAClampedVesselEnd) {
 TEST(ModuleBending, InitAndStepsFollowTheOrientation) {
   Riser upright(true), rolled(true, 0.1);
   ASSERT_EQ(rolled.u.coupled.orientations.size(), 1u);
-  EXPECT_TRUE(rolled.info.initial.converged) << rolled.info.initial.message;
+  EXPECT_TRUE(rolled.info.initial.converged()) << rolled.info.initial.message;
   for (int k = 0; k < 5; ++k) {
     upright.step(0.01 * k);
     rolled.step(0.01 * k);

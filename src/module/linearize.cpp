@@ -121,10 +121,10 @@ std::vector<std::string> output_names(const Parameters& p) {
 
 }  // namespace
 
-void LinearizationOptions::validate() const {
+void StateSpaceLinearizationOptions::validate() const {
   if (!(relative_step > 0.0) || !(relative_step < 1.0)) {
-    throw InputError(
-        fmt::format("linearization relative step must lie in (0, 1), got {}", relative_step));
+    throw InputError(fmt::format(
+        "StateSpaceLinearizationOptions::relative_step must lie in (0, 1), got {}", relative_step));
   }
 }
 
@@ -224,7 +224,7 @@ Eigen::VectorXd pack_outputs(const Outputs& y) {
 
 Linearization linearize(double t, const Inputs& u, const Parameters& p, const ContinuousStates& x,
                         const ConstraintStates& z, OtherStates& other,
-                        const LinearizationOptions& options) {
+                        const StateSpaceLinearizationOptions& options) {
   options.validate();
   detail::check_parameters(p);
   if (!std::isfinite(t)) throw InputError(fmt::format("linearize: non-finite time {}", t));

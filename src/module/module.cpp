@@ -56,8 +56,8 @@ void check_channels(const DynamicModel& model, const std::vector<OutputChannel>&
 
 void ModuleOptions::validate() const {
   if (!(coupling_step > 0.0) || !std::isfinite(coupling_step)) {
-    throw InputError(
-        fmt::format("module coupling step must be positive and finite, got {}", coupling_step));
+    throw InputError(fmt::format("ModuleOptions::coupling_step must be positive and finite, got {}",
+                                 coupling_step));
   }
 }
 

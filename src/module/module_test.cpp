@@ -814,9 +814,15 @@ TEST(Module, RejectsInvalidArguments) {
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       moorsim::testing::input_error_message([&] { make_parameters(model, {}, {c}); }),
       "L9N0T: no line 9"));
-  LinearizationOptions lo;
+  StateSpaceLinearizationOptions lo;
   lo.relative_step = 0.0;
-  EXPECT_THROW(linearize(0.0, a.u, a.p, a.x, a.z, a.other, lo), InputError);
+  EXPECT_EQ(moorsim::testing::input_error_message(
+                [&] { (void)linearize(0.0, a.u, a.p, a.x, a.z, a.other, lo); }),
+            "StateSpaceLinearizationOptions::relative_step must lie in (0, 1), got 0");
+  ModuleOptions mo;
+  mo.coupling_step = -0.01;
+  EXPECT_EQ(moorsim::testing::input_error_message([&] { make_parameters(model, mo, {}); }),
+            "ModuleOptions::coupling_step must be positive and finite, got -0.01");
 }
 
 TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {

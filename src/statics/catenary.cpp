@@ -49,13 +49,28 @@ const char* to_string(CatenaryProfileKind kind) {
   return "unknown";
 }
 
+namespace {
+
+/// Where round-off stops the iteration short of CatenaryOptions::tolerance, a residual within this
+/// factor of it still counts as converged (as CatenaryOptions documents): the default tolerance,
+/// 1e-15 of the spans, is a few ulps, below what the span equations' round-off always reaches.
+constexpr double kCatenaryRoundOffFactor = 1e3;
+/// A Newton step smaller than this share of the unknowns (H, and V + H) changes them by a few
+/// ulps only: the iteration has stagnated at double precision.
+constexpr double kCatenaryStagnantStep = 1e-15;
+/// Line-search halvings of a step: 2^-40 (1e-12) of a step moves H and V by their round-off.
+constexpr int kCatenaryLineSearchHalvings = 40;
+
+}  // namespace
+
 void CatenaryOptions::validate() const {
   if (!(tolerance > 0.0) || !std::isfinite(tolerance) || tolerance >= 1e-2) {
-    throw InputError(fmt::format("catenary tolerance must be in (0, 0.01), got {}", tolerance));
+    throw InputError(
+        fmt::format("CatenaryOptions::tolerance must be in (0, 0.01), got {}", tolerance));
   }
   if (max_iterations < 1 || max_iterations > 100000) {
-    throw InputError(
-        fmt::format("catenary max_iterations must be in [1, 100000], got {}", max_iterations));
+    throw InputError(fmt::format("CatenaryOptions::max_iterations must be in [1, 100000], got {}",
+                                 max_iterations));
   }
 }
 
@@ -233,7 +248,7 @@ void newton_hv(const Oriented& p, const CatenaryOptions& opt, Evaluate&& evaluat
       alpha = 0.9 * (v - v_min) / -step.y();
     // Backtracking on the max-norm of the span residual.
     bool accepted = false;
-    for (int ls = 0; ls < 40; ++ls) {
+    for (int ls = 0; ls < kCatenaryLineSearchHalvings; ++ls) {
       const double h_try = std::max(h + alpha * step.x(), h_floor);
       const double v_try = v + alpha * step.y();
       const Eval2 e_try = evaluate(h_try, v_try);
@@ -252,11 +267,13 @@ void newton_hv(const Oriented& p, const CatenaryOptions& opt, Evaluate&& evaluat
     }
     if (!accepted) {
       // At the round-off floor no step decreases the residual any more.
-      s.status = rnorm <= 1e3 * tol ? SolverStatus::Converged : SolverStatus::NoDescent;
+      s.status = rnorm <= kCatenaryRoundOffFactor * tol ? SolverStatus::Converged
+                                                        : SolverStatus::NoDescent;
       break;
     }
-    if (std::abs(alpha * step.x()) <= 1e-15 * h &&
-        std::abs(alpha * step.y()) <= 1e-15 * (std::abs(v) + h) && rnorm <= 1e3 * tol) {
+    if (std::abs(alpha * step.x()) <= kCatenaryStagnantStep * h &&
+        std::abs(alpha * step.y()) <= kCatenaryStagnantStep * (std::abs(v) + h) &&
+        rnorm <= kCatenaryRoundOffFactor * tol) {
       s.status = SolverStatus::Converged;
       ++it;
       break;
@@ -414,7 +431,7 @@ void solve_u(const Oriented& p, const CatenaryOptions& opt, double h, double vb,
       if (u[k] + alpha * step[k] < 0.1 * u[k]) alpha = 0.9 * u[k] / -step[k];
     }
     bool accepted = false;
-    for (int ls = 0; ls < 40; ++ls) {
+    for (int ls = 0; ls < kCatenaryLineSearchHalvings; ++ls) {
       const Eigen::Vector3d u_try = u + alpha * step;
       const EvalU e_try = evaluate_u(p, u_try[0], u_try[1], u_try[2]);
       const double n_try = e_try.residual.cwiseAbs().maxCoeff();
@@ -428,7 +445,8 @@ void solve_u(const Oriented& p, const CatenaryOptions& opt, double h, double vb,
       alpha *= 0.5;
     }
     if (!accepted) {
-      s.status = rnorm <= 1e3 * tol ? SolverStatus::Converged : SolverStatus::NoDescent;
+      s.status = rnorm <= kCatenaryRoundOffFactor * tol ? SolverStatus::Converged
+                                                        : SolverStatus::NoDescent;
       break;
     }
   }
@@ -827,6 +845,11 @@ CatenarySolution solve_catenary(const CatenaryProblem& problem, const CatenaryOp
     s.message = what;
     return s;
   };
+  try {
+    options.validate();
+  } catch (const InputError& e) {
+    return bad(e.what());
+  }
   if (!std::isfinite(q.horizontal_span) || q.horizontal_span < 0.0)
     return bad("horizontal span must be >= 0");
   if (!std::isfinite(q.vertical_span)) return bad("vertical span must be finite");

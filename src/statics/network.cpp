@@ -15,6 +15,20 @@
 #include "statics/network_detail.hpp"
 
 namespace moorsim {
+namespace {
+
+/// The round-off floor of the network's forces as a share of the largest fairlead tension (each
+/// line force carries errors of a few ulps, 1e-16 of itself, summed over the lines at a point): a
+/// residual below it is converged whatever StaticsOptions::force_tolerance asks.
+constexpr double kNetworkRoundOffShare = 1e-11;
+/// Line-search halvings of a Newton step: after 2^-30 (1e-9) of it the trial is the start to
+/// within the catenary's own tolerance, so further halvings cannot decrease the residual.
+constexpr int kNetworkLineSearchHalvings = 30;
+/// Largest move of a free point per iteration as a share of the shortest line: a step longer than
+/// that leaves the catenaries' convergence region (their warm starts are of the last positions).
+constexpr double kNetworkMaxMoveShare = 0.25;
+
+}  // namespace
 
 Eigen::Matrix3d Pose::rotation_matrix() const {
   if (rotation.isZero(0.0)) return Eigen::Matrix3d::Identity();
@@ -33,12 +47,12 @@ Eigen::Vector3d Pose::to_world(const Eigen::Vector3d& vessel_point) const {
 
 void StaticsOptions::validate() const {
   if (!(force_tolerance > 0.0) || !std::isfinite(force_tolerance)) {
-    throw InputError(fmt::format("statics force tolerance must be positive and finite, got {}",
-                                 force_tolerance));
+    throw InputError(fmt::format(
+        "StaticsOptions::force_tolerance must be positive and finite, got {}", force_tolerance));
   }
   if (max_iterations < 1 || max_iterations > 100000) {
-    throw InputError(
-        fmt::format("statics max_iterations must be in [1, 100000], got {}", max_iterations));
+    throw InputError(fmt::format("StaticsOptions::max_iterations must be in [1, 100000], got {}",
+                                 max_iterations));
   }
   line.validate();
 }
@@ -183,20 +197,20 @@ double max_abs(const Eigen::VectorXd& v) {
 }
 
 void finish(const System& system, StaticsState& state) {
-  for (auto& f : state.point_forces)
+  for (auto& f : state.results().point_forces)
     f.setZero();
-  state.vessel_load.setZero();
+  state.results().vessel_load.setZero();
   for (std::size_t l = 0; l < system.lines.size(); ++l) {
-    state.point_forces[static_cast<std::size_t>(system.lines[l].anchor)] +=
-        state.lines[l].force_on_anchor;
-    state.point_forces[static_cast<std::size_t>(system.lines[l].fairlead)] +=
-        state.lines[l].force_on_fairlead;
+    state.results().point_forces[static_cast<std::size_t>(system.lines[l].anchor)] +=
+        state.results().lines[l].force_on_anchor;
+    state.results().point_forces[static_cast<std::size_t>(system.lines[l].fairlead)] +=
+        state.results().lines[l].force_on_fairlead;
   }
   for (std::size_t i = 0; i < system.points.size(); ++i) {
     if (system.points[i].kind != PointKind::Vessel) continue;
     const Eigen::Vector3d arm = state.point_positions[i] - state.pose.translation;
-    state.vessel_load.head<3>() += state.point_forces[i];
-    state.vessel_load.tail<3>() += arm.cross(state.point_forces[i]);
+    state.results().vessel_load.head<3>() += state.results().point_forces[i];
+    state.results().vessel_load.tail<3>() += arm.cross(state.results().point_forces[i]);
   }
 }
 
@@ -232,19 +246,25 @@ StaticsWorkspace& workspace(const System& system, StaticsState& state) {
 }
 
 template class DeepHandle<StaticsWorkspace>;
+template class DeepHandle<StaticsResults>;
 
 }  // namespace detail
+
+const StaticsResults& StaticsState::no_results() {
+  static const StaticsResults none;
+  return none;
+}
 
 StaticsState make_statics_state(const System& system) {
   system.validate();
   StaticsState s;
   const std::size_t np = system.points.size();
   s.point_positions.resize(np);
-  s.point_forces.assign(np, Eigen::Vector3d::Zero());
+  s.results().point_forces.assign(np, Eigen::Vector3d::Zero());
   s.point_grounded.assign(np, false);
   for (std::size_t i = 0; i < np; ++i)
     s.point_positions[i] = system.points[i].position;
-  s.lines.assign(system.lines.size(), LineStatics{});
+  s.results().lines.assign(system.lines.size(), LineStatics{});
   (void)detail::workspace(system, s);
   detail::place_points(system, s.pose, s);
   return s;
@@ -252,10 +272,11 @@ StaticsState make_statics_state(const System& system) {
 
 StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsState& state,
                              const StaticsOptions& options) {
-  StaticsSummary& sum = state.summary;
+  options.validate();
+  StaticsSummary& sum = state.results().summary;
   sum = StaticsSummary{};
   if (state.point_positions.size() != system.points.size() ||
-      state.lines.size() != system.lines.size()) {
+      state.results().lines.size() != system.lines.size()) {
     throw InputError("statics state was made for another system (use make_statics_state)");
   }
   if (!pose.translation.allFinite() || !pose.rotation.allFinite()) {
@@ -281,7 +302,7 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
 
   std::string message;
   SolverStatus line_status = SolverStatus::Converged;
-  if (!detail::evaluate_network(system, options, state, state.lines, n > 0, &message,
+  if (!detail::evaluate_network(system, options, state, state.results().lines, n > 0, &message,
                                 &line_status)) {
     // A line that cannot be posed at all (an end below the seabed, ...) is bad input; otherwise the
     // solve failed.
@@ -296,11 +317,11 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
   // Largest move of a free point per iteration: a quarter of the shortest line.
   double max_move = std::numeric_limits<double>::infinity();
   for (const Line& l : system.lines)
-    max_move = std::min(max_move, 0.25 * l.unstretched_length);
+    max_move = std::min(max_move, kNetworkMaxMoveShare * l.unstretched_length);
 
   // Size of the line forces, for the round-off floor of the residual.
   double force_scale = 0.0;
-  for (const LineStatics& l : state.lines)
+  for (const LineStatics& l : state.results().lines)
     force_scale = std::max(force_scale, l.force_on_fairlead.norm());
 
   sum.status = SolverStatus::MaxIterations;
@@ -316,17 +337,17 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
         double fz = system.points[i].applied_force(system.environment).z();
         for (std::size_t l = 0; l < system.lines.size(); ++l) {
           if (static_cast<std::size_t>(system.lines[l].anchor) == i)
-            fz += state.lines[l].force_on_anchor.z();
+            fz += state.results().lines[l].force_on_anchor.z();
           if (static_cast<std::size_t>(system.lines[l].fairlead) == i)
-            fz += state.lines[l].force_on_fairlead.z();
+            fz += state.results().lines[l].force_on_fairlead.z();
         }
         if (fz > options.force_tolerance) {
           state.point_grounded[i] = false;
           released = true;
         }
       }
-      if (released &&
-          !detail::evaluate_network(system, options, state, state.lines, true, &message)) {
+      if (released && !detail::evaluate_network(system, options, state, state.results().lines, true,
+                                                &message)) {
         sum.status = SolverStatus::NoDescent;
         sum.message = message;
         break;
@@ -362,7 +383,7 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
     }
     ws.grounded_before = state.point_grounded;
     bool accepted = false;
-    for (int ls = 0; ls < 30; ++ls) {
+    for (int ls = 0; ls < kNetworkLineSearchHalvings; ++ls) {
       state.point_grounded = ws.grounded_before;
       ws.trial = ws.unknowns + alpha * ws.step;
       for (std::size_t i = 0; i < system.points.size(); ++i) {
@@ -377,15 +398,15 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
       }
       // Trial lines start from the accepted solutions.
       for (std::size_t l = 0; l < system.lines.size(); ++l)
-        ws.trial_lines[l].catenary = state.lines[l].catenary;
+        ws.trial_lines[l].catenary = state.results().lines[l].catenary;
       for (std::size_t l = 0; l < system.lines.size(); ++l) {
-        ws.trial_lines[l].horizontal_direction = state.lines[l].horizontal_direction;
+        ws.trial_lines[l].horizontal_direction = state.results().lines[l].horizontal_direction;
       }
       if (detail::evaluate_network(system, options, state, ws.trial_lines, true, nullptr)) {
         const double trial_norm = detail::max_abs(ws.residual);
         const double trial_merit = ws.residual.norm();
         if (trial_merit < merit || trial_norm <= options.force_tolerance) {
-          std::swap(state.lines, ws.trial_lines);
+          std::swap(state.results().lines, ws.trial_lines);
           rnorm = trial_norm;
           merit = trial_merit;
           accepted = true;
@@ -395,14 +416,14 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
       alpha *= 0.5;
     }
     if (!accepted) state.point_grounded = ws.grounded_before;
-    if (!accepted && rnorm <= 1e-11 * force_scale) {
+    if (!accepted && rnorm <= kNetworkRoundOffShare * force_scale) {
       // At the round-off floor of the line forces no step decreases the residual any more:
       // converged as far as double precision allows (the residual reported says how far).
       for (std::size_t i = 0; i < system.points.size(); ++i) {
         const int k = ws.free_index[i];
         if (k >= 0) state.point_positions[i] = ws.unknowns.segment<3>(k);
       }
-      detail::evaluate_network(system, options, state, state.lines, true, nullptr);
+      detail::evaluate_network(system, options, state, state.results().lines, true, nullptr);
       sum.status = SolverStatus::Converged;
       break;
     }
@@ -412,7 +433,7 @@ StaticsSummary solve_statics(const System& system, const Pose& pose, StaticsStat
         const int k = ws.free_index[i];
         if (k >= 0) state.point_positions[i] = ws.unknowns.segment<3>(k);
       }
-      detail::evaluate_network(system, options, state, state.lines, true, nullptr);
+      detail::evaluate_network(system, options, state, state.results().lines, true, nullptr);
       sum.status = SolverStatus::NoDescent;
       sum.message =
           fmt::format("line search found no decrease of the force residual {:.6g} N", rnorm);
@@ -434,9 +455,9 @@ std::vector<LineStretch> line_stretch(const System& system, const StaticsState& 
   // of a catenary to about 1e-6 of itself.
   constexpr int kSamples = 201;
   std::vector<LineStretch> out;
-  for (std::size_t l = 0; l < system.lines.size() && l < state.lines.size(); ++l) {
+  for (std::size_t l = 0; l < system.lines.size() && l < state.results().lines.size(); ++l) {
     const Line& line = system.lines[l];
-    const LineStatics& s = state.lines[l];
+    const LineStatics& s = state.results().lines[l];
     const double ea = system.line_types[static_cast<std::size_t>(line.type)].axial_stiffness;
     LineStretch r;
     r.id = line.id;

@@ -8,6 +8,7 @@
 #include "moorsim/statics.hpp"
 #include "statics/catenary_math.hpp"
 #include "statics/network_detail.hpp"
+#include "support/errors.hpp"
 #include "support/systems.hpp"
 
 namespace moorsim {
@@ -20,7 +21,7 @@ using testing::oc3_two_segment;
 Vector6d load_at(const System& s, const Pose& pose, StaticsState warm) {
   const StaticsSummary sum = solve_statics(s, pose, warm);
   EXPECT_TRUE(sum.converged()) << sum.message;
-  return warm.vessel_load;
+  return warm.results().vessel_load;
 }
 
 // K_ij = -dLoad_i/dq_j by central differences of full re-solves; rotations as small world-axis
@@ -70,7 +71,7 @@ TEST(Network, LineBlocksMatchFiniteDifferences) {
     const Line& line = s.lines[l];
     const Eigen::Vector3d ra = st.point_positions[line.anchor],
                           rb = st.point_positions[line.fairlead];
-    LineStatics ls = st.lines[l];
+    LineStatics ls = st.results().lines[l];
     Eigen::Matrix3d blocks[4];
     detail::evaluate_line(s, l, ra, rb, {}, ls, blocks);
     const double h = 1e-4;
@@ -81,7 +82,7 @@ TEST(Network, LineBlocksMatchFiniteDifferences) {
         Eigen::Vector3d pa = ra, pb = rb, ma = ra, mb = rb;
         (end == 0 ? pa : pb)[c] += h;
         (end == 0 ? ma : mb)[c] -= h;
-        LineStatics lp = st.lines[l], lm = st.lines[l];
+        LineStatics lp = st.results().lines[l], lm = st.results().lines[l];
         detail::evaluate_line(s, l, pa, pb, {}, lp, nullptr);
         detail::evaluate_line(s, l, ma, mb, {}, lm, nullptr);
         const Eigen::Vector3d dfa = (lp.force_on_anchor - lm.force_on_anchor) / (2 * h);
@@ -108,14 +109,15 @@ TEST(Network, TwoSegmentsWithoutMassEqualOneLine) {
   ASSERT_TRUE(sum.converged()) << sum.message;
   EXPECT_LE(sum.residual, 1e-6);
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d f1 = s1.lines[k].force_on_fairlead,
-                          f2 = s2.lines[2 * k + 1].force_on_fairlead;
+    const Eigen::Vector3d f1 = s1.results().lines[k].force_on_fairlead,
+                          f2 = s2.results().lines[2 * k + 1].force_on_fairlead;
     EXPECT_NEAR((f1 - f2).norm(), 0.0, 1e-6 * f1.norm()) << "line " << k + 1;
-    const Eigen::Vector3d a1 = s1.lines[k].force_on_anchor, a2 = s2.lines[2 * k].force_on_anchor;
+    const Eigen::Vector3d a1 = s1.results().lines[k].force_on_anchor,
+                          a2 = s2.results().lines[2 * k].force_on_anchor;
     EXPECT_NEAR((a1 - a2).norm(), 0.0, 1e-6 * f1.norm());
   }
   for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(s1.vessel_load[i], s2.vessel_load[i], 1e-6 * 2e6);
+    EXPECT_NEAR(s1.results().vessel_load[i], s2.results().vessel_load[i], 1e-6 * 2e6);
 }
 
 TEST(Network, ClumpWeightAndBuoyConverge) {
@@ -128,7 +130,7 @@ TEST(Network, ClumpWeightAndBuoyConverge) {
     // the seabed has the seabed's reaction besides).
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d net =
-          st.point_forces[6 + k] + s.points[6 + k].applied_force(s.environment);
+          st.results().point_forces[6 + k] + s.points[6 + k].applied_force(s.environment);
       EXPECT_LE(net.head<2>().cwiseAbs().maxCoeff(), 1e-6);
       if (st.point_grounded[6 + k]) {
         EXPECT_LT(net.z(), 0.0);
@@ -140,9 +142,9 @@ TEST(Network, ClumpWeightAndBuoyConverge) {
     StaticsState plain = make_statics_state(oc3_two_segment());
     solve_statics(oc3_two_segment(), Pose{}, plain);
     if (mass > 0) {
-      EXPECT_LT(st.vessel_load[2], plain.vessel_load[2]);
+      EXPECT_LT(st.results().vessel_load[2], plain.results().vessel_load[2]);
     } else {
-      EXPECT_GT(st.vessel_load[2], plain.vessel_load[2]);
+      EXPECT_GT(st.results().vessel_load[2], plain.results().vessel_load[2]);
     }
   }
 }
@@ -184,12 +186,12 @@ TEST(Network, PoseRotatesVesselPoints) {
   Pose yawed;
   yawed.rotation.z() = 0.1;
   ASSERT_TRUE(solve_statics(s, yawed, a).converged());
-  EXPECT_LT(a.vessel_load[5], 0.0);
-  EXPECT_NEAR(a.vessel_load[0], 0.0, 1e-6);
+  EXPECT_LT(a.results().vessel_load[5], 0.0);
+  EXPECT_NEAR(a.results().vessel_load[0], 0.0, 1e-6);
   yawed.rotation.z() = 0.1 + 2 * std::numbers::pi;
   ASSERT_TRUE(solve_statics(s, yawed, b).converged());
   for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(a.vessel_load[i], b.vessel_load[i], 1e-6 * 2e6);
+    EXPECT_NEAR(a.results().vessel_load[i], b.results().vessel_load[i], 1e-6 * 2e6);
 }
 
 TEST(Network, RejectsForeignStateAndBadPose) {
@@ -213,7 +215,9 @@ TEST(Network, LineStretchOfAWeightlessLineIsItsSpan) {
   const std::vector<LineStretch> stretch = line_stretch(s, state);
   ASSERT_EQ(stretch.size(), s.lines.size());
   for (std::size_t l = 0; l < s.lines.size(); ++l) {
-    const double span = (state.lines[l].fairlead_position - state.lines[l].anchor_position).norm();
+    const double span =
+        (state.results().lines[l].fairlead_position - state.results().lines[l].anchor_position)
+            .norm();
     const double length = s.lines[l].unstretched_length;
     if (span <= length) continue;  // slack: not this test's case
     EXPECT_NEAR(stretch[l].stretched_length, span, 1e-6 * span);
@@ -231,7 +235,7 @@ TEST(Network, LineStretchOfTheOc3Catenary) {
   const std::vector<LineStretch> stretch = line_stretch(s, state);
   const double ea = s.line_types[0].axial_stiffness;
   for (std::size_t l = 0; l < s.lines.size(); ++l) {
-    const LineStatics& line = state.lines[l];
+    const LineStatics& line = state.results().lines[l];
     const double length = s.lines[l].unstretched_length;
     EXPECT_EQ(stretch[l].id, s.lines[l].id);
     EXPECT_NEAR(stretch[l].max_tension, line.force_on_fairlead.norm(),
@@ -256,7 +260,7 @@ double checked_fairlead_tension(const System& system, std::size_t l) {
   const Eigen::Vector3d a = system.points[static_cast<std::size_t>(line.anchor)].position;
   const Eigen::Vector3d b = system.points[static_cast<std::size_t>(line.fairlead)].position;
   const double span = std::hypot(b.x() - a.x(), b.y() - a.y()), height = b.z() - a.z();
-  const CatenarySolution& c = state.lines[l].catenary;
+  const CatenarySolution& c = state.results().lines[l].catenary;
   const double w = type.submerged_weight_per_length(system.environment);
   double x = 0.0, z = 0.0;
   if (c.kind == CatenaryProfileKind::SeabedContact) {
@@ -300,6 +304,33 @@ TEST(Network, EditedLengthAndAnchorAreResolvedAsTheCatenaryPredicts) {
   const System moved = edit.build();
   EXPECT_GT(checked_fairlead_tension(moved, 0), base);
   EXPECT_DOUBLE_EQ(checked_fairlead_tension(moved, 1), checked_fairlead_tension(oc3(), 1));
+}
+
+// Every options struct of the statics names its bad setting, and each solve checks its options
+// first: solve_statics throws, solve_catenary (which never throws) reports InvalidInput.
+TEST(Network, BadOptionsNameTheSetting) {
+  const System s = testing::oc3();
+  StaticsState st = make_statics_state(s);
+  StaticsOptions o;
+  o.force_tolerance = -1.0;
+  EXPECT_EQ(testing::input_error_message([&] { solve_statics(s, Pose{}, st, o); }),
+            "StaticsOptions::force_tolerance must be positive and finite, got -1");
+  o = {};
+  o.line.tolerance = 0.5;
+  EXPECT_EQ(testing::input_error_message([&] { solve_statics(s, Pose{}, st, o); }),
+            "CatenaryOptions::tolerance must be in (0, 0.01), got 0.5");
+  CatenaryOptions c;
+  c.max_iterations = 0;
+  CatenaryProblem p;
+  p.horizontal_span = 800.0;
+  p.vertical_span = 250.0;
+  p.unstretched_length = 900.0;
+  p.axial_stiffness = 3.8e8;
+  p.weight_per_length = 700.0;
+  const CatenarySolution solution = solve_catenary(p, c);
+  EXPECT_EQ(solution.status, SolverStatus::InvalidInput);
+  EXPECT_EQ(solution.message, "CatenaryOptions::max_iterations must be in [1, 100000], got 0");
+  EXPECT_TRUE(solve_catenary(p).converged()) << solution.message;  // the problem itself is fine
 }
 
 }  // namespace

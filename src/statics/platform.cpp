@@ -147,14 +147,14 @@ void RigidBody::validate() const {
 }
 
 void PlatformOptions::validate() const {
-  check_positive(force_tolerance, "platform force_tolerance");
-  check_positive(moment_tolerance, "platform moment_tolerance");
+  check_positive(force_tolerance, "PlatformOptions::force_tolerance");
+  check_positive(moment_tolerance, "PlatformOptions::moment_tolerance");
   if (max_iterations < 1) {
     throw InputError(
-        fmt::format("platform max_iterations must be at least 1, got {}", max_iterations));
+        fmt::format("PlatformOptions::max_iterations must be at least 1, got {}", max_iterations));
   }
-  check_positive(max_translation_step, "platform max_translation_step");
-  check_positive(max_rotation_step, "platform max_rotation_step");
+  check_positive(max_translation_step, "PlatformOptions::max_translation_step");
+  check_positive(max_rotation_step, "PlatformOptions::max_rotation_step");
   network.validate();
 }
 
@@ -251,7 +251,7 @@ PlatformEquilibrium solve_platform_equilibrium(const System& system, const Rigid
                             s.message);
       return false;
     }
-    net = state.vessel_load + body_load(body, env, pose) + external_load;
+    net = state.results().vessel_load + body_load(body, env, pose) + external_load;
     return std::isfinite(net.squaredNorm());
   };
   Vector6d scale;  // the merit's scaling: tolerances per component
@@ -263,7 +263,8 @@ PlatformEquilibrium solve_platform_equilibrium(const System& system, const Rigid
     out.summary.message = std::move(text);
     out.summary.force_residual = out.net_load.head<3>().cwiseAbs().maxCoeff();
     out.summary.moment_residual = out.net_load.tail<3>().cwiseAbs().maxCoeff();
-    out.mooring_load = out.statics.vessel_load;
+    out.summary.residual = std::max(out.summary.force_residual, out.summary.moment_residual);
+    out.mooring_load = out.statics.results().vessel_load;
     out.body_load = body_load(body, env, out.pose);
     if (status != SolverStatus::InvalidInput) {
       out.mooring_stiffness = vessel_stiffness(system, out.statics, options.network.line);
@@ -292,7 +293,7 @@ PlatformEquilibrium solve_platform_equilibrium(const System& system, const Rigid
   double load_scale =
       std::max({body.mass * env.gravity, env.water_density * env.gravity * body.volume,
                 external_load.head<3>().norm(), external_load.tail<3>().norm() / length});
-  for (const LineStatics& line : out.statics.lines) {
+  for (const LineStatics& line : out.statics.results().lines) {
     load_scale = std::max(load_scale, line.force_on_fairlead.norm());
   }
   const double force_tol = std::max(options.force_tolerance, kRoundOffShare * load_scale);

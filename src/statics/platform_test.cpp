@@ -187,14 +187,14 @@ TEST(PlatformEquilibrium, Oc3SparUnderThrustMatchesIndependentNewton) {
     const Balance b = balance(s, spar.body, ext, ref);
     ASSERT_TRUE(b.ok);
     for (std::size_t l = 0; l < 3; ++l) {
-      const double t = eq.statics.lines[l].force_on_fairlead.norm();
+      const double t = eq.statics.results().lines[l].force_on_fairlead.norm();
       EXPECT_NEAR(t, b.fairlead_tension[l], kTensionRtol * b.fairlead_tension[l]) << "line " << l;
     }
     // Thrust along +x pushes the spar downwind and pitches it (positive pitch); lines 2 and 3,
     // anchored upwind at 120 and 240 degrees, tighten.
     EXPECT_GT(q[0], previous_surge);
     EXPECT_GT(q[4], 0.0);
-    const double upwind = eq.statics.lines[1].force_on_fairlead.norm();
+    const double upwind = eq.statics.results().lines[1].force_on_fairlead.norm();
     EXPECT_GT(upwind, previous_tension);
     previous_surge = q[0];
     previous_tension = upwind;
@@ -330,7 +330,7 @@ TEST(PlatformEquilibrium, BodyHangingOnTwoLinesMatchesClosedForm) {
   EXPECT_NEAR(eq.pose.translation.x(), 0.0, 1e-8);
   EXPECT_NEAR(eq.pose.translation.y(), 0.0, 1e-8);
   EXPECT_NEAR(eq.pose.rotation.norm(), 0.0, 1e-10);
-  for (const LineStatics& line : eq.statics.lines) {
+  for (const LineStatics& line : eq.statics.results().lines) {
     EXPECT_NEAR(line.force_on_fairlead.norm(), std::hypot(H, vb), 1e-8 * std::hypot(H, vb));
     EXPECT_NEAR(line.force_on_anchor.norm(), std::hypot(H, vt), 1e-8 * std::hypot(H, vt));
   }
@@ -364,7 +364,13 @@ TEST(PlatformEquilibrium, BadInputsAreClearErrors) {
   PlatformOptions options;
   options.max_rotation_step = 0.0;
   EXPECT_EQ(input_error_message([&] { options.validate(); }),
-            "platform max_rotation_step must be a positive finite number, got 0");
+            "PlatformOptions::max_rotation_step must be a positive finite number, got 0");
+  // The solve validates its options first.
+  options = {};
+  options.network.max_iterations = 0;
+  EXPECT_EQ(input_error_message(
+                [&] { solve_platform_equilibrium(s, hanging_body(h), Vector6d::Zero(), options); }),
+            "StaticsOptions::max_iterations must be in [1, 100000], got 0");
 
   // The centre of gravity level with the line ends: nothing restores roll about the line of the
   // body points (the x axis).

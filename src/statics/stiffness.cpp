@@ -14,7 +14,7 @@ using detail::skew;
 Matrix6d vessel_stiffness(const System& system, const StaticsState& state,
                           const CatenaryOptions& options) {
   const std::size_t np = system.points.size();
-  if (state.point_positions.size() != np || state.lines.size() != system.lines.size()) {
+  if (state.point_positions.size() != np || state.results().lines.size() != system.lines.size()) {
     throw InputError("statics state was made for another system (use make_statics_state)");
   }
   // Point-force Jacobian over all points: J(3i.., 3j..) = d(force of the lines on point
@@ -24,7 +24,7 @@ Matrix6d vessel_stiffness(const System& system, const StaticsState& state,
   for (std::size_t l = 0; l < system.lines.size(); ++l) {
     const auto a = static_cast<Eigen::Index>(system.lines[l].anchor);
     const auto b = static_cast<Eigen::Index>(system.lines[l].fairlead);
-    LineStatics line = state.lines[l];
+    LineStatics line = state.results().lines[l];
     Eigen::Matrix3d blocks[4];
     detail::evaluate_line(
         system, static_cast<int>(l), state.point_positions[static_cast<std::size_t>(a)],
@@ -67,7 +67,7 @@ Matrix6d vessel_stiffness(const System& system, const StaticsState& state,
     if (system.points[i].kind != PointKind::Vessel) continue;
     const auto k = static_cast<Eigen::Index>(3 * i);
     const Eigen::Vector3d arm = state.point_positions[i] - state.pose.translation;
-    const Eigen::Vector3d f = state.point_forces[i];
+    const Eigen::Vector3d f = state.results().point_forces[i];
     const Eigen::Matrix<double, 3, 6> df = dforce.block(k, 0, 3, 6);
     dload.topRows<3>() += df;
     dload.bottomRows<3>() += skew(arm) * df;

@@ -118,7 +118,7 @@ def test_bad_inputs_raise(system, body):
         moorsim.RigidBody(mass=1.0, center_of_gravity=[0, 0])
     with pytest.raises(moorsim.InputError, match="not both"):
         moorsim.RigidBody(waterplane_area=1.0, hydrostatic_stiffness=np.eye(6))
-    with pytest.raises(moorsim.InputError, match="platform max_iterations must be at least 1"):
+    with pytest.raises(moorsim.InputError, match="PlatformOptions::max_iterations must be at least 1"):
         system.platform_equilibrium(body, None, max_iterations=0)
     with pytest.raises(moorsim.InputError, match="cannot open file"):
         moorsim.RigidBody.from_file(BODY_FILE.parent / "does-not-exist")

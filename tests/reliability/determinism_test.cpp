@@ -91,13 +91,14 @@ std::vector<double> statics_sweep(const std::string& deck_path, double depth) {
     pose.rotation.z() = (-10.0 + i) * kPi / 180.0;
     const StaticsSummary summary = solve_statics(deck.system, pose, state, deck.statics);
     EXPECT_TRUE(summary.converged()) << summary.message;
-    for (const LineStatics& line : state.lines) {
+    for (const LineStatics& line : state.results().lines) {
       out.insert(out.end(), line.force_on_fairlead.data(), line.force_on_fairlead.data() + 3);
       out.insert(out.end(), line.force_on_anchor.data(), line.force_on_anchor.data() + 3);
     }
     for (const Eigen::Vector3d& p : state.point_positions)
       out.insert(out.end(), p.data(), p.data() + 3);
-    out.insert(out.end(), state.vessel_load.data(), state.vessel_load.data() + 6);
+    out.insert(out.end(), state.results().vessel_load.data(),
+               state.results().vessel_load.data() + 6);
     const Matrix6d k = vessel_stiffness(deck.system, state, deck.statics.line);
     out.insert(out.end(), k.data(), k.data() + 36);
   }

@@ -213,9 +213,10 @@ TEST(NonFinite, ModuleInputs) {
         refused(input_error([&] { mm::calc_output(0.0, u, p, bad_x, z, other, y); }), "finite"));
     EXPECT_TRUE(
         refused(input_error([&] { mm::calc_output(bad, u, p, x, z, other, y); }), "finite"));
-    mm::LinearizationOptions lin;
+    mm::StateSpaceLinearizationOptions lin;
     lin.relative_step = bad;
-    EXPECT_TRUE(refused(input_error([&] { lin.validate(); }), "relative step must lie in"));
+    EXPECT_TRUE(refused(input_error([&] { lin.validate(); }),
+                        "StateSpaceLinearizationOptions::relative_step must lie in"));
   }
 }
 

@@ -174,7 +174,7 @@ TEST(LoweLangleyValidation, StaticEndForces) {
   const DynamicModel model(deck.system, deck.dynamics);
   DynamicState s = model.make_state(model.vessel_kinematics(Pose{}));
   const InitialConditionSummary ic = model.initialize(s, model.mooring_step());  // no run follows
-  ASSERT_TRUE(ic.converged) << ic.message;
+  ASSERT_TRUE(ic.converged()) << ic.message;
   const int top = deck.system.point_index(2);
   ASSERT_GE(top, 0);
   // README: the force each end exerts on the line (end node included), kN.

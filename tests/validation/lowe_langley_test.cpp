@@ -62,7 +62,7 @@ CaseRun run_case(int id, const Stepping& stepping) {
   const DynamicModel model(deck.system, deck.dynamics);
   const double amplitude = 10.0, period = 27.0, ramp = period, dt = 0.005;
   DynamicState s = model.make_state(model.vessel_kinematics(Pose{}));
-  EXPECT_TRUE(model.initialize(s, dt).converged);
+  EXPECT_TRUE(model.initialize(s, dt).converged());
   const int top = deck.system.point_index(2);
   const Vec3 r0 = deck.system.points[static_cast<std::size_t>(top)].position;
   const int axis = id - 1;

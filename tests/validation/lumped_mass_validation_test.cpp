@@ -150,7 +150,7 @@ TEST(LumpedMassValidation, Oc3StaticsConvergesToTheCatenary) {
   s.line_types[0].seabed_friction = 0.0;
   StaticsState qs = make_statics_state(s);
   ASSERT_TRUE(solve_statics(s, Pose{}, qs).converged());
-  const double t_qs = qs.lines[0].force_on_fairlead.norm();
+  const double t_qs = qs.results().lines[0].force_on_fairlead.norm();
   double previous = 0.0;
   for (const int n : {10, 20, 40, 80}) {
     for (Line& l : s.lines)

@@ -78,26 +78,26 @@ TEST(MapValidation, Oc3ReferenceAndSurge) {
   ASSERT_EQ(d.system.lines.size(), 3u);
   const StaticsState ref = solved(d, Pose{});
   for (int k = 0; k < 3; ++k) {
-    expect_line(ref.lines[k],
+    expect_line(ref.results().lines[k],
                 {736939.29014, 535727.991818, 911089.456952, 736845.19724, 134.7853255},
                 "OC3 reference line " + std::to_string(k + 1));
   }
   Vector6d load;
   load << 0, 0, -1607183.97545, 0, 0, 0;
   // Zero components: compare to 1e-6 of the vertical load.
-  expect_load(ref.vessel_load, load, 1607183.97545);
+  expect_load(ref.results().vessel_load, load, 1607183.97545);
 
   const StaticsState off = solved(d, surge(10.0));
-  expect_line(off.lines[0],
+  expect_line(off.results().lines[0],
               {523648.149881, 461356.459437, 697894.811227, 523479.685449, 241.3203697},
               "OC3 +10 m line 1");
   for (int k = 1; k < 3; ++k) {
-    expect_line(off.lines[k],
+    expect_line(off.results().lines[k],
                 {888744.377891, 582865.672752, 1062825.93199, 888697.422673, 67.26197667},
                 "OC3 +10 m line " + std::to_string(k + 1));
   }
   load << -380665.99384, 0, -1627087.80494, 0, 26014771.6595, 0;
-  expect_load(off.vessel_load, load, 1627087.80494);
+  expect_load(off.results().vessel_load, load, 1627087.80494);
 }
 
 // moorsim issue 16 (4): OC3 given by its weight in water, as MAP++ accepts it: Diam 0 and
@@ -126,12 +126,12 @@ TEST(MapValidation, ZeroDiameterLineByItsWeightInWater) {
   EXPECT_DOUBLE_EQ(d.system.line_types[0].submerged_weight_per_length(env), wet_mass * env.gravity);
   const StaticsState ref = solved(d, Pose{});
   for (int k = 0; k < 3; ++k) {
-    expect_line(ref.lines[k],
+    expect_line(ref.results().lines[k],
                 {736939.29014, 535727.991818, 911089.456952, 736845.19724, 134.7853255},
                 "OC3 by weight line " + std::to_string(k + 1));
   }
   const StaticsState off = solved(d, surge(10.0));
-  expect_line(off.lines[0],
+  expect_line(off.results().lines[0],
               {523648.149881, 461356.459437, 697894.811227, 523479.685449, 241.3203697},
               "OC3 by weight +10 m line 1");
 
@@ -175,26 +175,26 @@ TEST(MapValidation, Oc4ReferenceAndSurge) {
   const Deck d = oc4_deck();
   const StaticsState ref = solved(d, Pose{});
   for (int k = 0; k < 3; ++k) {
-    expect_line(ref.lines[k],
+    expect_line(ref.results().lines[k],
                 {909408.426187, 631704.299026, 1107282.26168, 651246.714523, 242.3459074},
                 "OC4 reference line " + std::to_string(k + 1));
   }
   Vector6d load;
   load << 0, 0, -1895112.89708, 0, 0, -384.127794;
-  expect_load(ref.vessel_load, load, 1895112.89708);
+  expect_load(ref.results().vessel_load, load, 1895112.89708);
 
   const StaticsState off = solved(d, surge(10.0));
-  expect_line(off.lines[0],
+  expect_line(off.results().lines[0],
               {715018.491942, 567639.003093, 912943.306921, 392791.484347, 302.4863604},
               "OC4 +10 m line 1");
-  expect_line(off.lines[1],
+  expect_line(off.results().lines[1],
               {1581767.03942, 815173.493612, 1779464.74865, 1507074.52235, 70.11661687},
               "OC4 +10 m line 2");
-  expect_line(off.lines[2],
+  expect_line(off.results().lines[2],
               {715018.547390, 567639.022404, 912943.362355, 392791.559105, 302.4863422},
               "OC4 +10 m line 3");
   load << -880337.084425, 0.0333746, -1950451.51911, 35.0379340, 2208421.32360, -424.025868;
-  expect_load(off.vessel_load, load, 1950451.51911);
+  expect_load(off.results().vessel_load, load, 1950451.51911);
 }
 
 Matrix6d matrix(std::initializer_list<double> values) {
@@ -362,16 +362,16 @@ TEST(MapValidation, TwoSegmentDecksMatchTheSingleSegmentSystem) {
     const StaticsState s1 = solved(one, surge(x));
     const StaticsState s2 = solved(project_deck("oc3_two_segment.dat"), surge(x));
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d f1 = s1.lines[k].force_on_fairlead,
-                            f2 = s2.lines[2 * k + 1].force_on_fairlead;
+      const Eigen::Vector3d f1 = s1.results().lines[k].force_on_fairlead,
+                            f2 = s2.results().lines[2 * k + 1].force_on_fairlead;
       EXPECT_LE((f1 - f2).norm(), kForceRtol * f1.norm()) << "surge " << x << " line " << k + 1;
     }
     // With a clump weight or a buoy at the joints the system still converges and the vertical load
     // moves the expected way.
     const StaticsState clump = solved(project_deck("oc3_two_segment_clump.dat"), surge(x));
     const StaticsState buoy = solved(project_deck("oc3_two_segment_buoy.dat"), surge(x));
-    EXPECT_LT(clump.vessel_load[2], s2.vessel_load[2]);
-    EXPECT_GT(buoy.vessel_load[2], s2.vessel_load[2]);
+    EXPECT_LT(clump.results().vessel_load[2], s2.results().vessel_load[2]);
+    EXPECT_GT(buoy.results().vessel_load[2], s2.results().vessel_load[2]);
   }
 }
 

@@ -179,7 +179,7 @@ class Module {
                             double relative_step) {
     check_alive();
     const module::Inputs u = inputs(positions, velocities, node_loads, orientations);
-    module::LinearizationOptions options;
+    module::StateSpaceLinearizationOptions options;
     options.relative_step = relative_step;
     options.validate();
     PyLinearization r;
@@ -541,7 +541,7 @@ Raises:
           [](const Module& s) {
             using namespace pybind11::literals;
             const InitialConditionSummary& i = s.init_output().initial;
-            return py::dict("relaxed"_a = i.relaxed, "converged"_a = i.converged,
+            return py::dict("relaxed"_a = i.relaxed, "converged"_a = i.converged(),
                             "simulated_time"_a = i.simulated_time,
                             "lines_straight"_a = i.lines_straight, "message"_a = i.message);
           },

@@ -73,11 +73,11 @@ PlatformResult platform_equilibrium(const std::shared_ptr<SystemData>& data, con
         fmt::format("{}: platform equilibrium: {}", data->source, r.eq.summary.message));
   }
   r.offset << r.eq.pose.translation, r.eq.pose.rotation * kDegreePerRad;
-  const auto n = static_cast<Eigen::Index>(r.eq.statics.lines.size());
+  const auto n = static_cast<Eigen::Index>(r.eq.statics.results().lines.size());
   r.fairlead_tension.resize(n);
   r.anchor_tension.resize(n);
   for (Eigen::Index l = 0; l < n; ++l) {
-    const LineStatics& s = r.eq.statics.lines[static_cast<std::size_t>(l)];
+    const LineStatics& s = r.eq.statics.results().lines[static_cast<std::size_t>(l)];
     r.fairlead_tension[l] = s.force_on_fairlead.norm();
     r.anchor_tension[l] = s.force_on_anchor.norm();
   }

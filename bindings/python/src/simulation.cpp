@@ -73,7 +73,7 @@ std::vector<std::vector<Vec3>> point_series(const py::handle& array, std::size_t
 
 py::dict relaxation_dict(const InitialConditionSummary& s) {
   using namespace pybind11::literals;
-  return py::dict("relaxed"_a = s.relaxed, "converged"_a = s.converged,
+  return py::dict("relaxed"_a = s.relaxed, "converged"_a = s.converged(),
                   "simulated_time"_a = s.simulated_time, "lines_straight"_a = s.lines_straight,
                   "message"_a = s.message);
 }

@@ -91,10 +91,11 @@ StaticsOptions statics_options(const Deck& deck, std::optional<double> force_tol
 StaticsState solve(const SystemData& data, const Vector6d& offset, const StaticsOptions& options) {
   StaticsState state = make_statics_state(data.deck.system);
   solve_statics(data.deck.system, pose_from_offset(offset), state, options);
-  if (state.summary.status == SolverStatus::InvalidInput) {
-    throw InputError(fmt::format(
-        "{}: statics: {}", data.source,
-        state.summary.message.empty() ? std::string("invalid input") : state.summary.message));
+  if (state.results().summary.status == SolverStatus::InvalidInput) {
+    throw InputError(fmt::format("{}: statics: {}", data.source,
+                                 state.results().summary.message.empty()
+                                     ? std::string("invalid input")
+                                     : state.results().summary.message));
   }
   return state;
 }
@@ -106,9 +107,9 @@ StaticsResult statics(const std::shared_ptr<SystemData>& data, const py::object&
   r.offset = offset_from(offset);
   const StaticsOptions options = statics_options(data->deck, force_tolerance, max_iterations);
   StaticsState state = solve(*data, r.offset, options);
-  r.summary = state.summary;
+  r.summary = state.results().summary;
   const std::vector<LineStretch> stretch = line_stretch(data->deck.system, state);
-  r.lines = std::move(state.lines);
+  r.lines = std::move(state.results().lines);
   const auto n = static_cast<Eigen::Index>(r.lines.size());
   for (Eigen::VectorXd* v : {&r.fairlead_tension, &r.anchor_tension, &r.horizontal_tension,
                              &r.vertical_force, &r.seabed_length, &r.tension_over_mbl})
@@ -132,8 +133,8 @@ StaticsResult statics(const std::shared_ptr<SystemData>& data, const py::object&
     r.anchor_position.row(l) = s.anchor_position.transpose();
   }
   r.point_positions = std::move(state.point_positions);
-  r.point_forces = std::move(state.point_forces);
-  r.vessel_load = state.vessel_load;
+  r.point_forces = std::move(state.results().point_forces);
+  r.vessel_load = state.results().vessel_load;
   return r;
 }
 
@@ -198,12 +199,13 @@ py::array line_profile_tension(const StaticsResult& r, py::ssize_t index, int sa
 py::array stiffness(const std::shared_ptr<SystemData>& data, const py::object& offset) {
   const Vector6d q = offset_from(offset);
   const StaticsState state = solve(*data, q, data->deck.statics);
-  if (!state.summary.converged()) {
+  if (!state.results().summary.converged()) {
     throw SolverError(fmt::format(
         "{}: stiffness: the statics did not converge at the offset ({} after {} iterations, "
         "residual {:.6g} N){}{}",
-        data->source, to_string(state.summary.status), state.summary.iterations,
-        state.summary.residual, state.summary.message.empty() ? "" : ": ", state.summary.message));
+        data->source, to_string(state.results().summary.status), state.results().summary.iterations,
+        state.results().summary.residual, state.results().summary.message.empty() ? "" : ": ",
+        state.results().summary.message));
   }
   return copy_matrix(vessel_stiffness(data->deck.system, state, data->deck.statics.line));
 }
