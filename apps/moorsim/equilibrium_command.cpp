@@ -44,7 +44,7 @@ struct PointResult {
   int id = 0;
   PointKind kind = PointKind::Fixed;
   Vec3 position = Vec3::Zero();    // world, m
-  Vec3 net_force = Vec3::Zero();   // DynamicState::point_forces: lines + the point's own loads
+  Vec3 net_force = Vec3::Zero();   // DynamicResults::point_forces: lines + the point's own loads
   Vec3 line_force = Vec3::Zero();  // the attached end nodes' net forces alone
 };
 

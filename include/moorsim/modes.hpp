@@ -69,7 +69,7 @@ struct LinearizedModel {
   Eigen::MatrixXd damping;
   /// One block per 3 DOFs: the unknown blocks (n/3) then the coupled points (c/3).
   std::vector<DofBlock> blocks;
-  /// Net force of each vessel point at the equilibrium (DynamicState::point_forces), N.
+  /// Net force of each vessel point at the equilibrium (DynamicResults::point_forces), N.
   std::vector<Eigen::Vector3d> coupled_forces;
 };
 

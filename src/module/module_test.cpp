@@ -780,7 +780,7 @@ TEST(Module, RejectsInvalidArguments) {
   in.options.coupling_step = -1.0;
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       moorsim::testing::input_error_message([&] { init(in, p, u, x, z, other, y, out); }),
-      "coupling step"));
+      "ModuleOptions::coupling_step must be positive"));
   // Functions on parameters that were never initialised.
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       moorsim::testing::input_error_message([&] { calc_output(0.0, a.u, p, a.x, z, other, y); }),

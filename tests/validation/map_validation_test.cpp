@@ -165,7 +165,7 @@ TEST(MapValidation, ZeroDiameterLineByItsWeightInWater) {
   // the bound is loose: it checks that the run stays near the statics, not the transient.
   constexpr double kPullRtol = 0.1;
   const double t_dynamic = st.results().node_forces[0].back().norm();
-  const double t_static = solved(d, surge(2.0)).lines[0].force_on_fairlead.norm();
+  const double t_static = solved(d, surge(2.0)).results().lines[0].force_on_fairlead.norm();
   std::printf("OC3 by weight in water: fairlead 1 at 2 m surge after 2 s %.6g N, statics %.6g N\n",
               t_dynamic, t_static);
   EXPECT_NEAR(t_dynamic, t_static, kPullRtol * t_static);
