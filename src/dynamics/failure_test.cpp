@@ -98,7 +98,7 @@ TEST(LineFailure, ChainReleasedFromRestFallsFreely) {
   const double g = sys.environment.gravity, ea = sys.line_types[0].axial_stiffness;
   DynamicState s = model.make_state({});
   const InitialConditionSummary ic = model.initialize(s, dt);
-  ASSERT_TRUE(ic.converged) << ic.message;
+  ASSERT_TRUE(ic.converged()) << ic.message;
   EXPECT_LT(momentum(s).norm(), 1e-9);
   const double z0 = s.results().node_positions[0].back().z();
   model.step(s, {}, dt);  // held, at rest: the top detaches at the step's end
@@ -144,7 +144,7 @@ TEST(LineFailure, ChainReleasedFromRestFallsFreely) {
               worst_energy, m * g * 0.5 * g);
   EXPECT_LT(worst_energy, 0.1);
   EXPECT_LT(s.results().node_positions[0].back().z(), z0 - 4.0);  // it fell
-  EXPECT_EQ(s.failures.size(), 1u);                     // once
+  EXPECT_EQ(s.failures.size(), 1u);                               // once
 }
 
 TEST(LineFailure, ByTimeByTensionOrEither) {
