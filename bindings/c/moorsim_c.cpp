@@ -1139,7 +1139,8 @@ int moorsim_dynamics_body_pose(const moorsim_system* system, int body, double po
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
-    const auto& b = s.other.work.bodies[need_index(body, s.deck.system.bodies.size(), "body")];
+    const auto& b =
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")];
     write3(b.position, position);
     if (rotation != nullptr) write_rotation(b.orientation, rotation);
   });
@@ -1149,7 +1150,8 @@ int moorsim_dynamics_body_velocity(const moorsim_system* system, int body, doubl
                                    double* angular_velocity) {
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
-    const auto& b = s.other.work.bodies[need_index(body, s.deck.system.bodies.size(), "body")];
+    const auto& b =
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")];
     if (velocity != nullptr) write3(b.velocity, velocity);
     if (angular_velocity != nullptr) write3(b.angular_velocity, angular_velocity);
   });
@@ -1159,7 +1161,8 @@ int moorsim_dynamics_body_load(const moorsim_system* system, int body, double lo
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(load, "load");
-    const auto& b = s.other.work.bodies[need_index(body, s.deck.system.bodies.size(), "body")];
+    const auto& b =
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")];
     write3(b.force, load);
     write3(b.moment, load + 3);
   });
@@ -1170,7 +1173,7 @@ int moorsim_dynamics_rod_node_position(const moorsim_system* system, int rod, in
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
-    const auto& r = s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")];
+    const auto& r = s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")];
     write3(r.node_positions[need_index(node, r.node_positions.size(), "node")], position);
   });
 }
@@ -1180,7 +1183,7 @@ int moorsim_dynamics_rod_node_velocity(const moorsim_system* system, int rod, in
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(velocity, "velocity");
-    const auto& r = s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")];
+    const auto& r = s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")];
     write3(r.node_velocities[need_index(node, r.node_velocities.size(), "node")], velocity);
   });
 }
@@ -1189,7 +1192,7 @@ int moorsim_dynamics_rod_load(const moorsim_system* system, int rod, double load
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(load, "load");
-    const auto& r = s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")];
+    const auto& r = s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")];
     write3(r.force, load);
     write3(r.moment, load + 3);
   });
@@ -1199,7 +1202,8 @@ int moorsim_dynamics_rod_mass(const moorsim_system* system, int rod, double mass
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(mass, "mass");
-    write_matrix6(s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")].mass, mass);
+    write_matrix6(
+        s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")].mass, mass);
   });
 }
 
@@ -1208,8 +1212,8 @@ int moorsim_dynamics_segment_tension(const moorsim_system* system, int line, int
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(tension, "tension");
-    const auto& t =
-        s.other.work.segment_tensions[need_index(line, s.deck.system.lines.size(), "line")];
+    const auto& t = s.other.work.results()
+                        .segment_tensions[need_index(line, s.deck.system.lines.size(), "line")];
     *tension = t[need_index(segment, t.size(), "segment")];
   });
 }
@@ -1233,7 +1237,7 @@ int moorsim_dynamics_save_vtk(const moorsim_system* system, const char* path, in
     std::vector<std::vector<double>> tensions;
     std::vector<int> ids;
     for (const std::size_t l : which) {
-      nodes.push_back(s.other.work.node_positions[l]);
+      nodes.push_back(s.other.work.results().node_positions[l]);
       std::vector<double>& t = tensions.emplace_back(nodes.back().size());
       for (std::size_t k = 0; k < t.size(); ++k)
         t[k] = channel_tension(s, l, static_cast<int>(k));
@@ -1252,7 +1256,7 @@ int moorsim_dynamics_save_rod_vtk(const moorsim_system* system, const char* path
     const auto& s = need_dynamics(need_handle(system));
     need(path, "path");
     const std::size_t r = need_index(rod, s.deck.system.rods.size(), "rod");
-    const auto& o = s.other.work.rods[r];
+    const auto& o = s.other.work.results().rods[r];
     const std::vector<std::vector<Vec3>> nodes = {o.node_positions}, forces = {o.node_forces};
     const int id = s.deck.system.rods[r].id;
     try {
