@@ -599,8 +599,8 @@ Eigen::Matrix3d xyz_rotation(const double* angles) {
 constexpr double kAngleTolerance = 1e-12;
 void expect_same_bodies_and_rods(MoorDyn system, const moorsim::DynamicState& state,
                                  const std::string& when) {
-  for (std::size_t b = 0; b < state.bodies.size(); ++b) {
-    const moorsim::BodyResult& o = state.bodies[b];
+  for (std::size_t b = 0; b < state.results().bodies.size(); ++b) {
+    const moorsim::BodyResult& o = state.results().bodies[b];
     MoorDynBody body = MoorDyn_GetBody(system, static_cast<unsigned int>(b + 1));
     ASSERT_NE(body, nullptr);
     double r[6], rd[6], f[6], m[6][6], pos[3], angle[3], vel[3], omega[3];
@@ -624,8 +624,8 @@ void expect_same_bodies_and_rods(MoorDyn system, const moorsim::DynamicState& st
     }
     EXPECT_LE((xyz_rotation(r + 3) - o.orientation).cwiseAbs().maxCoeff(), kAngleTolerance) << when;
   }
-  for (std::size_t r = 0; r < state.rods.size(); ++r) {
-    const moorsim::RodResult& o = state.rods[r];
+  for (std::size_t r = 0; r < state.results().rods.size(); ++r) {
+    const moorsim::RodResult& o = state.results().rods[r];
     MoorDynRod rod = MoorDyn_GetRod(system, static_cast<unsigned int>(r + 1));
     ASSERT_NE(rod, nullptr);
     unsigned int nodes = 0;
