@@ -278,14 +278,15 @@ void RigidSystem::add_rod(std::size_t index, const DynamicResults& out, Lumped6&
 }
 
 void RigidSystem::dynamics(const Eigen::VectorXd& x, Eigen::VectorXd& dxdt, DynamicResults& out,
-                           const std::vector<Mat3>& point_mass, double drag_scale, double t) const {
+                           const std::vector<Mat3>& point_mass, double drag_scale, double t,
+                           detail::DynamicWorkspace& space) const {
   (void)x;
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
   // Rod loads, and each rod's sums about its end A.
   std::vector<Lumped6> about_a(rods_.size());
   for (std::size_t r = 0; r < rods_.size(); ++r) {
-    rod_loads(r, out, point_mass, drag_scale, t);
+    rod_loads(r, out, point_mass, drag_scale, t, space);
     RodResult& o = out.rods[r];
     about_a[r].reference = o.node_positions.front();
     about_a[r].omega = o.angular_velocity;

@@ -59,10 +59,11 @@ class RigidSystem {
   void kinematics(const Eigen::VectorXd& x, DynamicResults& out) const;
   /// Rod and body loads (with the attached points' loads and masses in out.point_forces and
   /// `point_mass`), accelerations, the rigid part of dxdt and the attached points' accelerations.
-  /// `t`: the time, s (for the waves).
+  /// `t`: the time, s (for the waves); `space`: the state's workspace (the rods' fluid kinematics
+  /// are kept in it).
   void dynamics(const Eigen::VectorXd& x, Eigen::VectorXd& dxdt, DynamicResults& out,
-                const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale,
-                double t = 0.0) const;
+                const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale, double t,
+                detail::DynamicWorkspace& space) const;
   /// Value of a Body, Rod or RodNode channel.
   double channel_value(const DynamicResults& s, const OutputChannel& c) const;
   /// "body 2" or "rod 1" for the state entry k of x, "" when k is not a rigid state.
@@ -88,7 +89,8 @@ class RigidSystem {
   };
   // The rod's node loads and masses, its end moments (rod.cpp).
   void rod_loads(std::size_t index, DynamicResults& out,
-                 const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale, double t) const;
+                 const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale, double t,
+                 detail::DynamicWorkspace& space) const;
   // Adds rod `index` (its nodes, end moments and rotating inertia) to `into`.
   void add_rod(std::size_t index, const DynamicResults& out, Lumped6& into) const;
 

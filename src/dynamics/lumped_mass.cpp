@@ -911,7 +911,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
     dxdt.segment<3>(off + 3) = acc;
   }
   // Bodies and rods: their loads, the attached points' with their line ends, and accelerations.
-  if (rigid_) rigid_->dynamics(x, dxdt, out, point_mass, drag_scale, t);
+  if (rigid_) rigid_->dynamics(x, dxdt, out, point_mass, drag_scale, t, space);
   // End-node accelerations follow their points.
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     auto& a = out.node_accelerations[l];

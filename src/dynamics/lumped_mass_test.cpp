@@ -568,7 +568,7 @@ TEST(LumpedMass, PointInARegularWaveCarriesDragAndFluidInertia) {
   const DynamicModel still(s, options(1e-3));
   DynamicState st = still.make_state({});
   still.evaluate(st);
-  const Eigen::Vector3d applied = st.point_forces[2];
+  const Eigen::Vector3d applied = st.results().point_forces[2];
   WaveOptions w;
   w.kind = WaveKind::Regular;
   w.height = 3.0;
@@ -584,7 +584,7 @@ TEST(LumpedMass, PointInARegularWaveCarriesDragAndFluidInertia) {
     const FluidKinematics k = s.environment.waves->kinematics(buoy.position, time);
     const Eigen::Vector3d expected = applied + 0.5 * rho * 2.0 * k.velocity.norm() * k.velocity +
                                      rho * 1.5 * 1.8 * k.acceleration;
-    EXPECT_LT((sw.point_forces[2] - expected).norm(), 1e-9 * expected.norm()) << time;
+    EXPECT_LT((sw.results().point_forces[2] - expected).norm(), 1e-9 * expected.norm()) << time;
   }
 }
 

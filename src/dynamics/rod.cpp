@@ -52,8 +52,8 @@ Vec3 current_velocity(const Environment& env, double z) {
 }  // namespace
 
 void RigidSystem::rod_loads(std::size_t index, DynamicResults& out,
-                            const std::vector<Mat3>& point_mass, double drag_scale,
-                            double t) const {
+                            const std::vector<Mat3>& point_mass, double drag_scale, double t,
+                            detail::DynamicWorkspace& space) const {
   const RodData& d = rods_[index];
   const RodType& type = system_.rod_types[static_cast<std::size_t>(system_.rods[index].type)];
   const Environment& env = system_.environment;
@@ -72,14 +72,9 @@ void RigidSystem::rod_loads(std::size_t index, DynamicResults& out,
   // pressure (Morison with Froude-Krylov); in still water the surface is z = 0.
   const SeaState* const sea = env.waves && !env.waves->still() ? env.waves.get() : nullptr;
   // Kept in the state's workspace (sized once: no allocation per evaluation).
-  std::vector<FluidKinematics> scratch;
-  std::vector<FluidKinematics>* store = &scratch;
-  if (sea != nullptr && out.workspace.get() != nullptr) {
-    auto& all = out.workspace.get()->rod_fluid;
-    if (all.size() < rods_.size()) all.resize(rods_.size());
-    store = &all[index];
-  }
-  std::vector<FluidKinematics>& fluid = *store;
+  if (sea != nullptr && space.rod_fluid.size() < rods_.size()) space.rod_fluid.resize(rods_.size());
+  std::vector<FluidKinematics> no_fluid;
+  std::vector<FluidKinematics>& fluid = sea != nullptr ? space.rod_fluid[index] : no_fluid;
   if (sea != nullptr) {
     fluid.resize(n + 1);
     for (std::size_t i = 0; i <= n; ++i)

@@ -211,9 +211,9 @@ TEST(BodiesDynamics, WhatTheModelDoesNotSupportIsRefused) {
     DynamicState s = model.make_state({});
     EXPECT_TRUE(model.relax(s, 0.01).relaxed);
     if (std::string(kind) == "Fixed") {
-      EXPECT_EQ(s.rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
+      EXPECT_EQ(s.results().rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
     } else {
-      EXPECT_NE(s.rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
+      EXPECT_NE(s.results().rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
     }
   }
 }
@@ -318,7 +318,7 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
   for (int m = 0; m < 12; ++m) {
     s.time = m * 0.7;
     model.evaluate(s);
-    lumped.push_back(s.rods[0].force.x());
+    lumped.push_back(s.results().rods[0].force.x());
     // Simpson over [-20, -5] of the Morison load per unit length.
     const int q = 2000;
     const double h = 15.0 / q;
@@ -332,7 +332,7 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
     integral.push_back(sum * h / 3.0);
     // Rod 2 pierces the surface: its wetted share is (eta + 10) / 20 at its (x, y).
     const double eta = sea.elevation(20.0, 0.0, s.time);
-    EXPECT_NEAR(s.rods[1].submerged, (eta + 10.0) / 20.0, 1e-12) << "t = " << s.time;
+    EXPECT_NEAR(s.results().rods[1].submerged, (eta + 10.0) / 20.0, 1e-12) << "t = " << s.time;
   }
   double peak = 0.0;
   for (const double f : integral)
@@ -349,8 +349,8 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
   const DynamicModel still_model(still.system, still.dynamics);
   DynamicState c = still_model.make_state({});
   still_model.evaluate(c);
-  EXPECT_EQ(c.rods[0].force.x(), 0.0);
-  EXPECT_EQ(c.rods[1].submerged, 0.5);
+  EXPECT_EQ(c.results().rods[0].force.x(), 0.0);
+  EXPECT_EQ(c.results().rods[1].submerged, 0.5);
 }
 
 }  // namespace
