@@ -28,7 +28,7 @@ struct DynamicWorkspace {
   /// Per point: its mass with added mass at the last evaluation (the implicit Jacobian's).
   std::vector<Eigen::Matrix3d> point_mass;
   /// The inputs of the last evaluate() (x, coupled kinematics), whose derivative is in k4 and
-  /// whose results are in the state's output fields: the first stage of the next explicit step
+  /// whose results are in the state's results(): the first stage of the next explicit step
   /// reuses it when they are unchanged (no external node forces, unscaled drag), saving one force
   /// evaluation per coupling step, and ensure_evaluated() does not evaluate again. Without waves
   /// the time is not compared: the forces depend on it only through x and the coupled kinematics
