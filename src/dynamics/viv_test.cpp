@@ -163,7 +163,7 @@ TEST(Viv, LiftAndPhaseRateOfANodeAtRest) {
     }
     // The end nodes (at the fixed points) carry no lift: the point forces are the plain line's.
     for (const std::size_t k : {std::size_t{0}, std::size_t{1}})
-      EXPECT_LT((vs.point_forces[k] - ps.point_forces[k]).norm(), 1e-12);
+      EXPECT_LT((vs.results().point_forces[k] - ps.results().point_forces[k]).norm(), 1e-12);
   }
 }
 
@@ -187,8 +187,8 @@ TEST(Viv, RelaxationHoldsTheLiftAndACopySteps) {
   }
   // After 0.2 s the lift (0.34 N/m at phase 0) has pushed the middle node across (-y); the plain
   // line stays in its plane.
-  EXPECT_LT(vs.node_positions[0][3].y(), -1e-4);
-  EXPECT_EQ(ps.node_positions[0][3].y(), 0.0);
+  EXPECT_LT(vs.results().node_positions[0][3].y(), -1e-4);
+  EXPECT_EQ(ps.results().node_positions[0][3].y(), 0.0);
   EXPECT_TRUE((vs.x.segment(d.viv_offset, 5).array() > 0.0).all());
   DynamicState copy = vs;
   for (int k = 0; k < 5; ++k) {

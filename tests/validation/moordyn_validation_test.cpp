@@ -483,7 +483,7 @@ constexpr double kVivSpan = 24.0;
 // fairlead tension's spectrum over the locked-in 12-24 s peaking at 2.08 Hz within 2.5%.
 TEST(MoorDynValidation, VivExcerptAndLockInFrequency) {
   const VivRun run = run_viv(kVivSpan);
-  EXPECT_TRUE(run.initial.converged) << run.initial.message;
+  EXPECT_TRUE(run.initial.converged()) << run.initial.message;
   OutTable ours;
   ours.names = {"FAIRTEN1"};
   ours.time = Eigen::Map<const Eigen::VectorXd>(run.time.data(),
