@@ -671,7 +671,8 @@ int moorsim_statics_fairlead_tension(const moorsim_system* system, int line, dou
   return guarded(__func__, [&] {
     const auto& s = need_statics(need_handle(system));
     need(tension, "tension");
-    *tension = s.statics.lines[need_index(line, s.deck.system.lines.size(), "line")]
+    *tension = s.statics.results()
+                   .lines[need_index(line, s.deck.system.lines.size(), "line")]
                    .force_on_fairlead.norm();
   });
 }
@@ -680,7 +681,8 @@ int moorsim_statics_anchor_tension(const moorsim_system* system, int line, doubl
   return guarded(__func__, [&] {
     const auto& s = need_statics(need_handle(system));
     need(tension, "tension");
-    *tension = s.statics.lines[need_index(line, s.deck.system.lines.size(), "line")]
+    *tension = s.statics.results()
+                   .lines[need_index(line, s.deck.system.lines.size(), "line")]
                    .force_on_anchor.norm();
   });
 }
@@ -699,7 +701,7 @@ int moorsim_statics_vessel_load(const moorsim_system* system, double load[6]) {
     const auto& s = need_statics(need_handle(system));
     need(load, "load");
     for (int k = 0; k < 6; ++k)
-      load[k] = s.statics.vessel_load[k];
+      load[k] = s.statics.results().vessel_load[k];
   });
 }
 
@@ -817,7 +819,7 @@ int moorsim_dynamics_relaxation(const moorsim_system* system, int* relaxed, int*
     need(converged, "converged");
     need(simulated_time, "simulated_time");
     *relaxed = s.init_out.initial.relaxed ? 1 : 0;
-    *converged = s.init_out.initial.converged ? 1 : 0;
+    *converged = s.init_out.initial.converged() ? 1 : 0;
     *simulated_time = s.init_out.initial.simulated_time;
   });
 }
@@ -914,7 +916,7 @@ int moorsim_dynamics_node_position(const moorsim_system* system, int line, int n
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_positions[l][need_node(s, l, node)], position);
+    write3(s.other.work.results().node_positions[l][need_node(s, l, node)], position);
   });
 }
 
@@ -924,7 +926,7 @@ int moorsim_dynamics_node_velocity(const moorsim_system* system, int line, int n
     const auto& s = need_dynamics(need_handle(system));
     need(velocity, "velocity");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_velocities[l][need_node(s, l, node)], velocity);
+    write3(s.other.work.results().node_velocities[l][need_node(s, l, node)], velocity);
   });
 }
 
@@ -934,7 +936,7 @@ int moorsim_dynamics_node_moment(const moorsim_system* system, int line, int nod
     const auto& s = need_dynamics(need_handle(system));
     need(moment, "moment");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_moments[l][need_node(s, l, node)], moment);
+    write3(s.other.work.results().node_moments[l][need_node(s, l, node)], moment);
   });
 }
 
@@ -969,7 +971,8 @@ int moorsim_dynamics_point_force(const moorsim_system* system, int point, double
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(force, "force");
-    write3(s.other.work.point_forces[need_index(point, s.deck.system.points.size(), "point")],
+    write3(s.other.work.results()
+               .point_forces[need_index(point, s.deck.system.points.size(), "point")],
            force);
   });
 }
@@ -978,7 +981,8 @@ int moorsim_dynamics_point_position(const moorsim_system* system, int point, dou
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
-    write3(s.other.work.point_positions[need_index(point, s.deck.system.points.size(), "point")],
+    write3(s.other.work.results()
+               .point_positions[need_index(point, s.deck.system.points.size(), "point")],
            position);
   });
 }
@@ -987,7 +991,8 @@ int moorsim_dynamics_point_velocity(const moorsim_system* system, int point, dou
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(velocity, "velocity");
-    write3(s.other.work.point_velocities[need_index(point, s.deck.system.points.size(), "point")],
+    write3(s.other.work.results()
+               .point_velocities[need_index(point, s.deck.system.points.size(), "point")],
            velocity);
   });
 }
@@ -997,7 +1002,7 @@ int moorsim_dynamics_node_force(const moorsim_system* system, int line, int node
     const auto& s = need_dynamics(need_handle(system));
     need(force, "force");
     const std::size_t l = need_index(line, s.deck.system.lines.size(), "line");
-    write3(s.other.work.node_forces[l][need_node(s, l, node)], force);
+    write3(s.other.work.results().node_forces[l][need_node(s, l, node)], force);
   });
 }
 
@@ -1172,7 +1177,8 @@ int moorsim_dynamics_body_pose(const moorsim_system* system, int body, double po
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
-    const auto& b = s.other.work.bodies[need_index(body, s.deck.system.bodies.size(), "body")];
+    const auto& b =
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")];
     write3(b.position, position);
     if (rotation != nullptr) write_rotation(b.orientation, rotation);
   });
@@ -1182,7 +1188,8 @@ int moorsim_dynamics_body_velocity(const moorsim_system* system, int body, doubl
                                    double* angular_velocity) {
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
-    const auto& b = s.other.work.bodies[need_index(body, s.deck.system.bodies.size(), "body")];
+    const auto& b =
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")];
     if (velocity != nullptr) write3(b.velocity, velocity);
     if (angular_velocity != nullptr) write3(b.angular_velocity, angular_velocity);
   });
@@ -1192,7 +1199,8 @@ int moorsim_dynamics_body_load(const moorsim_system* system, int body, double lo
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(load, "load");
-    const auto& b = s.other.work.bodies[need_index(body, s.deck.system.bodies.size(), "body")];
+    const auto& b =
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")];
     write3(b.force, load);
     write3(b.moment, load + 3);
   });
@@ -1203,7 +1211,7 @@ int moorsim_dynamics_rod_node_position(const moorsim_system* system, int rod, in
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(position, "position");
-    const auto& r = s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")];
+    const auto& r = s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")];
     write3(r.node_positions[need_index(node, r.node_positions.size(), "node")], position);
   });
 }
@@ -1213,7 +1221,7 @@ int moorsim_dynamics_rod_node_velocity(const moorsim_system* system, int rod, in
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(velocity, "velocity");
-    const auto& r = s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")];
+    const auto& r = s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")];
     write3(r.node_velocities[need_index(node, r.node_velocities.size(), "node")], velocity);
   });
 }
@@ -1222,7 +1230,7 @@ int moorsim_dynamics_rod_load(const moorsim_system* system, int rod, double load
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(load, "load");
-    const auto& r = s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")];
+    const auto& r = s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")];
     write3(r.force, load);
     write3(r.moment, load + 3);
   });
@@ -1232,7 +1240,8 @@ int moorsim_dynamics_rod_mass(const moorsim_system* system, int rod, double mass
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(mass, "mass");
-    write_matrix6(s.other.work.rods[need_index(rod, s.deck.system.rods.size(), "rod")].mass, mass);
+    write_matrix6(
+        s.other.work.results().rods[need_index(rod, s.deck.system.rods.size(), "rod")].mass, mass);
   });
 }
 
@@ -1241,8 +1250,8 @@ int moorsim_dynamics_segment_tension(const moorsim_system* system, int line, int
   return guarded(__func__, [&] {
     const auto& s = need_dynamics(need_handle(system));
     need(tension, "tension");
-    const auto& t =
-        s.other.work.segment_tensions[need_index(line, s.deck.system.lines.size(), "line")];
+    const auto& t = s.other.work.results()
+                        .segment_tensions[need_index(line, s.deck.system.lines.size(), "line")];
     *tension = t[need_index(segment, t.size(), "segment")];
   });
 }
@@ -1266,7 +1275,7 @@ int moorsim_dynamics_save_vtk(const moorsim_system* system, const char* path, in
     std::vector<std::vector<double>> tensions;
     std::vector<int> ids;
     for (const std::size_t l : which) {
-      nodes.push_back(s.other.work.node_positions[l]);
+      nodes.push_back(s.other.work.results().node_positions[l]);
       std::vector<double>& t = tensions.emplace_back(nodes.back().size());
       for (std::size_t k = 0; k < t.size(); ++k)
         t[k] = channel_tension(s, l, static_cast<int>(k));
@@ -1285,7 +1294,7 @@ int moorsim_dynamics_save_rod_vtk(const moorsim_system* system, const char* path
     const auto& s = need_dynamics(need_handle(system));
     need(path, "path");
     const std::size_t r = need_index(rod, s.deck.system.rods.size(), "rod");
-    const auto& o = s.other.work.rods[r];
+    const auto& o = s.other.work.results().rods[r];
     const std::vector<std::vector<Vec3>> nodes = {o.node_positions}, forces = {o.node_forces};
     const int id = s.deck.system.rods[r].id;
     try {

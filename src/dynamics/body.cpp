@@ -229,7 +229,7 @@ std::vector<RigidMotion> RigidSystem::deck_motion() const {
   return m;
 }
 
-void RigidSystem::resize(DynamicState& s) const {
+void RigidSystem::resize(DynamicResults& s) const {
   s.bodies.assign(bodies_.size(), BodyResult{});
   s.rods.assign(rods_.size(), RodResult{});
   for (std::size_t r = 0; r < rods_.size(); ++r) {
@@ -242,7 +242,7 @@ void RigidSystem::resize(DynamicState& s) const {
 }
 
 void RigidSystem::kinematics(const Eigen::VectorXd& x, const CoupledKinematics& coupled,
-                             DynamicState& out) const {
+                             DynamicResults& out) const {
   const auto motion = [&](int k) -> const RigidMotion& {
     return coupled.rigid[static_cast<std::size_t>(k)];
   };
@@ -328,7 +328,7 @@ void RigidSystem::kinematics(const Eigen::VectorXd& x, const CoupledKinematics& 
   }
 }
 
-void RigidSystem::add_rod(std::size_t index, const DynamicState& out, Lumped6& into) const {
+void RigidSystem::add_rod(std::size_t index, const DynamicResults& out, Lumped6& into) const {
   const RodData& d = rods_[index];
   const RodResult& o = out.rods[index];
   const auto n = o.node_positions.size() - 1;
@@ -345,8 +345,9 @@ void RigidSystem::add_rod(std::size_t index, const DynamicState& out, Lumped6& i
 }
 
 void RigidSystem::dynamics(const Eigen::VectorXd& x, const CoupledKinematics& coupled,
-                           Eigen::VectorXd& dxdt, DynamicState& out,
-                           const std::vector<Mat3>& point_mass, double drag_scale, double t) const {
+                           Eigen::VectorXd& dxdt, DynamicResults& out,
+                           const std::vector<Mat3>& point_mass, double drag_scale, double t,
+                           detail::DynamicWorkspace& space) const {
   (void)x;
   const auto pin_acceleration = [&](int k) -> const Vec3& {
     return coupled.rigid[static_cast<std::size_t>(k)].acceleration;
@@ -356,7 +357,7 @@ void RigidSystem::dynamics(const Eigen::VectorXd& x, const CoupledKinematics& co
   // Rod loads, and each rod's sums about its end A.
   std::vector<Lumped6> about_a(rods_.size());
   for (std::size_t r = 0; r < rods_.size(); ++r) {
-    rod_loads(r, out, point_mass, drag_scale, t);
+    rod_loads(r, out, point_mass, drag_scale, t, space);
     RodResult& o = out.rods[r];
     about_a[r].reference = o.node_positions.front();
     about_a[r].omega = o.angular_velocity;
@@ -623,7 +624,7 @@ Eigen::Vector3d roll_pitch_yaw(const Mat3& r) {
   return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
 }
 
-double RigidSystem::channel_value(const DynamicState& s, const OutputChannel& c) const {
+double RigidSystem::channel_value(const DynamicResults& s, const OutputChannel& c) const {
   using Q = ChannelQuantity;
   const auto component = [&](const Vec3& v, Q base) {
     return v[static_cast<int>(c.quantity) - static_cast<int>(base)];

@@ -63,19 +63,20 @@ class RigidSystem {
   /// Sets the bodies' and rods' velocities in x to zero (the end of a dynamic relaxation).
   void at_rest(Eigen::VectorXd& x) const;
   /// Sizes the state's body and rod results.
-  void resize(DynamicState& s) const;
+  void resize(DynamicResults& s) const;
   /// Body and rod kinematics from x and the coupled objects' motion; positions and velocities of
   /// the attached points.
   void kinematics(const Eigen::VectorXd& x, const CoupledKinematics& coupled,
-                  DynamicState& out) const;
+                  DynamicResults& out) const;
   /// Rod and body loads (with the attached points' loads and masses in out.point_forces and
   /// `point_mass`), accelerations, the rigid part of dxdt, the attached points' accelerations and
-  /// the coupled objects' reactions. `t`: the time, s (for the waves).
+  /// the coupled objects' reactions. `t`: the time, s (for the waves); `space`: the state's
+  /// workspace (the rods' fluid kinematics are kept in it).
   void dynamics(const Eigen::VectorXd& x, const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
-                DynamicState& out, const std::vector<Eigen::Matrix3d>& point_mass,
-                double drag_scale, double t = 0.0) const;
+                DynamicResults& out, const std::vector<Eigen::Matrix3d>& point_mass,
+                double drag_scale, double t, detail::DynamicWorkspace& space) const;
   /// Value of a Body, Rod or RodNode channel.
-  double channel_value(const DynamicState& s, const OutputChannel& c) const;
+  double channel_value(const DynamicResults& s, const OutputChannel& c) const;
   /// "body 2" or "rod 1" for the state entry k of x, "" when k is not a rigid state.
   std::string describe_state(Eigen::Index k) const;
   /// "body 2 quaternion w (-)" for the state entry k of x, "" when k is not a rigid state.
@@ -102,10 +103,11 @@ class RigidSystem {
     std::vector<int> points_a, points_b;               ///< points standing for end A / end B
   };
   // The rod's node loads and masses, its end moments (rod.cpp).
-  void rod_loads(std::size_t index, DynamicState& out,
-                 const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale, double t) const;
+  void rod_loads(std::size_t index, DynamicResults& out,
+                 const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale, double t,
+                 detail::DynamicWorkspace& space) const;
   // Adds rod `index` (its nodes, end moments and rotating inertia) to `into`.
-  void add_rod(std::size_t index, const DynamicState& out, Lumped6& into) const;
+  void add_rod(std::size_t index, const DynamicResults& out, Lumped6& into) const;
 
   System system_;  // a copy: the model may be copied and this shared
   bool moordyn_ = false;

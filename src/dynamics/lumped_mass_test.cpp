@@ -9,6 +9,7 @@
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/waves.hpp"
+#include "support/errors.hpp"
 #include "support/hanging_chain.hpp"
 #include "support/systems.hpp"
 
@@ -103,7 +104,7 @@ TEST(LumpedMass, TangentVectorsAgreeWithEulerAngles) {
   const Eigen::Vector3d mid(430.0, 300.0, -195.0);  // both segments taut, in a general direction
   st.x.segment<3>(0) = mid;
   model.evaluate(st);
-  const auto& r = st.node_positions[0];
+  const auto& r = st.results().node_positions[0];
   const double l0 = model.lines()[0].segment_length, ea = model.lines()[0].ea;
   // eq. 17-18 on node 1: +T_0 R_0 e_z from element 0 (nodes 0-1) and -T_1 R_1 e_z from element 1
   // (nodes 1-2).
@@ -113,7 +114,7 @@ TEST(LumpedMass, TangentVectorsAgreeWithEulerAngles) {
   const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d expected = tension(0) * (euler_rotation(r[0], r[1]) * ez) -
                                    tension(1) * (euler_rotation(r[1], r[2]) * ez);
-  EXPECT_LE((st.node_forces[0][1] - expected).norm(), 1e-9 * expected.norm());
+  EXPECT_LE((st.results().node_forces[0][1] - expected).norm(), 1e-9 * expected.norm());
 }
 
 // Largest acceleration of a suspended interior node (more than 1 m above the seabed) in the
@@ -123,10 +124,10 @@ double worst_suspended_acceleration(int segments) {
   const DynamicModel model(s, options(2e-3));
   const DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
   double worst = 0.0;
-  for (std::size_t l = 0; l < st.node_accelerations.size(); ++l) {
-    for (std::size_t k = 1; k + 1 < st.node_accelerations[l].size(); ++k) {
-      if (st.node_positions[l][k].z() > -s.environment.depth + 1.0) {
-        worst = std::max(worst, st.node_accelerations[l][k].norm());
+  for (std::size_t l = 0; l < st.results().node_accelerations.size(); ++l) {
+    for (std::size_t k = 1; k + 1 < st.results().node_accelerations[l].size(); ++k) {
+      if (st.results().node_positions[l][k].z() > -s.environment.depth + 1.0) {
+        worst = std::max(worst, st.results().node_accelerations[l][k].norm());
       }
     }
   }
@@ -184,16 +185,29 @@ TEST(LumpedMass, FreePointHangsUnderItsLine) {
   const DynamicModel model(s, o);
   DynamicState st = model.make_state({});
   const InitialConditionSummary ic = model.relax(st, model.mooring_step());  // no run follows
-  EXPECT_TRUE(ic.converged) << ic.message;
+  EXPECT_TRUE(ic.converged()) << ic.message;
+  // The relaxation's summary in the solvers' shape: its checks dtIC apart and the last relative
+  // change of the end tensions; stopped by TmaxIC after one check, MaxIterations.
+  EXPECT_EQ(ic.status, SolverStatus::Converged);
+  EXPECT_GE(ic.iterations, 2);
+  EXPECT_NEAR(ic.simulated_time, ic.iterations * o.ic_check_interval, 1e-9);
+  EXPECT_LT(ic.residual, o.ic_threshold);
+  o.ic_max_time = o.ic_check_interval;
+  const DynamicModel brief(s, o);
+  DynamicState early = brief.make_state({});
+  const InitialConditionSummary stopped = brief.relax(early, brief.mooring_step());
+  EXPECT_EQ(stopped.status, SolverStatus::MaxIterations);
+  EXPECT_EQ(stopped.iterations, 1);
+  EXPECT_GT(stopped.residual, o.ic_threshold);
   const double g = s.environment.gravity, rho = s.environment.water_density;
   const double area = std::numbers::pi * 0.05 * 0.05 / 4;
   const double point_weight = (1000.0 - rho * 0.1) * g;
   const double line_weight = (5.0 - rho * area) * g * 50.0;
   // The top node's net force (its own half segment's weight included, as MoorDyn's FAIRTEN): the
   // whole line and the point.
-  const double top_force = st.node_forces[0].back().norm();
+  const double top_force = st.results().node_forces[0].back().norm();
   EXPECT_NEAR(top_force, point_weight + line_weight, 1e-4 * top_force);
-  EXPECT_NEAR(st.point_forces[1].z(), 0.0, 1e-3 * point_weight);
+  EXPECT_NEAR(st.results().point_forces[1].z(), 0.0, 1e-3 * point_weight);
 }
 
 // Issue 16: the chain hanging freely from one fixed point (EA 1e10 N, the bottom a free point)
@@ -252,8 +266,9 @@ TEST(LumpedMass, ContinuationTakesOverWhenNewtonStalls) {
   EXPECT_LE(c.iterations, stalling.max_iterations);
   // Both solve the same equations to a residual of 1e-4 N or less over EA / l0 = 1.25e12 N/m.
   constexpr double kSameEquilibrium = 1e-9;  // m
-  for (std::size_t i = 0; i < plain.node_positions[0].size(); ++i)
-    EXPECT_LE((st.node_positions[0][i] - plain.node_positions[0][i]).norm(), kSameEquilibrium);
+  for (std::size_t i = 0; i < plain.results().node_positions[0].size(); ++i)
+    EXPECT_LE((st.results().node_positions[0][i] - plain.results().node_positions[0][i]).norm(),
+              kSameEquilibrium);
 
   stalling.continuation = false;
   DynamicState no = model.make_state({});
@@ -281,7 +296,8 @@ TEST(LumpedMass, Rk2AndRk4Agree) {
     rk2.step(a, next, 0.01);
     rk4.step(b, next, 0.01);
   }
-  const double ta = a.node_forces[0].back().norm(), tb = b.node_forces[0].back().norm();
+  const double ta = a.results().node_forces[0].back().norm(),
+               tb = b.results().node_forces[0].back().norm();
   EXPECT_NEAR(ta, tb, 1e-3 * tb);
 }
 
@@ -305,7 +321,7 @@ TEST(LumpedMass, TheLastEvaluationIsReusedOnlyForUnchangedInputs) {
   model.evaluate(b);
   DynamicState c = a;
   EXPECT_TRUE(model.ensure_evaluated(c));
-  EXPECT_EQ(c.node_forces[0][5], b.node_forces[0][5]);
+  EXPECT_EQ(c.results().node_forces[0][5], b.results().node_forces[0][5]);
   model.step(a, next, 0.01);
   model.step(b, next, 0.01);
   EXPECT_EQ(a.x, b.x) << "the first stage saw the loads";
@@ -382,9 +398,11 @@ TEST(LumpedMass, AutomaticStepsFollowTheDragLimit) {
   EXPECT_EQ(b.integrator.min_step, b.integrator.max_step);  // a fixed step stays fixed
   const DynamicState start = thrown(reference);
   double worst = 0.0, travel = 0.0;
-  for (std::size_t i = 0; i < a.node_positions[0].size(); ++i) {
-    worst = std::max(worst, (a.node_positions[0][i] - b.node_positions[0][i]).norm());
-    travel = std::max(travel, (b.node_positions[0][i] - start.node_positions[0][i]).norm());
+  for (std::size_t i = 0; i < a.results().node_positions[0].size(); ++i) {
+    worst = std::max(worst,
+                     (a.results().node_positions[0][i] - b.results().node_positions[0][i]).norm());
+    travel = std::max(
+        travel, (b.results().node_positions[0][i] - start.results().node_positions[0][i]).norm());
   }
   std::printf(
       "drag limit: min step %.3g s, %ld steps; nodes moved %.3g m, %.3g m from the "
@@ -491,7 +509,7 @@ TEST(LumpedMass, MorisonForceOnAFixedVerticalCylinderInARegularWave) {
     st.time = m * sea->kinematics_step();
     model.evaluate(st);
     double fx = 0.0;
-    for (const Eigen::Vector3d& f : st.node_forces[0])
+    for (const Eigen::Vector3d& f : st.results().node_forces[0])
       fx += f.x();
     lumped.push_back(fx);
     // Simpson over [-20, eta] of the Morison load per unit length.
@@ -550,7 +568,7 @@ TEST(LumpedMass, PointInARegularWaveCarriesDragAndFluidInertia) {
   const DynamicModel still(s, options(1e-3));
   DynamicState st = still.make_state({});
   still.evaluate(st);
-  const Eigen::Vector3d applied = st.point_forces[2];
+  const Eigen::Vector3d applied = st.results().point_forces[2];
   WaveOptions w;
   w.kind = WaveKind::Regular;
   w.height = 3.0;
@@ -566,7 +584,7 @@ TEST(LumpedMass, PointInARegularWaveCarriesDragAndFluidInertia) {
     const FluidKinematics k = s.environment.waves->kinematics(buoy.position, time);
     const Eigen::Vector3d expected = applied + 0.5 * rho * 2.0 * k.velocity.norm() * k.velocity +
                                      rho * 1.5 * 1.8 * k.acceleration;
-    EXPECT_LT((sw.point_forces[2] - expected).norm(), 1e-9 * expected.norm()) << time;
+    EXPECT_LT((sw.results().point_forces[2] - expected).norm(), 1e-9 * expected.norm()) << time;
   }
 }
 
@@ -598,6 +616,30 @@ TEST(LumpedMass, ACopiedStateInWavesStepsAsTheOriginal) {
   for (Eigen::Index i = 0; i < a.x.size(); ++i)
     EXPECT_EQ(a.x[i], b.x[i]) << "state " << i;
   EXPECT_GT((a.x - c.x).norm(), 0.0);
+}
+
+// The dynamics' options name their bad setting: DynamicsOptions when the model is made,
+// LumpedMassStaticsOptions when solve_static starts.
+TEST(LumpedMass, BadOptionsNameTheSetting) {
+  const System s = oc3_dynamic(10);
+  DynamicsOptions o = options(1e-3, TimeScheme::RK2);
+  o.rho_infinity = 2.0;
+  EXPECT_EQ(testing::input_error_message([&] { const DynamicModel model(s, o); }),
+            "DynamicsOptions::rho_infinity must be in [0, 1], got 2");
+  o.rho_infinity = 0.5;
+  o.ic_threshold = 0.0;
+  EXPECT_EQ(testing::input_error_message([&] { const DynamicModel model(s, o); }),
+            "DynamicsOptions::ic_threshold (threshIC) must be positive and finite, got 0");
+  const DynamicModel model(s, options(1e-3, TimeScheme::RK2));
+  DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
+  LumpedMassStaticsOptions lo;
+  lo.stall_iterations = 0;
+  EXPECT_EQ(testing::input_error_message([&] { (void)model.solve_static(st, lo); }),
+            "LumpedMassStaticsOptions::stall_iterations must be at least 1, got 0");
+  lo = {};
+  lo.force_tolerance = std::nan("");
+  EXPECT_EQ(testing::input_error_message([&] { (void)model.solve_static(st, lo); }),
+            "LumpedMassStaticsOptions::force_tolerance must be positive and finite, got nan");
 }
 
 }  // namespace

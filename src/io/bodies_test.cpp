@@ -210,9 +210,9 @@ TEST(BodiesDynamics, WhatTheModelDoesNotSupportIsRefused) {
     DynamicState s = model.make_state({});
     EXPECT_TRUE(model.relax(s, 0.01).relaxed);
     if (std::string(kind) == "Fixed") {
-      EXPECT_EQ(s.rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
+      EXPECT_EQ(s.results().rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
     } else {
-      EXPECT_NE(s.rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
+      EXPECT_NE(s.results().rods[0].node_positions.front(), Eigen::Vector3d(0, 0, -5));
     }
   }
 }
@@ -236,7 +236,7 @@ TEST(BodiesDynamics, PinnedRodPendulumPeriodSmallAndLargeAmplitude) {
     const DynamicModel model(d.system, d.dynamics);
     DynamicState s = model.make_state({});
     const auto crossings = upward_crossings(model, s, 25.0, 0.01, [](const DynamicState& st) {
-      return st.rods[0].node_positions.back().x();
+      return st.results().rods[0].node_positions.back().x();
     });
     ASSERT_GE(crossings.size(), 3u);
     const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
@@ -275,7 +275,8 @@ TEST(CoupledRod, PinnedRodSwingsAboutItsMovingEnd) {
   const double dt = 0.01;
   std::vector<double> crossings;  // of end B through the vertical below end A
   const auto swing = [](const DynamicState& st) {
-    return st.rods[0].node_positions.back().x() - st.rods[0].node_positions.front().x();
+    return st.results().rods[0].node_positions.back().x() -
+           st.results().rods[0].node_positions.front().x();
   };
   double prev = swing(s);
   for (int n = 1; n <= 2500; ++n) {
@@ -285,7 +286,7 @@ TEST(CoupledRod, PinnedRodSwingsAboutItsMovingEnd) {
     prev = now;
   }
   ASSERT_GE(crossings.size(), 3u);
-  EXPECT_NEAR((s.rods[0].node_positions.front() - speed * s.time).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((s.results().rods[0].node_positions.front() - speed * s.time).norm(), 0.0, 1e-9);
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
   const double i_a = length * length / 3.0 + dia * dia / 16.0;
   const double t0 = 2.0 * std::numbers::pi * std::sqrt(2.0 * i_a / (g * length));
@@ -297,8 +298,8 @@ TEST(CoupledRod, PinnedRodSwingsAboutItsMovingEnd) {
   // As the pinned rod's test: RK4 at 1 ms, crossings interpolated between 10 ms steps.
   EXPECT_NEAR(period, exact, 1e-6 * exact);
   // The pin carries the rod's weight and the swing's centripetal load, no moment.
-  EXPECT_EQ(s.rods[0].reaction_moment, Eigen::Vector3d::Zero());
-  EXPECT_LT(s.rods[0].reaction_force.z(), 0.0);
+  EXPECT_EQ(s.results().rods[0].reaction_moment, Eigen::Vector3d::Zero());
+  EXPECT_LT(s.results().rods[0].reaction_force.z(), 0.0);
 }
 
 // A body floating on a vertical surface-piercing rod (theory (R6), (R7)): heave stiffness
@@ -313,8 +314,9 @@ TEST(BodiesDynamics, FloatingBodyHeavePeriod) {
       deck("Can 1.0 100 0 1.0 0 1.0\n", bodies, "1 Can Body1 0 0 -5 0 0 5 10 -\n"), "h.dat");
   const DynamicModel model(d.system, d.dynamics);
   DynamicState s = model.make_state({});
-  const auto crossings = upward_crossings(
-      model, s, 40.0, 0.01, [](const DynamicState& st) { return st.bodies[0].position.z(); });
+  const auto crossings = upward_crossings(model, s, 40.0, 0.01, [](const DynamicState& st) {
+    return st.results().bodies[0].position.z();
+  });
   ASSERT_GE(crossings.size(), 3u);
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
   const double added = rho * 1.0 * std::numbers::pi * dia * dia * dia / 12.0;
@@ -341,10 +343,10 @@ TEST(BodiesDynamics, FreeRodTerminalVelocity) {
     model.step(s, {}, 0.01);  // 30 s: about 18 time constants of the approach
   model.evaluate(s);
   const double exact = std::sqrt((per_length - rho * area) * length * g / (rho * cd_end * area));
-  const double v = -s.rods[0].node_velocities[0].z();
+  const double v = -s.results().rods[0].node_velocities[0].z();
   std::printf("free rod sinking: %.9f m/s, drag balance %.9f m/s\n", v, exact);
   EXPECT_NEAR(v, exact, 1e-9 * exact);
-  EXPECT_NEAR(s.rods[0].node_velocities[0].x(), 0.0, 1e-12);
+  EXPECT_NEAR(s.results().rods[0].node_velocities[0].x(), 0.0, 1e-12);
 }
 
 // Issue 19, theory (W13): a fixed vertical rod under water in a regular wave carries the horizontal
@@ -366,7 +368,7 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
   for (int m = 0; m < 12; ++m) {
     s.time = m * 0.7;
     model.evaluate(s);
-    lumped.push_back(s.rods[0].force.x());
+    lumped.push_back(s.results().rods[0].force.x());
     // Simpson over [-20, -5] of the Morison load per unit length.
     const int q = 2000;
     const double h = 15.0 / q;
@@ -380,7 +382,7 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
     integral.push_back(sum * h / 3.0);
     // Rod 2 pierces the surface: its wetted share is (eta + 10) / 20 at its (x, y).
     const double eta = sea.elevation(20.0, 0.0, s.time);
-    EXPECT_NEAR(s.rods[1].submerged, (eta + 10.0) / 20.0, 1e-12) << "t = " << s.time;
+    EXPECT_NEAR(s.results().rods[1].submerged, (eta + 10.0) / 20.0, 1e-12) << "t = " << s.time;
   }
   double peak = 0.0;
   for (const double f : integral)
@@ -397,8 +399,8 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
   const DynamicModel still_model(still.system, still.dynamics);
   DynamicState c = still_model.make_state({});
   still_model.evaluate(c);
-  EXPECT_EQ(c.rods[0].force.x(), 0.0);
-  EXPECT_EQ(c.rods[1].submerged, 0.5);
+  EXPECT_EQ(c.results().rods[0].force.x(), 0.0);
+  EXPECT_EQ(c.results().rods[1].submerged, 0.5);
 }
 
 }  // namespace

@@ -125,7 +125,7 @@ constexpr double kRoundOff = 1e-9;
 
 double max_tension(const DynamicState& s) {
   double t = 0.0;
-  for (const auto& line : s.node_forces)
+  for (const auto& line : s.results().node_forces)
     t = std::max({t, line.front().norm(), line.back().norm()});
   return t;
 }
@@ -150,8 +150,9 @@ TEST(CoupledBody, MovedAsItsFairleadsGivesTheirTensions) {
     mb.step(sb, nb, dt);
     mp.step(sp, points_of(nb.rigid[0]), dt);
     for (std::size_t l = 0; l < 3; ++l) {
-      for (std::size_t i = 0; i < sb.node_forces[l].size(); ++i)
-        worst = std::max(worst, (sb.node_forces[l][i] - sp.node_forces[l][i]).norm());
+      for (std::size_t i = 0; i < sb.results().node_forces[l].size(); ++i)
+        worst = std::max(worst,
+                         (sb.results().node_forces[l][i] - sp.results().node_forces[l][i]).norm());
     }
   }
   const double scale = max_tension(sp);
@@ -161,7 +162,8 @@ TEST(CoupledBody, MovedAsItsFairleadsGivesTheirTensions) {
       worst, worst / scale, scale);
   EXPECT_LT(worst, kRoundOff * scale);
   // The body was moved: the fairleads' tensions changed by far more than the difference.
-  EXPECT_GT(std::abs(sb.node_forces[0].back().norm() - max_tension(mp.make_state(kp))), 1e3);
+  EXPECT_GT(std::abs(sb.results().node_forces[0].back().norm() - max_tension(mp.make_state(kp))),
+            1e3);
 }
 
 TEST(CoupledBody, TurningBodyCarriesItsFairleadsAsPoints) {
@@ -182,8 +184,9 @@ TEST(CoupledBody, TurningBodyCarriesItsFairleadsAsPoints) {
   mp.evaluate(sp);
   double worst = 0.0;
   for (std::size_t l = 0; l < 3; ++l) {
-    for (std::size_t i = 0; i < sb.node_forces[l].size(); ++i)
-      worst = std::max(worst, (sb.node_forces[l][i] - sp.node_forces[l][i]).norm());
+    for (std::size_t i = 0; i < sb.results().node_forces[l].size(); ++i)
+      worst =
+          std::max(worst, (sb.results().node_forces[l][i] - sp.results().node_forces[l][i]).norm());
   }
   EXPECT_LT(worst, kRoundOff * max_tension(sp));
 }
@@ -436,7 +439,7 @@ TEST(CoupledBody, BadMotionsAreInputErrors) {
   const Pair p = decks();
   const DynamicModel mb(p.body.system, p.body.dynamics);
   DynamicState s = mb.make_state({});  // no motion given: the deck's pose
-  EXPECT_LT((s.bodies[0].position - kBodyAt).norm(), 1e-12);
+  EXPECT_LT((s.results().bodies[0].position - kBodyAt).norm(), 1e-12);
   CoupledKinematics bad;
   bad.rigid = {translation_at(0.0)};
   bad.rigid[0].orientation(0, 0) = 2.0;

@@ -123,7 +123,7 @@ void expect_spline_through_nodes(const ConstraintStates& z, const Outputs& y) {
 
 TEST(ModuleBending, ConstraintStatesAreTheSplineThroughTheNodes) {
   Riser m(true);
-  EXPECT_TRUE(m.info.initial.converged) << m.info.initial.message;
+  EXPECT_TRUE(m.info.initial.converged()) << m.info.initial.message;
   expect_spline_through_nodes(m.z, m.y);
   // A step returns z at the new time, consistent with the new x.
   const Inputs u1 = m.u;
@@ -143,7 +143,7 @@ TEST(ModuleBending, ClampedEndsPassTheirMomentToThePoint) {
   ASSERT_EQ(clamped.y.coupled_moments.size(), 1u);
   const Vec3 top = clamped.y.coupled_moments[0];
   EXPECT_GT(top.norm(), 100.0);
-  EXPECT_EQ(top, -clamped.other.work.node_moments[0].back());
+  EXPECT_EQ(top, -clamped.other.work.results().node_moments[0].back());
   // Offset in +x: the riser leans toward +x, and the moment turns the vessel about y.
   EXPECT_GT(std::abs(top.y()), 0.99 * top.norm());
   // A pinned top carries none.
@@ -177,7 +177,7 @@ TEST(ModuleBending, TheVesselOrientationTurnsAClampedVesselEnd) {
 TEST(ModuleBending, InitAndStepsFollowTheOrientation) {
   Riser upright(true), rolled(true, 0.1);
   ASSERT_EQ(rolled.u.coupled.orientations.size(), 1u);
-  EXPECT_TRUE(rolled.info.initial.converged) << rolled.info.initial.message;
+  EXPECT_TRUE(rolled.info.initial.converged()) << rolled.info.initial.message;
   for (int k = 0; k < 5; ++k) {
     upright.step(0.01 * k);
     rolled.step(0.01 * k);

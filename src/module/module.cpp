@@ -57,8 +57,8 @@ void check_channels(const DynamicModel& model, const std::vector<OutputChannel>&
 
 void ModuleOptions::validate() const {
   if (!(coupling_step > 0.0) || !std::isfinite(coupling_step)) {
-    throw InputError(
-        fmt::format("module coupling step must be positive and finite, got {}", coupling_step));
+    throw InputError(fmt::format("ModuleOptions::coupling_step must be positive and finite, got {}",
+                                 coupling_step));
   }
 }
 
@@ -183,7 +183,7 @@ void load_states(const Parameters& p, double t, const ContinuousStates& x, const
   }
   // No anchors given: every node sticks where it is (make_state's start).
   p.model->evaluate(w);
-  w.friction_anchors = w.node_positions;
+  w.friction_anchors = w.results().node_positions;
   forget_evaluation(w);  // evaluated with other anchors
 }
 
@@ -269,7 +269,7 @@ void check_inputs(const Parameters& p, const Inputs& u, const InputLabel& label)
 
 DynamicState& prepare_work(const Parameters& p, const Inputs& u, OtherStates& other) {
   if (other.model_identity != p.model_identity || other.work.x.size() != p.model->state_size() ||
-      other.work.node_positions.size() != p.model->lines().size()) {
+      other.work.results().node_positions.size() != p.model->lines().size()) {
     other.work = p.model->make_state(u.coupled);
     other.model_identity = p.model_identity;
   }
@@ -283,7 +283,7 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y, bool n
   y.coupled_forces.resize(coupled.size());
   y.coupled_moments.resize(coupled.size());
   for (std::size_t k = 0; k < coupled.size(); ++k) {
-    y.coupled_forces[k] = w.point_forces[static_cast<std::size_t>(coupled[k])];
+    y.coupled_forces[k] = w.results().point_forces[static_cast<std::size_t>(coupled[k])];
     y.coupled_moments[k].setZero();
   }
   // A clamped end passes its bending moment to the point: at end A the line's internal moment m_0
@@ -291,7 +291,7 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y, bool n
   const auto& lines = m.lines();
   y.root_moments.resize(lines.size());
   for (std::size_t l = 0; l < lines.size(); ++l) {
-    const auto& mom = w.node_moments[l];
+    const auto& mom = w.results().node_moments[l];
     y.root_moments[l] = mom.front();
     for (std::size_t k = 0; k < coupled.size(); ++k) {
       const int pt = coupled[k];
@@ -305,18 +305,18 @@ void fill_outputs(const Parameters& p, const DynamicState& w, Outputs& y, bool n
   y.rigid_forces.resize(nb + nr);
   y.rigid_moments.resize(nb + nr);
   for (std::size_t k = 0; k < nb; ++k) {
-    const BodyResult& b = w.bodies[static_cast<std::size_t>(m.coupled_bodies()[k])];
+    const BodyResult& b = w.results().bodies[static_cast<std::size_t>(m.coupled_bodies()[k])];
     y.rigid_forces[k] = b.reaction_force;
     y.rigid_moments[k] = b.reaction_moment;
   }
   for (std::size_t k = 0; k < nr; ++k) {
-    const RodResult& r = w.rods[static_cast<std::size_t>(m.coupled_rods()[k])];
+    const RodResult& r = w.results().rods[static_cast<std::size_t>(m.coupled_rods()[k])];
     y.rigid_forces[nb + k] = r.reaction_force;
     y.rigid_moments[nb + k] = r.reaction_moment;
   }
   if (nodes) {
-    copy_values(w.node_positions, y.node_positions);
-    copy_values(w.node_velocities, y.node_velocities);
+    copy_values(w.results().node_positions, y.node_positions);
+    copy_values(w.results().node_velocities, y.node_velocities);
   }
   y.channels.resize(p.channels.size());
   for (std::size_t c = 0; c < p.channels.size(); ++c)
@@ -331,7 +331,7 @@ void constraint_states(const Parameters& p, const DynamicState& w, ConstraintSta
     auto& elements = z.splines[l];
     elements.clear();  // capacity kept: no allocation once sized
     if (space == nullptr || space->spline_second[l].empty()) continue;
-    const auto& r = w.node_positions[l];
+    const auto& r = w.results().node_positions[l];
     const auto& m2 = space->spline_second[l];
     for (std::size_t i = 0; i + 1 < r.size(); ++i) {
       SplineElement e;

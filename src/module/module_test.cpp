@@ -847,7 +847,7 @@ TEST(Module, RejectsInvalidArguments) {
   in.options.coupling_step = -1.0;
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       moorsim::testing::input_error_message([&] { init(in, p, u, x, z, other, y, out); }),
-      "coupling step"));
+      "ModuleOptions::coupling_step must be positive"));
   // Functions on parameters that were never initialised.
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       moorsim::testing::input_error_message([&] { calc_output(0.0, a.u, p, a.x, z, other, y); }),
@@ -881,9 +881,15 @@ TEST(Module, RejectsInvalidArguments) {
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       moorsim::testing::input_error_message([&] { make_parameters(model, {}, {c}); }),
       "L9N0T: no line 9"));
-  LinearizationOptions lo;
+  StateSpaceLinearizationOptions lo;
   lo.relative_step = 0.0;
-  EXPECT_THROW(linearize(0.0, a.u, a.p, a.x, a.z, a.other, lo), InputError);
+  EXPECT_EQ(moorsim::testing::input_error_message(
+                [&] { (void)linearize(0.0, a.u, a.p, a.x, a.z, a.other, lo); }),
+            "StateSpaceLinearizationOptions::relative_step must lie in (0, 1), got 0");
+  ModuleOptions mo;
+  mo.coupling_step = -0.01;
+  EXPECT_EQ(moorsim::testing::input_error_message([&] { make_parameters(model, mo, {}); }),
+            "ModuleOptions::coupling_step must be positive and finite, got -0.01");
 }
 
 TEST(Module, TautLineLinearizationGivesTheTransverseFrequencies) {

@@ -142,9 +142,10 @@ TEST(NonFinite, DynamicKinematics) {
     EXPECT_TRUE(
         refused(input_error([&] { oc3.model->step(state, oc3.at_rest(), bad); }), "finite"));
     // External node loads (eq. 32's h) set directly on the state.
-    state.external_node_forces.assign(state.node_forces.size(), {});
-    for (std::size_t l = 0; l < state.node_forces.size(); ++l)
-      state.external_node_forces[l].assign(state.node_forces[l].size(), Eigen::Vector3d::Zero());
+    state.external_node_forces.assign(state.results().node_forces.size(), {});
+    for (std::size_t l = 0; l < state.results().node_forces.size(); ++l)
+      state.external_node_forces[l].assign(state.results().node_forces[l].size(),
+                                           Eigen::Vector3d::Zero());
     state.external_node_forces[1][3].x() = bad;
     EXPECT_TRUE(refused(input_error([&] { oc3.model->evaluate(state); }), "non-finite external"));
     EXPECT_TRUE(refused(input_error([&] { oc3.model->step(state, oc3.at_rest(), 0.01); }),
@@ -212,9 +213,10 @@ TEST(NonFinite, ModuleInputs) {
         refused(input_error([&] { mm::calc_output(0.0, u, p, bad_x, z, other, y); }), "finite"));
     EXPECT_TRUE(
         refused(input_error([&] { mm::calc_output(bad, u, p, x, z, other, y); }), "finite"));
-    mm::LinearizationOptions lin;
+    mm::StateSpaceLinearizationOptions lin;
     lin.relative_step = bad;
-    EXPECT_TRUE(refused(input_error([&] { lin.validate(); }), "relative step must lie in"));
+    EXPECT_TRUE(refused(input_error([&] { lin.validate(); }),
+                        "StateSpaceLinearizationOptions::relative_step must lie in"));
   }
 }
 

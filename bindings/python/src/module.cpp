@@ -255,7 +255,7 @@ class Module {
                             double relative_step, const py::object& bodies) {
     check_alive();
     const module::Inputs u = inputs(positions, velocities, node_loads, orientations, bodies);
-    module::LinearizationOptions options;
+    module::StateSpaceLinearizationOptions options;
     options.relative_step = relative_step;
     options.validate();
     PyLinearization r;
@@ -646,7 +646,7 @@ Raises:
           [](const Module& s) {
             using namespace pybind11::literals;
             const InitialConditionSummary& i = s.init_output().initial;
-            return py::dict("relaxed"_a = i.relaxed, "converged"_a = i.converged,
+            return py::dict("relaxed"_a = i.relaxed, "converged"_a = i.converged(),
                             "simulated_time"_a = i.simulated_time,
                             "lines_straight"_a = i.lines_straight, "message"_a = i.message);
           },
