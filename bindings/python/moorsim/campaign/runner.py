@@ -173,9 +173,15 @@ class ResultStore:
 
     def flush(self, final=False):
         """Writes the data set (atomically); at the end, removes the journal it now holds."""
+        import dask
+
         ds = self.dataset()
         tmp = Path(str(self.path) + ".tmp")
-        ds.to_netcdf(tmp, engine="netcdf4")
+        # The data set is in memory (numpy, no dask arrays): with a distributed client as dask's default,
+        # xarray would guard each variable's write with a distributed lock, two round trips to the scheduler
+        # per variable (140 a rewrite here, 0.9 s of the driver's wall time under load). A local lock serves.
+        with dask.config.set(scheduler="synchronous"):
+            ds.to_netcdf(tmp, engine="netcdf4")
         os.replace(tmp, self.path)
         if final:
             self.close()
