@@ -401,3 +401,73 @@ int main(void) { return MoorDyn_Create("missing.txt") != NULL || MoorDyn_Close(N
     check_markdown(tmp_path / "a", program)
     with pytest.raises(AssertionError, match="exit 1"):
         check_markdown(tmp_path / "b", program.replace('"missing.txt"', "NULL").replace("!= NULL", "== NULL"))
+
+
+# docs/architecture.md against the build: every library and program target, its sources and the moorsim libraries
+# it links, and every public header, so that the page is redrawn whenever a target changes.
+
+TARGET_CALL = re.compile(r"\b(moorsim_add_library|add_library|add_executable|pybind11_add_module)\(([^)]*)\)", re.S)
+TARGET_KEYWORDS = {"STATIC", "SHARED", "MODULE", "INTERFACE", "NO_EXTRAS", "SOURCES"}
+
+
+def _cmake_targets():
+    """{target: (sources, moorsim dependencies)} of the libraries of src/ and bindings/ and the tool (apps/)."""
+    targets = {}
+    for cmake in sorted(SOURCE.glob("src/*/CMakeLists.txt")) + sorted(SOURCE.glob("bindings/*/CMakeLists.txt")) + \
+            [SOURCE / "apps/moorsim/CMakeLists.txt"]:
+        text = re.sub(r"#.*", "", cmake.read_text())
+        for call, args in TARGET_CALL.findall(text):
+            words = args.split()
+            name, rest = words[0], words[1:]
+            if "ALIAS" in rest or "${" in name or "IMPORTED" in rest or name == "client":
+                continue
+            deps = []
+            if "DEPS" in rest:
+                k = rest.index("DEPS")
+                rest, deps = rest[:k], [d for d in rest[k + 1:] if d.startswith("moorsim_")]
+            sources = [Path(w).name for w in rest if w not in TARGET_KEYWORDS and "." in w]
+            targets[name] = (sources, deps)
+        for name, args in re.findall(r"\btarget_link_libraries\((\w+)\s([^)]*)\)", text):
+            if name in targets:
+                targets[name][1].extend(w for w in args.split() if w.startswith("moorsim_") and w != "moorsim_options"
+                                        and w not in targets[name][1])
+    return targets
+
+
+def _architecture_rows():
+    """{target: row text} of the table of Section 1 of docs/architecture.md."""
+    rows = {}
+    for line in (SOURCE / "docs/architecture.md").read_text().splitlines():
+        if line.startswith("| `"):
+            for name in re.findall(r"`([\w:]+)`", line.split(" | ")[0]):
+                rows[name] = line
+    return rows
+
+
+def test_architecture_lists_every_target_its_sources_and_links():
+    rows = _architecture_rows()
+    targets = _cmake_targets()
+    assert len(targets) >= 12, f"found only {sorted(targets)}: the CMake parsing broke"
+    problems = []
+    for name, (sources, deps) in targets.items():
+        row = rows.get(name)
+        if row is None:
+            problems.append(f"{name}: no row in docs/architecture.md Section 1")
+            continue
+        cells = row.split(" | ")
+        problems += [f"{name}: source {s} not listed" for s in sources if f"{s}`" not in row]
+        links = cells[3] if len(cells) > 3 else ""
+        problems += [f"{name}: links {d} not listed" for d in deps if f"`{d}`" not in links]
+    assert not problems, "\n".join(problems)
+
+
+def test_architecture_lists_every_public_header():
+    text = (SOURCE / "docs/architecture.md").read_text()
+    headers = sorted(p.name for p in (SOURCE / "include/moorsim").iterdir() if p.suffix in (".hpp", ".h"))
+    missing = [h for h in headers if f"| `{h}` |" not in text]
+    assert not missing, f"public headers not in docs/architecture.md Section 3: {missing}"
+    umbrella = re.findall(r'#include "moorsim/(\w+)\.hpp"', (SOURCE / "include/moorsim/moorsim.hpp").read_text())
+    line = next(l for l in text.splitlines() if l.startswith("`moorsim.hpp` includes"))
+    line += " " + text.split(line, 1)[1].split("\n\n", 1)[0]
+    missing = [h for h in umbrella if f"`{h}`" not in line]
+    assert not missing, f"the umbrella header includes {missing}, which Section 3 does not name"
