@@ -129,6 +129,7 @@ void json_modes(JsonWriter& json, const System& system, const ModalResult& r) {
   json.begin_object();
   if (r.line >= 0) json.key("id").value(system.lines[static_cast<std::size_t>(r.line)].id);
   json.key("dofs").value(r.dofs);
+  json.key("residual").value(r.summary.residual);
   json.key("modes").begin_array();
   for (std::size_t j = 0; j < r.modes.size(); ++j) {
     const Mode& m = r.modes[j];

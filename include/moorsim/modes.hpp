@@ -129,6 +129,11 @@ struct ModalResult {
   int line = -1;            ///< the scope (ModalOptions::line)
   int dofs = 0;             ///< number of free DOFs of the scope
   std::vector<Mode> modes;  ///< lowest first
+  /// The solve's summary, the shape every solve returns: status Converged (a failed eigen solve
+  /// throws SolverError), iterations 0 (a direct solve), residual the largest relative residual
+  /// of the returned pairs, max_j |K phi_j - omega_j^2 M phi_j| / (|K phi_j| + omega_j^2 |M phi_j|)
+  /// over the scope's DOFs (2-norms; dimensionless, round-off: about 1e-15 times the condition).
+  SolverSummary summary;
 };
 
 /// Solves K phi = omega^2 M phi over the scope's DOFs (dense generalized self-adjoint eigen

@@ -373,9 +373,17 @@ ModalResult modal_analysis(const DynamicModel& model, const LinearizedModel& lin
   }
   const Eigen::Index count = std::min<Eigen::Index>(options.count, m);
   const std::size_t nl = system.lines.size();
+  result.summary.status = SolverStatus::Converged;
   for (Eigen::Index j = 0; j < count; ++j) {
     Mode mode;
     mode.eigenvalue = solver.eigenvalues()[j];
+    {
+      const Eigen::VectorXd phi = solver.eigenvectors().col(j);
+      const Eigen::VectorXd kp = k * phi, mp = mass * phi;
+      const double scale = kp.norm() + std::abs(mode.eigenvalue) * mp.norm();
+      const double r = scale > 0.0 ? (kp - mode.eigenvalue * mp).norm() / scale : 0.0;
+      result.summary.residual = std::max(result.summary.residual, r);
+    }
     const double omega = std::sqrt(std::max(mode.eigenvalue, 0.0));
     mode.frequency = omega / (2.0 * std::numbers::pi);
     mode.period =

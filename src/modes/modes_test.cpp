@@ -289,5 +289,32 @@ TEST(ModalAnalysis, LineModesAreHeldAtTheEndsAndOrdered) {
   EXPECT_NEAR(all.modes[0].frequency, r.modes[0].frequency, 1e-3 * r.modes[0].frequency);
 }
 
+TEST(ModalAnalysis, SummaryGivesTheLargestRelativeResidualOfThePairs) {
+  const Oc3 c = oc3_equilibrium();
+  const LinearizedModel lin = linearize(c.model, c.state);
+  ModalOptions mo;
+  mo.count = 6;
+  const ModalResult r = modal_analysis(c.model, lin, mo);
+  ASSERT_EQ(r.modes.size(), 6u);
+  EXPECT_TRUE(r.summary.converged());
+  EXPECT_EQ(r.summary.iterations, 0);
+  EXPECT_TRUE(r.summary.message.empty());
+  // The same residual from the returned shapes (scaled otherwise; the relative residual does not
+  // depend on the scale) over the whole system's unknown DOFs.
+  double worst = 0.0;
+  for (const Mode& m : r.modes) {
+    const Eigen::VectorXd kp =
+        lin.stiffness.topLeftCorner(lin.unknown_dofs, lin.unknown_dofs) * m.shape;
+    const Eigen::VectorXd mp = lin.mass.topLeftCorner(lin.unknown_dofs, lin.unknown_dofs) * m.shape;
+    worst = std::max(
+        worst, (kp - m.eigenvalue * mp).norm() / (kp.norm() + std::abs(m.eigenvalue) * mp.norm()));
+  }
+  // A direct solve of 81 DOFs: round-off only, in both (they differ in the rounding of the scaled
+  // shapes, not in size).
+  EXPECT_GT(r.summary.residual, 0.0);
+  EXPECT_LT(r.summary.residual, 1e-10);
+  EXPECT_LT(worst, 1e-10);
+}
+
 }  // namespace
 }  // namespace moorsim
