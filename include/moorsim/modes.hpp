@@ -132,7 +132,7 @@ struct ModalResult {
   /// The solve's summary, the shape every solve returns: status Converged (a failed eigen solve
   /// throws SolverError), iterations 0 (a direct solve), residual the largest relative residual
   /// of the returned pairs, max_j |K phi_j - omega_j^2 M phi_j| / (|K phi_j| + omega_j^2 |M phi_j|)
-  /// over the scope's DOFs (2-norms; dimensionless, round-off: about 1e-15 times the condition).
+  /// over the scope's DOFs (2-norms; dimensionless; round-off, 1e-11 for OC3's lines).
   SolverSummary summary;
 };
 
