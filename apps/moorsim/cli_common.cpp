@@ -240,7 +240,8 @@ std::string with_cli_flags(std::string text) {
       text.replace(at, setting.size(), flag);
     }
   }
-  return text;
+  // The dynamics settings have no flags: the deck's OPTIONS set them (dtM, ...).
+  return with_moordyn_names(std::move(text));
 }
 
 void print_warnings(const std::vector<std::string>& warnings) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "campaign_command.hpp"
+#include "cli_common.hpp"
 #include "equilibrium_command.hpp"
 #include "exit_status.hpp"
 #include "modes_command.hpp"
@@ -114,11 +115,11 @@ int main(int argc, char** argv) {
     print_error("no subcommand given");
     return kExitBadInput;
   } catch (const moorsim::SolverError& error) {
-    print_error(error.what());
+    print_error(with_cli_flags(error.what()).c_str());
     return kExitNoConvergence;
   } catch (const moorsim::Error& error) {
     // InputError (what() is "file:line: message") and every other error of reading and validating.
-    print_error(error.what());
+    print_error(with_cli_flags(error.what()).c_str());
     return kExitBadInput;
   } catch (const std::exception& error) {
     fmt::print(stderr, "moorsim: internal error: {}\n", error.what());

@@ -93,7 +93,8 @@ struct Failure {
 
 int record(int status, const char* function, const char* message) noexcept {
   try {
-    t_message.assign(function).append(": ").append(message);
+    // The dynamics settings by the deck's names (dtM, ...), as a C caller sets them.
+    t_message.assign(function).append(": ").append(moorsim::with_moordyn_names(message));
     t_message_lost = false;
   } catch (...) {
     t_message_lost = true;
@@ -769,7 +770,7 @@ int moorsim_dynamics_set_option(moorsim_system* system, const char* name, double
     const std::string_view option(need(name, "name"));
     need_finite(value, "value");
     moorsim::DynamicsOptions o = s.deck.dynamics;
-    o.set(option, value);
+    moorsim::set_moordyn_option(o, option, value);
     o.validate();  // InputError naming the violated constraint; the handle is unchanged
     s.deck.dynamics = o;
     s.model.reset();
@@ -783,31 +784,7 @@ int moorsim_dynamics_get_option(const moorsim_system* system, const char* name, 
     const auto& s = need_handle(system);
     const std::string_view option(need(name, "name"));
     need(value, "value");
-    const moorsim::DynamicsOptions& o = s.deck.dynamics;
-    const auto is = [option](std::string_view known) {
-      return std::ranges::equal(option, known, [](char a, char b) {
-        return std::tolower(static_cast<unsigned char>(a)) ==
-               std::tolower(static_cast<unsigned char>(b));
-      });
-    };
-    if (is("dtM")) {
-      *value = o.auto_time_step ? 0.0 : o.time_step;
-    } else if (is("TmaxIC")) {
-      *value = o.ic_max_time;
-    } else if (is("dtIC")) {
-      *value = o.ic_check_interval;
-    } else if (is("CdScaleIC")) {
-      *value = o.ic_drag_scale;
-    } else if (is("threshIC")) {
-      *value = o.ic_threshold;
-    } else if (is("dtOut")) {
-      *value = o.output_interval;
-    } else {
-      fail(MOORSIM_ERROR_INPUT,
-           fmt::format("unknown dynamics option '{}' (known: dtM, TmaxIC, dtIC, CdScaleIC, "
-                       "threshIC, dtOut)",
-                       option));
-    }
+    *value = moorsim::moordyn_option(s.deck.dynamics, option);
   });
 }
 

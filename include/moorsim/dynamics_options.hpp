@@ -91,12 +91,6 @@ struct DynamicsOptions {
     if (!auto_time_step) time_step = dtm;
   }
 
-  /// Sets one option by its MoorDyn name, case-insensitive: "dtM" (set_mooring_step), "TmaxIC",
-  /// "dtIC", "CdScaleIC" or "threshIC". Throws InputError for another name; the value is checked by
-  /// validate(). What the C API's moorsim_dynamics_set_option and Python's System.with_dynamics
-  /// call.
-  void set(std::string_view moordyn_name, double value);
-
   /// Throws InputError naming the violated constraint.
   void validate() const;
 };

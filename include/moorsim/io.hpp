@@ -71,6 +71,19 @@ Deck read_moordyn_deck(const std::string& path, const ReadOptions& options = {})
 Deck parse_moordyn_deck(std::string_view text, const std::string& name,
                         const ReadOptions& options = {});
 
+/// The dynamics settings by their MoorDyn OPTIONS names, ASCII case-insensitive: dtM
+/// (DynamicsOptions::set_mooring_step: 0 asks for automatic steps), TmaxIC (ic_max_time), dtIC
+/// (ic_check_interval), CdScaleIC (ic_drag_scale), threshIC (ic_threshold) and, to read only,
+/// dtOut (output_interval). What the C API's moorsim_dynamics_set_option / _get_option and
+/// Python's System.with_dynamics use. Throws InputError naming the known options for another
+/// name; a value set is checked by DynamicsOptions::validate(), not here.
+void set_moordyn_option(DynamicsOptions& options, std::string_view name, double value);
+double moordyn_option(const DynamicsOptions& options, std::string_view name);
+/// `text` with the dynamics settings' names (DynamicsOptions::time_step, ...), which the library's
+/// messages use, replaced by the MoorDyn options that set them in a deck (dtM, ...): what the
+/// front ends that read decks (the CLI, the C API, Python, the drop-in) show their users.
+std::string with_moordyn_names(std::string text);
+
 /// Reads a gridded seabed in MoorDyn's SeafloorFile layout (see src/io/bathymetry.cpp); InputError
 /// at file:line.
 std::shared_ptr<const SeabedGrid> read_seabed_grid(const std::string& path);

@@ -1203,7 +1203,7 @@ void DynamicModel::check_finite(const DynamicState& s) const {
     const double dt_stable = stable_step_estimate(&term);
     throw SolverError(fmt::format(
         "the state became {} at {} at t = {:.6g} s; the mooring step {:.6g} s exceeds the "
-        "largest stable step {:.3g} s (limited by {}): reduce dtM",
+        "largest stable step {:.3g} s (limited by {}): reduce DynamicsOptions::time_step",
         std::isfinite(s.x[k]) ? "unbounded" : "non-finite", where, s.time, mooring_step_, dt_stable,
         term));
   }
@@ -1354,11 +1354,12 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling)
     }
   }
   if (!sum.converged()) sum.status = SolverStatus::MaxIterations;
-  sum.message =
-      sum.converged()
-          ? fmt::format("relaxed in {:.4g} s", sum.simulated_time)
-          : fmt::format("relaxation stopped at TmaxIC = {:.4g} s before settling to threshIC",
-                        options_.ic_max_time);
+  sum.message = sum.converged()
+                    ? fmt::format("relaxed in {:.4g} s", sum.simulated_time)
+                    : fmt::format(
+                          "relaxation stopped at DynamicsOptions::ic_max_time = {:.4g} s before "
+                          "settling to DynamicsOptions::ic_threshold",
+                          options_.ic_max_time);
   // Start the simulation at rest at t = 0.
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     const LineData& d = lines_[l];

@@ -69,7 +69,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   if (rigid_) {
     throw InputError(
         "the lumped-mass static solve with bodies or rods is not supported yet (give "
-        "TmaxIC 0 to start from the deck's poses)");
+        "DynamicsOptions::ic_max_time 0 to start from the deck's poses)");
   }
   opt.validate();
   LumpedMassStaticsSummary sum;

@@ -629,7 +629,7 @@ TEST(LumpedMass, BadOptionsNameTheSetting) {
   o.rho_infinity = 0.5;
   o.ic_threshold = 0.0;
   EXPECT_EQ(testing::input_error_message([&] { const DynamicModel model(s, o); }),
-            "DynamicsOptions::ic_threshold (threshIC) must be positive and finite, got 0");
+            "DynamicsOptions::ic_threshold must be positive and finite, got 0");
   const DynamicModel model(s, options(1e-3, TimeScheme::RK2));
   DynamicState st = model.make_state(model.vessel_kinematics(Pose{}));
   LumpedMassStaticsOptions lo;

@@ -8,30 +8,6 @@
 
 namespace moorsim {
 
-void DynamicsOptions::set(std::string_view moordyn_name, double value) {
-  const auto is = [moordyn_name](std::string_view name) {
-    return std::ranges::equal(moordyn_name, name, [](char a, char b) {
-      return std::tolower(static_cast<unsigned char>(a)) ==
-             std::tolower(static_cast<unsigned char>(b));
-    });
-  };
-  if (is("dtM")) {
-    set_mooring_step(value);
-  } else if (is("TmaxIC")) {
-    ic_max_time = value;
-  } else if (is("dtIC")) {
-    ic_check_interval = value;
-  } else if (is("CdScaleIC")) {
-    ic_drag_scale = value;
-  } else if (is("threshIC")) {
-    ic_threshold = value;
-  } else {
-    throw InputError(
-        fmt::format("unknown dynamics option '{}' (known: dtM, TmaxIC, dtIC, CdScaleIC, threshIC)",
-                    moordyn_name));
-  }
-}
-
 void DynamicsOptions::validate() const {
   const auto positive = [](const char* name, double v) {
     if (!(v > 0.0) || !std::isfinite(v)) {
@@ -44,12 +20,12 @@ void DynamicsOptions::validate() const {
     }
   };
   // Each message names the setting; the deck readers add MoorDyn's name (dtM, TmaxIC, ...).
-  positive("DynamicsOptions::time_step (dtM)", time_step);
-  positive("DynamicsOptions::ic_check_interval (dtIC)", ic_check_interval);
-  non_negative("DynamicsOptions::ic_max_time (TmaxIC)", ic_max_time);
-  positive("DynamicsOptions::ic_drag_scale (CdScaleIC)", ic_drag_scale);
-  positive("DynamicsOptions::ic_threshold (threshIC)", ic_threshold);
-  non_negative("DynamicsOptions::output_interval (dtOut)", output_interval);
+  positive("DynamicsOptions::time_step", time_step);
+  positive("DynamicsOptions::ic_check_interval", ic_check_interval);
+  non_negative("DynamicsOptions::ic_max_time", ic_max_time);
+  positive("DynamicsOptions::ic_drag_scale", ic_drag_scale);
+  positive("DynamicsOptions::ic_threshold", ic_threshold);
+  non_negative("DynamicsOptions::output_interval", output_interval);
   if (!(auto_step_safety > 0.0 && auto_step_safety <= 1.0)) {
     throw InputError(fmt::format("DynamicsOptions::auto_step_safety must be in (0, 1], got {}",
                                  auto_step_safety));

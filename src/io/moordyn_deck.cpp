@@ -2154,6 +2154,79 @@ void apply_water_kin(const std::string& value, const SourceLocation& where,
 
 }  // namespace
 
+namespace {
+
+// The dynamics settings a front end may set by their MoorDyn names (set_moordyn_option), with the
+// setting each stands for in the library's messages (with_moordyn_names).
+struct MoorDynSetting {
+  std::string_view name;     // MoorDyn's spelling
+  std::string_view setting;  // the library's name in its messages
+  bool settable;             // dtOut is read only: the output interval belongs to the run
+};
+constexpr MoorDynSetting kMoorDynSettings[] = {
+    {"dtM", "DynamicsOptions::time_step", true},
+    {"TmaxIC", "DynamicsOptions::ic_max_time", true},
+    {"dtIC", "DynamicsOptions::ic_check_interval", true},
+    {"CdScaleIC", "DynamicsOptions::ic_drag_scale", true},
+    {"threshIC", "DynamicsOptions::ic_threshold", true},
+    {"dtOut", "DynamicsOptions::output_interval", false},
+};
+
+std::string moordyn_setting_names(bool settable_only) {
+  std::string names;
+  for (const MoorDynSetting& m : kMoorDynSettings) {
+    if (settable_only && !m.settable) continue;
+    names += names.empty() ? "" : ", ";
+    names += m.name;
+  }
+  return names;
+}
+
+const MoorDynSetting& moordyn_setting(std::string_view name, bool to_set) {
+  for (const MoorDynSetting& m : kMoorDynSettings) {
+    if (iequals(name, m.name) && (m.settable || !to_set)) return m;
+  }
+  throw InputError(
+      fmt::format("unknown dynamics option '{}' (known: {})", name, moordyn_setting_names(to_set)));
+}
+
+}  // namespace
+
+void set_moordyn_option(DynamicsOptions& options, std::string_view name, double value) {
+  const std::string_view setting = moordyn_setting(name, true).setting;
+  if (setting == "DynamicsOptions::time_step") {
+    options.set_mooring_step(value);
+  } else if (setting == "DynamicsOptions::ic_max_time") {
+    options.ic_max_time = value;
+  } else if (setting == "DynamicsOptions::ic_check_interval") {
+    options.ic_check_interval = value;
+  } else if (setting == "DynamicsOptions::ic_drag_scale") {
+    options.ic_drag_scale = value;
+  } else {
+    options.ic_threshold = value;
+  }
+}
+
+double moordyn_option(const DynamicsOptions& o, std::string_view name) {
+  const std::string_view setting = moordyn_setting(name, false).setting;
+  if (setting == "DynamicsOptions::time_step") return o.auto_time_step ? 0.0 : o.time_step;
+  if (setting == "DynamicsOptions::ic_max_time") return o.ic_max_time;
+  if (setting == "DynamicsOptions::ic_check_interval") return o.ic_check_interval;
+  if (setting == "DynamicsOptions::ic_drag_scale") return o.ic_drag_scale;
+  if (setting == "DynamicsOptions::ic_threshold") return o.ic_threshold;
+  return o.output_interval;
+}
+
+std::string with_moordyn_names(std::string text) {
+  for (const MoorDynSetting& m : kMoorDynSettings) {
+    for (std::size_t at = text.find(m.setting); at != std::string::npos;
+         at = text.find(m.setting, at + m.name.size())) {
+      text.replace(at, m.setting.size(), m.name);
+    }
+  }
+  return text;
+}
+
 Deck parse_moordyn_deck(std::string_view text, const std::string& name,
                         const ReadOptions& options) {
   Deck deck;

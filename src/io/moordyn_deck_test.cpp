@@ -1021,7 +1021,7 @@ const Malformed kMalformed[] = {
     {"option_without_name.dat", 17,
      R"(^expected an option row 'value name \[comment\]', found only '0\.002'$)"},
     {"option_out_of_range.dat", 17,
-     R"(^option 'dtM': DynamicsOptions::time_step \(dtM\) must be positive and finite, got -0\.002$)"},
+     R"(^option 'dtM': DynamicsOptions::time_step must be positive and finite, got -0\.002$)"},
     {"rods_section.dat", 19,
      R"(^rod 1: unknown rod type 'Can' \(the rod types section defines none\)$)"},
     {"unknown_section.dat", 19,
@@ -1195,6 +1195,59 @@ TEST(MoorDynDeck, MalformedDecksFailAtTheRightLine) {
     EXPECT_NE(readme.find("| `" + file + "` |"), std::string::npos)
         << file << " is not in README.md";
   }
+}
+
+TEST(MoorDynOptions, SetAndReadTheDynamicsSettingsByMoorDynsNames) {
+  DynamicsOptions o;
+  set_moordyn_option(o, "dtm", 0.0005);  // case-insensitive
+  set_moordyn_option(o, "TmaxIC", 12.0);
+  set_moordyn_option(o, "DTIC", 0.5);
+  set_moordyn_option(o, "CdScaleIC", 4.0);
+  set_moordyn_option(o, "threshIC", 0.002);
+  EXPECT_EQ(o.time_step, 0.0005);
+  EXPECT_FALSE(o.auto_time_step);
+  EXPECT_EQ(o.ic_max_time, 12.0);
+  EXPECT_EQ(o.ic_check_interval, 0.5);
+  EXPECT_EQ(o.ic_drag_scale, 4.0);
+  EXPECT_EQ(o.ic_threshold, 0.002);
+  for (const auto& [name, value] :
+       {std::pair{"dtM", 0.0005}, std::pair{"TmaxIC", 12.0}, std::pair{"dtIC", 0.5},
+        std::pair{"CdScaleIC", 4.0}, std::pair{"threshIC", 0.002}}) {
+    EXPECT_EQ(moordyn_option(o, name), value) << name;
+  }
+  EXPECT_EQ(moordyn_option(o, "dtOut"), o.output_interval);
+  set_moordyn_option(o, "dtM", 0.0);  // automatic steps
+  EXPECT_TRUE(o.auto_time_step);
+  EXPECT_EQ(moordyn_option(o, "dtM"), 0.0);
+  // dtOut is read only; other names are refused with the known ones.
+  try {
+    set_moordyn_option(o, "dtOut", 1.0);
+    FAIL() << "dtOut was set";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "unknown dynamics option 'dtOut' (known: dtM, TmaxIC, dtIC, CdScaleIC, threshIC)");
+  }
+  EXPECT_THROW(moordyn_option(o, "dtX"), InputError);
+}
+
+TEST(MoorDynOptions, LibraryMessagesNameTheSettingAndFrontEndsTheOption) {
+  // The engine's messages name DynamicsOptions' members; with_moordyn_names gives a deck's user the
+  // OPTIONS names that set them.
+  DynamicsOptions o;
+  o.ic_threshold = 0.0;
+  try {
+    o.validate();
+    FAIL() << "ic_threshold 0 validated";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what, "DynamicsOptions::ic_threshold must be positive and finite, got 0");
+    EXPECT_EQ(with_moordyn_names(what), "threshIC must be positive and finite, got 0");
+  }
+  EXPECT_EQ(
+      with_moordyn_names("reduce DynamicsOptions::time_step; DynamicsOptions::ic_max_time = 5 "
+                         "s, DynamicsOptions::time_step again"),
+      "reduce dtM; TmaxIC = 5 s, dtM again");
+  EXPECT_EQ(with_moordyn_names("SimulateSettings::tmax"), "SimulateSettings::tmax");
 }
 
 TEST(ClosestName, NearMissesOnly) {

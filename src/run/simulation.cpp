@@ -380,7 +380,7 @@ void apply_overrides(Deck& deck, const RunSettings& settings) {
   DynamicsOptions& o = deck.dynamics;
   if (settings.mooring_step) o.set_mooring_step(*settings.mooring_step);
   if (settings.relaxation_time) o.ic_max_time = *settings.relaxation_time;
-  o.validate();  // InputError naming dtM or TmaxIC
+  o.validate();  // InputError naming DynamicsOptions::time_step or ::ic_max_time
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <exception>
 #include <numbers>
 
+#include "moorsim/io.hpp"
 #include "moorsim/module.hpp"
 
 namespace moorsim::python {
@@ -228,7 +229,7 @@ std::vector<Eigen::Vector3d> coupled_positions(const System& system, const Vecto
 namespace {
 
 // Raises moorsim.errors.<name>(message, ...) as the current Python exception.
-void raise_python(const char* name, const char* message, const InputError* input) {
+void raise_python(const char* name, const std::string& message, const InputError* input) {
   py::object cls = py::module_::import("moorsim.errors").attr(name);
   py::object exc;
   if (input != nullptr) {
@@ -237,7 +238,7 @@ void raise_python(const char* name, const char* message, const InputError* input
         message,
         py::arg("file") = at.file.empty() ? py::object(py::none()) : py::object(py::str(at.file)),
         py::arg("line") = at.line > 0 ? py::object(py::int_(at.line)) : py::object(py::none()),
-        py::arg("detail") = input->message());
+        py::arg("detail") = with_moordyn_names(input->message()));
   } else {
     exc = cls(message);
   }
@@ -253,11 +254,11 @@ void bind_errors(py::module_&) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      raise_python("InputError", e.what(), &e);
+      raise_python("InputError", with_moordyn_names(e.what()), &e);
     } catch (const SolverError& e) {
-      raise_python("SolverError", e.what(), nullptr);
+      raise_python("SolverError", with_moordyn_names(e.what()), nullptr);
     } catch (const Error& e) {
-      raise_python("Error", e.what(), nullptr);
+      raise_python("Error", with_moordyn_names(e.what()), nullptr);
     }
   });
 }

@@ -468,7 +468,7 @@ Raises:
             for (const auto& [name, value] :
                  {std::pair{"dtM", dt_m}, std::pair{"TmaxIC", tmax_ic}, std::pair{"dtIC", dt_ic},
                   std::pair{"CdScaleIC", cd_scale_ic}, std::pair{"threshIC", thresh_ic}}) {
-              if (value) o.set(name, *value);
+              if (value) set_moordyn_option(o, name, *value);
             }
             o.validate();
             return data;
