@@ -656,8 +656,10 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
   const double rho = env.water_density, g = env.gravity, seabed_z = -env.depth;
   const bool sloped = !env.seabed_is_flat();
   const bool has_friction = env.friction_transverse > 0.0 || env.friction_axial > 0.0;
-  const auto friction_force = [&](const Vec3& r, const Vec3& v, const Vec3& q, const Vec3& anchor,
-                                  double nf, double k, double c, const Vec3& n) {
+  // By value: the force loop's vectors, copied here only when there is friction, then need not
+  // live in memory for the call.
+  const auto friction_force = [&](const Vec3 r, const Vec3 v, const Vec3 q, const Vec3& anchor,
+                                  double nf, double k, double c, const Vec3 n) {
     return friction_force_impl(env, r, v, q, anchor, nf, k, c, n);
   };
   const Vec3 normal = env.seabed_normal();
@@ -828,15 +830,10 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
     // Fluid inertia per node of full share (W11): rho V ((1 + Ca) a_n + (1 + CaAx) a_t).
     const double inertia_n_full = rho * volume_full * (1.0 + d.added_mass_normal);
     const double inertia_t_full = rho * volume_full * (1.0 + d.added_mass_axial);
-    // Loads shared by every node: weight, drag on the relative velocity, seabed contact. With
-    // `viv` std::true_type it returns the relative flow across the node and its speed (what the
-    // VIV lift needs); otherwise nothing, so that a plain line's code is as before the lift.
-    struct CrossFlow {
-      Vec3 un;
-      double speed;
-    };
+    // Loads shared by every node: weight, drag on the relative velocity, seabed contact. Returns
+    // the relative flow across the node (u_n, which the VIV lift takes; unused otherwise).
     const auto node_loads = [&](std::size_t k, const Vec3& q, double scale, double sub, Vec3& fi,
-                                auto wavy, auto viv) MOORSIM_ALWAYS_INLINE {
+                                auto wavy) MOORSIM_ALWAYS_INLINE {
       fi.z() -= (weight_full + (1.0 - sub) * buoyancy_full) * scale;
       const Vec3& rk = rp[k];
       const Vec3& vk = vp[k];
@@ -852,8 +849,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
       const double uq = u.dot(q);
       const Vec3 ut = uq * q;
       const Vec3 un = u - ut;
-      const double un_norm = un.norm();
-      fi += (drag_n_full * scale * sub * un_norm) * un +
+      fi += (drag_n_full * scale * sub * un.norm()) * un +
             (drag_t_full * scale * sub * std::abs(uq)) * ut;
       double normal_force = 0.0;
       Vec3 local_normal = normal;
@@ -876,19 +872,25 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
         fi += friction_force(rk, vk, q, state.friction_anchors[l][k], normal_force,
                              contact_k_full * scale, contact_c_full * scale, local_normal);
       }
-      if constexpr (decltype(viv)::value) return CrossFlow{un, un_norm};
+      return un;
     };
     // Interior nodes, compiled three times: for a line wholly under still water (the common case,
     // every submergence factor the constant 1), for one that reaches the still surface and for one
-    // in waves; each with and without the VIV lift (viv.hpp), so that a plain line pays nothing.
+    // in waves; each for a plain line and for one with the VIV lift (viv.hpp; dynamic relaxation
+    // holds the lift and its phases).
     Vec3* const ap = a.data();
     const Vec3* const extp = ext != nullptr ? ext->data() : nullptr;
-    const bool lift_on = !space.viv_off;  // dynamic relaxation holds the lift and its phases
-    const detail::VivLine viv_line{d.viv_lift_full, d.viv_rate_center, d.viv_rate_range};
-    // The lift phases and their rates by interior node i (VIV lines only).
-    const double* const phase_p = d.viv_offset >= 0 ? xp + d.viv_offset - 1 : nullptr;
-    double* const phase_rate_p = d.viv_offset >= 0 ? dx + d.viv_offset - 1 : nullptr;
     const auto interior_nodes = [&](auto under_water, auto wavy, auto viv) MOORSIM_ALWAYS_INLINE {
+      // VIV lines: the lift phases and their rates by interior node i, the line's constants.
+      [[maybe_unused]] const double* phase_p = nullptr;
+      [[maybe_unused]] double* phase_rate_p = nullptr;
+      [[maybe_unused]] detail::VivLine viv_line;
+      [[maybe_unused]] const bool lift_on = !space.viv_off;
+      if constexpr (decltype(viv)::value) {
+        phase_p = xp + d.viv_offset - 1;
+        phase_rate_p = dx + d.viv_offset - 1;
+        viv_line = {d.viv_lift_full, d.viv_rate_center, d.viv_rate_range};
+      }
       for (int i = 1; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         Vec3 q = rp[k + 1] - rp[k - 1];
@@ -897,17 +899,12 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
         Vec3& fi = fp[k];
         double sub = 1.0;
         if constexpr (!decltype(under_water)::value) sub = submerged(k, wavy);
-        [[maybe_unused]] CrossFlow flow;
-        if constexpr (decltype(viv)::value) {
-          flow = node_loads(k, q, 1.0, sub, fi, wavy, viv);
-        } else {
-          node_loads(k, q, 1.0, sub, fi, wavy, viv);
-        }
+        [[maybe_unused]] const Vec3 un = node_loads(k, q, 1.0, sub, fi, wavy);
         if (extp != nullptr) fi += extp[k];
         [[maybe_unused]] detail::VivLift lift;
         if constexpr (decltype(viv)::value) {
           if (lift_on) {
-            lift = detail::viv_lift(viv_line, q, flow.un, flow.speed, phase_p[i], sub);
+            lift = detail::viv_lift(viv_line, q, un, un.norm(), phase_p[i], sub);
             fi += lift.force;
           }
         }
@@ -949,10 +946,10 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
       double sub;
       if (fluid_u != nullptr) {
         sub = submerged(k, std::true_type{});
-        node_loads(k, q, 0.5, sub, f[k], std::true_type{}, std::false_type{});
+        node_loads(k, q, 0.5, sub, f[k], std::true_type{});
       } else {
         sub = submerged(k, std::false_type{});
-        node_loads(k, q, 0.5, sub, f[k], std::false_type{}, std::false_type{});
+        node_loads(k, q, 0.5, sub, f[k], std::false_type{});
       }
       if (ext != nullptr) f[k] += (*ext)[k];
       const std::size_t pi = i == 0 ? ia : ib;
