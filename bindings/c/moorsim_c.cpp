@@ -1183,6 +1183,16 @@ int moorsim_dynamics_body_load(const moorsim_system* system, int body, double lo
   });
 }
 
+int moorsim_dynamics_body_mass(const moorsim_system* system, int body, double mass[36]) {
+  return guarded(__func__, [&] {
+    const auto& s = need_dynamics(need_handle(system));
+    need(mass, "mass");
+    write_matrix6(
+        s.other.work.results().bodies[need_index(body, s.deck.system.bodies.size(), "body")].mass,
+        mass);
+  });
+}
+
 int moorsim_dynamics_rod_node_position(const moorsim_system* system, int rod, int node,
                                        double position[3]) {
   return guarded(__func__, [&] {

@@ -107,7 +107,9 @@ contains
     if (MD_GetBodyVel(body, v3) /= MD_SUCCESS .or. differ(v3, rd6(1:3))) error stop "MD_GetBodyVel"
     if (MD_GetBodyAngVel(body, v3) /= MD_SUCCESS .or. differ(v3, rd6(4:6))) error stop "ang. vel."
     if (MD_GetBodyForce(body, f6) /= MD_SUCCESS) error stop "MD_GetBodyForce"
-    if (MD_GetBodyM(body, m) /= MD_NON_IMPLEMENTED) error stop "MD_GetBodyM: not in moorsim"
+    ! The mass matrix about the reference point: at least the body's own 1e6 kg, symmetric.
+    if (MD_GetBodyM(body, m) /= MD_SUCCESS .or. m(1, 1) < 1e6_c_double) error stop "MD_GetBodyM"
+    if (maxval(abs(m - transpose(m))) > 1e-9_c_double * maxval(abs(m))) error stop "M symmetric"
     if (MD_GetRodNodePos(rod, 0, a) /= MD_SUCCESS) error stop "MD_GetRodNodePos"
     if (MD_GetRodNodePos(rod, 3, b) /= MD_SUCCESS) error stop "MD_GetRodNodePos"
     ! Rigid: 13 m from end A to end B, to rounding.

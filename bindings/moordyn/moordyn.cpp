@@ -5,11 +5,11 @@
 //
 // Coupled degrees of freedom in MoorDyn's order: the coupled bodies (6 each, 3 for a pinned one),
 // then the coupled rods (6 each, 3 for a pinned one), then the coupled points (3 each), each group
-// in deck order (System::layout). moorsim's dynamics takes the coupled points only (issue 18 adds
-// bodies and rods): MoorDyn_Init refuses a deck with coupled bodies or rods with
-// MOORDYN_NON_IMPLEMENTED. The body and rod parts of x, xd and f are laid out already and
-// coupled_forces() writes the loads on them, so that wiring their motion means handing those parts
-// of x and xd to moorsim in start() and MoorDyn_Step and lifting the refusal in init().
+// in deck order (System::layout). A body's or rod's 6 are x, y, z (its reference point, a rod's end
+// A) and MoorDyn's angles a, b, c of R = Rx(a) Ry(b) Rz(c) (a body's body-to-world rotation, a
+// rod's turn from its deck direction); their rates in xd are the velocity and the angular velocity.
+// set_rigid() hands them to moorsim_dynamics_set_body_motion (the k-th body or rod of the layout
+// is moorsim's coupled object k), coupled_forces() writes moorsim_dynamics_body_loads back.
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -65,7 +65,8 @@ struct moorsim_moordyn_system {
   std::vector<Coupled> layout;
   std::size_t dofs = 0;               // MoorDyn_NCoupledDOF
   std::size_t point_dofs = 0;         // where the coupled points begin in x, xd and f
-  std::string coupled_rigid;          // the first coupled body or rod ("" for none), for messages
+  std::size_t rigid = 0;              // the coupled bodies and rods (the layout's first entries)
+  std::vector<double> rigid_loads;    // moorsim_dynamics_body_loads: 6 per coupled body or rod
   int verbosity = MOORDYN_NO_OUTPUT;  // terminal level
   int log_level = MOORDYN_NO_OUTPUT;  // log file level
   std::ofstream log;
@@ -147,19 +148,25 @@ int null_argument(System* s, std::string_view function, std::string_view name) {
 // moorsim's waves are the deck's sea state, computed at the nodes inside the force evaluation: no
 // caller gives them.
 constexpr std::string_view kExternalWaves =
-    "external wave kinematics (moorsim computes the deck's sea state, the WAVES row, itself)";
+    "external wave kinematics: moorsim computes the deck's sea state (its WAVES settings) at the "
+    "nodes inside its force evaluation and takes no node velocities and accelerations from the "
+    "caller; loads computed by another code can be given per node with "
+    "moorsim_dynamics_set_node_loads on moorsim_moordyn_handle(system)";
 
 int not_available(System* s, std::string_view function, std::string_view feature) {
   return failure(s, MOORDYN_NON_IMPLEMENTED, function,
                  std::string("not available in moorsim: ") + std::string(feature));
 }
 
-// moorsim_dynamics_init at t = 0 with the coupled points at x moving at xd, with MoorDyn's
+int set_rigid(System* s, const double* x, const double* xd, double dt, std::string_view function);
+
+// moorsim_dynamics_init at t = 0 with the coupled objects at x moving at xd, with MoorDyn's
 // coupling step for the initial condition: dtM (dtIC when dtM is automatic).
 int start(System* s, const double* x, const double* xd, std::string_view function) {
   double dtm = 0.0;
   moorsim_dynamics_get_option(s->ms, "dtM", &dtm);
   if (!(dtm > 0.0)) moorsim_dynamics_get_option(s->ms, "dtIC", &dtm);
+  if (const int code = set_rigid(s, x, xd, 0.0, function); code != MOORDYN_SUCCESS) return code;
   const bool coupled = !s->coupled.empty();
   const int status = moorsim_dynamics_init(s->ms, 0.0, dtm, coupled ? x + s->point_dofs : nullptr,
                                            coupled ? xd + s->point_dofs : nullptr);
@@ -201,6 +208,98 @@ void put_number(std::vector<char>& line, double v) {
   std::array<char, 32> buffer{};
   const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
   line.insert(line.end(), buffer.data(), r.ptr);
+}
+
+// A VTK XML PolyData file (.vtp, ASCII, the layout of moorsim's own snapshots) of one point or
+// one body, which moorsim's line writer (moorsim_dynamics_save_vtk) does not draw: `points` (m,
+// world frame) as one vertex (one point) or as the 2-point lines from the first to each other (a
+// body's axes), each point with its vector of `vectors` (point data `vector_name`) and, for lines,
+// the cell data "axis" (0 x, 1 y, 2 z) and the object's deck identifier "line_id" as the line
+// snapshots have it. False when the file cannot be written.
+bool write_object_vtp(const char* path, const std::vector<std::array<double, 3>>& points,
+                      std::string_view vector_name,
+                      const std::vector<std::array<double, 3>>& vectors, int id) {
+  const bool vertex = points.size() == 1;
+  const std::size_t cells = vertex ? 1 : points.size() - 1;
+  std::vector<char> b;
+  const auto text = [&b](std::string_view t) { b.insert(b.end(), t.begin(), t.end()); };
+  const auto row = [&](const std::array<double, 3>& v) {
+    text("          ");
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (k > 0) text(" ");
+      put_number(b, v[k]);
+    }
+    text("\n");
+  };
+  const auto integers = [&](std::string_view head, std::size_t n, auto value) {
+    text(head);
+    text("         ");
+    for (std::size_t i = 0; i < n; ++i) {
+      text(" ");
+      put_number(b, value(i));
+    }
+    text("\n        </DataArray>\n");
+  };
+  text(
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <PolyData>\n    <Piece NumberOfPoints=\"");
+  put_number(b, static_cast<double>(points.size()));
+  text(vertex ? "\" NumberOfVerts=\"1\" NumberOfLines=\"0\""
+              : "\" NumberOfVerts=\"0\" NumberOfLines=\"");
+  if (!vertex) {
+    put_number(b, static_cast<double>(cells));
+    text("\"");
+  }
+  text(" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n      <PointData Vectors=\"");
+  text(vector_name);
+  text("\">\n        <DataArray type=\"Float64\" Name=\"");
+  text(vector_name);
+  text("\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (const auto& v : vectors)
+    row(v);
+  text("        </DataArray>\n      </PointData>\n      <CellData Scalars=\"line_id\">\n");
+  integers("        <DataArray type=\"Int32\" Name=\"line_id\" format=\"ascii\">\n", cells,
+           [id](std::size_t) { return static_cast<double>(id); });
+  if (!vertex) {
+    integers("        <DataArray type=\"Int32\" Name=\"axis\" format=\"ascii\">\n", cells,
+             [](std::size_t i) { return static_cast<double>(i); });
+  }
+  text(
+      "      </CellData>\n      <Points>\n"
+      "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (const auto& p : points)
+    row(p);
+  text("        </DataArray>\n      </Points>\n");
+  text(vertex ? "      <Verts>\n" : "      <Lines>\n");
+  integers("        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n",
+           vertex ? 1 : 2 * cells,
+           [](std::size_t i) { return i % 2 == 0 ? 0.0 : static_cast<double>((i + 1) / 2); });
+  integers("        <DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n", cells,
+           [vertex](std::size_t i) { return vertex ? 1.0 : 2.0 * static_cast<double>(i + 1); });
+  text(vertex ? "      </Verts>\n" : "      </Lines>\n");
+  text("    </Piece>\n  </PolyData>\n</VTKFile>\n");
+  std::FILE* f = std::fopen(path, "w");
+  if (f == nullptr) return false;
+  const bool written = std::fwrite(b.data(), 1, b.size(), f) == b.size();
+  return std::fclose(f) == 0 && written;
+}
+
+// write_object_vtp with MoorDyn's codes.
+int write_object_vtk(System* s, const char* filename, std::string_view function,
+                     const std::vector<std::array<double, 3>>& points, std::string_view name,
+                     const std::vector<std::array<double, 3>>& vectors, int id) {
+  bool written = false;
+  try {
+    written = write_object_vtp(filename, points, name, vectors, id);
+  } catch (...) {
+    return failure(s, MOORDYN_MEM_ERROR, function, "out of memory");
+  }
+  if (!written) {
+    return failure(s, MOORDYN_INVALID_OUTPUT_FILE, function,
+                   std::string("cannot write '") + filename + "'");
+  }
+  return success();
 }
 
 // Opens the output file and writes its two header lines (names, units), tab-separated.
@@ -250,48 +349,91 @@ void write_row(System* s, double t, bool force) {
 // -------------------------------------------------------------------
 
 // The coupled objects in MoorDyn's order: bodies, rods, points (see the top of this file).
+// The order of moorsim's coupled objects (moorsim_system_coupled_body) too.
 void make_layout(System& s) {
   s.layout.clear();
-  const auto add = [&](char kind, int index, int dofs, const char* name, int id) {
-    s.layout.push_back({kind, index, dofs});
-    if (kind != 'p' && s.coupled_rigid.empty())
-      s.coupled_rigid = std::string(name) + " " + std::to_string(id);
-  };
   for (std::size_t b = 0; b < s.bodies.size(); ++b) {
-    int kind = 0, id = 0;
+    int kind = 0;
     moorsim_system_body_kind(s.ms, static_cast<int>(b), &kind);
-    moorsim_system_body_id(s.ms, static_cast<int>(b), &id);
     if (kind == MOORSIM_BODY_COUPLED || kind == MOORSIM_BODY_PINNED)
-      add('b', static_cast<int>(b), kind == MOORSIM_BODY_COUPLED ? 6 : 3, "body", id);
+      s.layout.push_back({'b', static_cast<int>(b), kind == MOORSIM_BODY_COUPLED ? 6 : 3});
   }
   for (std::size_t r = 0; r < s.rods.size(); ++r) {
-    int kind = 0, id = 0;
+    int kind = 0;
     moorsim_system_rod_kind(s.ms, static_cast<int>(r), &kind);
-    moorsim_system_rod_id(s.ms, static_cast<int>(r), &id);
     if (kind == MOORSIM_ROD_COUPLED || kind == MOORSIM_ROD_COUPLED_PINNED)
-      add('r', static_cast<int>(r), kind == MOORSIM_ROD_COUPLED ? 6 : 3, "rod", id);
+      s.layout.push_back({'r', static_cast<int>(r), kind == MOORSIM_ROD_COUPLED ? 6 : 3});
   }
+  s.rigid = s.layout.size();
+  s.rigid_loads.assign(6 * s.rigid, 0.0);
   s.point_dofs = 0;
   for (const auto& c : s.layout)
     s.point_dofs += static_cast<std::size_t>(c.dofs);
   for (const int point : s.coupled)
-    add('p', point, 3, "point", 0);
+    s.layout.push_back({'p', point, 3});
   s.dofs = s.point_dofs + 3 * s.coupled.size();
+}
+
+// MoorDyn's rotation of angles a, b, c (rad): R = Rx(a) Ry(b) Rz(c), row by row (the inverse of
+// xyz_angles).
+void xyz_rotation(const double* angles, double* r) {
+  const double ca = std::cos(angles[0]), sa = std::sin(angles[0]);
+  const double cb = std::cos(angles[1]), sb = std::sin(angles[1]);
+  const double cc = std::cos(angles[2]), sc = std::sin(angles[2]);
+  r[0] = cb * cc;
+  r[1] = -cb * sc;
+  r[2] = sb;
+  r[3] = ca * sc + sa * sb * cc;
+  r[4] = ca * cc - sa * sb * sc;
+  r[5] = -sa * cb;
+  r[6] = sa * sc - ca * sb * cc;
+  r[7] = sa * cc + ca * sb * sc;
+  r[8] = ca * cb;
+}
+
+// The coupled bodies' and rods' motion at dt after the time of x and xd, as MoorDyn extrapolates
+// it (x + xd dt, the angles too), for moorsim: their position, rotation (6 DOFs; a pinned object's
+// rotation is its own), velocity and angular velocity.
+int set_rigid(System* s, const double* x, const double* xd, double dt, std::string_view function) {
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < s->rigid; ++k) {
+    const auto& c = s->layout[k];
+    std::array<double, 3> position{}, velocity{}, angles{}, omega{};
+    std::array<double, 9> rotation{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      position[i] = x[at + i] + xd[at + i] * dt;
+      velocity[i] = xd[at + i];
+    }
+    const bool turns = c.dofs == 6;
+    if (turns) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        angles[i] = x[at + 3 + i] + xd[at + 3 + i] * dt;
+        omega[i] = xd[at + 3 + i];
+      }
+      xyz_rotation(angles.data(), rotation.data());
+    }
+    const int status = moorsim_dynamics_set_body_motion(
+        s->ms, static_cast<int>(k), position.data(), turns ? rotation.data() : nullptr,
+        velocity.data(), turns ? omega.data() : nullptr, nullptr);
+    if (status != MOORSIM_OK) return from_moorsim(s, status, function);
+    at += static_cast<std::size_t>(c.dofs);
+  }
+  return MOORDYN_SUCCESS;
 }
 
 // The forces on the coupled objects at the handle's time into f (optional): a body's or rod's load
 // (6, or the force alone for a pinned one), then the points'.
 int coupled_forces(System* s, double* f, std::string_view function) {
   if (s->dofs == 0 || f == nullptr) return success();
-  std::size_t at = 0;
-  for (const auto& c : s->layout) {
-    if (c.kind == 'p') break;
-    std::array<double, 6> load{};
-    const int status = c.kind == 'b' ? moorsim_dynamics_body_load(s->ms, c.index, load.data())
-                                     : moorsim_dynamics_rod_load(s->ms, c.index, load.data());
+  if (s->rigid > 0) {
+    const int status = moorsim_dynamics_body_loads(s->ms, s->rigid_loads.data());
     if (status != MOORSIM_OK) return from_moorsim(s, status, function);
-    std::copy_n(load.data(), c.dofs, f + at);
-    at += static_cast<std::size_t>(c.dofs);
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < s->rigid; ++k) {
+      const auto dofs = static_cast<std::size_t>(s->layout[k].dofs);
+      std::copy_n(s->rigid_loads.data() + 6 * k, dofs, f + at);
+      at += dofs;
+    }
   }
   if (s->coupled.empty()) return success();
   return from_moorsim(s, moorsim_dynamics_coupled_forces(s->ms, f + s->point_dofs), function);
@@ -301,12 +443,6 @@ int init(System* s, const double* x, const double* xd, bool ic, std::string_view
   const std::size_t n = s->dofs;
   if (n > 0 && x == nullptr) return null_argument(s, function, "x");
   if (n > 0 && xd == nullptr) return null_argument(s, function, "xd");
-  if (!s->coupled_rigid.empty()) {
-    return failure(s, MOORDYN_NON_IMPLEMENTED, function,
-                   "not available in moorsim: coupled and pinned (coupled translation) bodies and "
-                   "coupled rods (issue 18); " +
-                       s->coupled_rigid + " is one");
-  }
   s->x0.assign(x, x + (n > 0 ? n : 0));
   s->xd0.assign(xd, xd + (n > 0 ? n : 0));
   if (!ic) {
@@ -572,8 +708,27 @@ int MoorDyn_Step(MoorDyn system, const double* x, const double* xd, double* f, d
   if (n > 0 && xd == nullptr) return null_argument(system, __func__, "xd");
   if (const int code = ensure_dynamics(system, __func__); code != MOORDYN_SUCCESS) return code;
   if (*dt == 0.0) return coupled_forces(system, f, __func__);
-  // The points move from x at *t with the velocities xd: at *t + *dt they are at x + xd *dt.
+  // The coupled objects move from x at *t with the velocities xd: at *t + *dt they are at
+  // x + xd *dt.
   const std::size_t p = system->point_dofs, np = n - p;
+  if (system->rigid > 0) {
+    // A step refused for its time leaves the bodies' motion as it was: the time checked first, as
+    // moorsim_dynamics_step checks it.
+    double now = 0.0;
+    moorsim_dynamics_time(system->ms, &now);
+    if (!(std::abs(*t - now) <= 1e-6 * std::abs(*dt))) {
+      std::vector<char> text;
+      put_number(text, *t);
+      text.insert(text.end(), {' ', 's', ' ', '/', ' '});
+      put_number(text, now);
+      return failure(system, MOORDYN_INVALID_VALUE, __func__,
+                     "argument 't' is not the system's time (t / the system's time: " +
+                         std::string(text.begin(), text.end()) +
+                         " s; step from where the last step ended)");
+    }
+    if (const int code = set_rigid(system, x, xd, *dt, __func__); code != MOORDYN_SUCCESS)
+      return code;
+  }
   try {
     system->work.resize(np);
   } catch (...) {
@@ -1129,11 +1284,20 @@ int MoorDyn_GetPointAttached(MoorDynPoint point, unsigned int i, MoorDynLine* l,
   return success();
 }
 
+// The point as one vertex with its net force ("force", N), as MoorDyn draws a point.
 int MoorDyn_SavePointVTK(MoorDynPoint point, const char* filename) {
   MD_CHECK_OBJECT(point, "point");
-  MD_CHECK_ARG(point->system, filename);
-  return not_available(point->system, __func__,
-                       "VTK output of a point (MoorDyn_SaveVTK writes the lines)");
+  System* s = point->system;
+  MD_CHECK_ARG(s, filename);
+  if (const int code = ensure_dynamics(s, __func__); code != MOORDYN_SUCCESS) return code;
+  std::vector<std::array<double, 3>> at(1), force(1);
+  int id = 0;
+  int status = moorsim_dynamics_point_position(s->ms, point->index, at[0].data());
+  if (status == MOORSIM_OK)
+    status = moorsim_dynamics_point_force(s->ms, point->index, force[0].data());
+  if (status == MOORSIM_OK) status = moorsim_system_point_id(s->ms, point->index, &id);
+  if (status != MOORSIM_OK) return from_moorsim(s, status, __func__);
+  return write_object_vtk(s, filename, __func__, at, "force", force, id);
 }
 
 // ---- Rods
@@ -1286,15 +1450,35 @@ int MoorDyn_GetBodyForce(MoorDynBody b, double f[6]) {
 
 int MoorDyn_GetBodyM(MoorDynBody b, double m[6][6]) {
   MD_CHECK_OBJECT(b, "body");
-  MD_CHECK_ARG(b->system, m);
-  return not_available(b->system, __func__, "the mass matrix of a body");
+  System* s = b->system;
+  MD_CHECK_ARG(s, m);
+  if (const int code = ensure_dynamics(s, __func__); code != MOORDYN_SUCCESS) return code;
+  return from_moorsim(s, moorsim_dynamics_body_mass(s->ms, b->index, &m[0][0]), __func__);
 }
 
+// The body as MoorDyn's default shape: its three unit axes (body frame x, y, z turned into the
+// world) from the reference point, with the body's velocity at each point ("velocity", m/s).
 int MoorDyn_SaveBodyVTK(MoorDynBody b, const char* filename) {
   MD_CHECK_OBJECT(b, "body");
-  MD_CHECK_ARG(b->system, filename);
-  return not_available(b->system, __func__,
-                       "VTK output of a body (MoorDyn_SaveRodVTK writes its rods)");
+  System* s = b->system;
+  MD_CHECK_ARG(s, filename);
+  BodyNow now;
+  if (const int code = body_now(b, now, __func__); code != MOORDYN_SUCCESS) return code;
+  int id = 0;
+  if (const int status = moorsim_system_body_id(s->ms, b->index, &id); status != MOORSIM_OK)
+    return from_moorsim(s, status, __func__);
+  std::vector<std::array<double, 3>> points(4, now.position), velocity(4, now.velocity);
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double arm = now.rotation[3 * k + axis];  // column `axis` of R
+      points[1 + axis][k] += arm;
+      // v + w x arm at the axis' tip.
+      const std::size_t k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      velocity[1 + axis][k] += now.angular_velocity[k1] * now.rotation[3 * k2 + axis] -
+                               now.angular_velocity[k2] * now.rotation[3 * k1 + axis];
+    }
+  }
+  return write_object_vtk(s, filename, __func__, points, "velocity", velocity, id);
 }
 
 int MoorDyn_UseBodyVTK(MoorDynBody b, const char* filename) {

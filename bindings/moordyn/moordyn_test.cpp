@@ -556,7 +556,10 @@ TEST(MoorDynDropIn, BadArgumentsGiveMoorDynsCodes) {
   invalid(MoorDyn_GetLineNodeTen(line, 11, v));
   invalid(MoorDyn_GetLineNodeTen(line, 0, nullptr));
   EXPECT_EQ(MoorDyn_GetLineNodeTen(line, 10, v), MOORDYN_SUCCESS);
-  missing(MoorDyn_SavePointVTK(point, "x.vtp"), "MoorDyn_SavePointVTK");
+  missing(MoorDyn_ExternalWaveKinSet(system, v, v, 0.0), "MoorDyn_ExternalWaveKinSet");
+  EXPECT_NE(std::string(moorsim_moordyn_last_error()).find("moorsim_dynamics_set_node_loads"),
+            std::string::npos);
+  missing(MoorDyn_GetLineNodeCurv(line, 1, v), "MoorDyn_GetLineNodeCurv");
   missing(MoorDyn_ExternalWaveKinInit(system, &n), "MoorDyn_ExternalWaveKinInit");
   missing(MoorDyn_SetLineUnstretchedLength(line, 900.0), "MoorDyn_SetLineUnstretchedLength");
   missing(MoorDyn_GetCFL(system, v), "MoorDyn_GetCFL");
@@ -606,7 +609,7 @@ void expect_same_bodies_and_rods(MoorDyn system, const moorsim::DynamicState& st
     double r[6], rd[6], f[6], m[6][6], pos[3], angle[3], vel[3], omega[3];
     ASSERT_EQ(MoorDyn_GetBodyState(body, r, rd), MOORDYN_SUCCESS) << moorsim_moordyn_last_error();
     ASSERT_EQ(MoorDyn_GetBodyForce(body, f), MOORDYN_SUCCESS);
-    EXPECT_EQ(MoorDyn_GetBodyM(body, m), MOORDYN_NON_IMPLEMENTED);
+    ASSERT_EQ(MoorDyn_GetBodyM(body, m), MOORDYN_SUCCESS) << moorsim_moordyn_last_error();
     ASSERT_EQ(MoorDyn_GetBodyPos(body, pos), MOORDYN_SUCCESS);
     ASSERT_EQ(MoorDyn_GetBodyAngle(body, angle), MOORDYN_SUCCESS);
     ASSERT_EQ(MoorDyn_GetBodyVel(body, vel), MOORDYN_SUCCESS);
@@ -623,6 +626,16 @@ void expect_same_bodies_and_rods(MoorDyn system, const moorsim::DynamicState& st
       EXPECT_EQ(omega[k], rd[3 + k]);
     }
     EXPECT_LE((xyz_rotation(r + 3) - o.orientation).cwiseAbs().maxCoeff(), kAngleTolerance) << when;
+    // The mass matrix about the reference point with everything attached: the model's, at least
+    // the body's own mass in translation (the rods and lines add theirs).
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j)
+        EXPECT_EQ(m[i][j], o.mass(i, j)) << when << " M " << i << j;
+    }
+    EXPECT_LE(
+        (Eigen::Map<const Eigen::Matrix<double, 6, 6>>(&m[0][0]) - o.mass).cwiseAbs().maxCoeff(),
+        1e-9 * o.mass.cwiseAbs().maxCoeff())
+        << when;  // symmetric to rounding (the map reads m by columns: its transpose)
   }
   for (std::size_t r = 0; r < state.results().rods.size(); ++r) {
     const moorsim::RodResult& o = state.results().rods[r];
@@ -722,6 +735,11 @@ void bodies_and_rods_equal_the_native_path(const std::string& name, int steps) {
     model.step(state, moorsim::CoupledKinematics{}, kDt);
     expect_same_bodies_and_rods(system, state, "step " + std::to_string(n));
   }
+  // The body's mass matrix holds at least its own mass in translation (its rods and lines add).
+  double m[6][6];
+  ASSERT_EQ(MoorDyn_GetBodyM(body, m), MOORDYN_SUCCESS);
+  EXPECT_GT(m[0][0], deck.system.bodies[0].mass) << name;
+  EXPECT_GT(m[2][2], deck.system.bodies[0].mass) << name;
   // The body moved: the comparison is not of a body at rest.
   double r[6], rd[6];
   ASSERT_EQ(MoorDyn_GetBodyState(body, r, rd), MOORDYN_SUCCESS);
@@ -780,41 +798,154 @@ TEST(MoorDynDropIn, FloatingBodySerializedContinuesBitIdentically) {
   MoorDyn_Close(other);
 }
 
-// A deck with a coupled body and a coupled rod: MoorDyn's count of coupled DOFs (6 for the body, 6
-// for the rod), and MOORDYN_NON_IMPLEMENTED from Init, since moorsim's dynamics does not take them
-// yet.
-TEST(MoorDynDropIn, CoupledBodiesAndRodsAreRefusedWithAMessage) {
+// md_BodiesAndRods with its body coupled and rod 2 coupled (`rod` "Coupled", 6 DOFs) or
+// coupled-pinned ("CoupledPinned", 3 DOFs), written beside the other decks.
+std::string coupled_bodies_deck(const std::string& rod, const std::string& folder) {
   std::string deck = read_text(
       moorsim::testing::shared_path("validation/rtest-moordyn/md_BodiesAndRods/moordyn.dat"));
   const std::string free_body = "1       free      0     0      0";
-  ASSERT_NE(deck.find(free_body), std::string::npos);
+  EXPECT_NE(deck.find(free_body), std::string::npos);
   deck.replace(deck.find(free_body), free_body.size(), "1       coupled   0     0      0");
   const std::string pinned_rod = "Can   Body1Pinned";
-  ASSERT_NE(deck.find(pinned_rod), std::string::npos);
-  deck.replace(deck.find(pinned_rod), pinned_rod.size(), "Can   Coupled");
-  const std::string path = write_deck("coupled_body", deck);
+  EXPECT_NE(deck.find(pinned_rod), std::string::npos);
+  deck.replace(deck.find(pinned_rod), pinned_rod.size(), "Can   " + rod);
+  return write_deck(folder, deck);
+}
+
+// The prescribed motion of the coupled objects at t, MoorDyn's layout: the body surging, heaving
+// and turning about all three axes, rod 2's end A (deck (2, 0, 2)) moving and, with 6 DOFs, the
+// rod turning.
+void coupled_motion(double t, std::size_t dofs, std::vector<double>& x, std::vector<double>& xd) {
+  const double w = 2.0 * std::numbers::pi / 5.0, s = std::sin(w * t), c = w * std::cos(w * t);
+  const std::array<double, 12> amplitude = {1.0, 0.2,  0.5,  0.05, 0.03, 0.08,
+                                            0.3, -0.2, 0.25, 0.04, 0.06, 0.02};
+  const std::array<double, 12> base = {0, 0, 0, 0, 0, 0, 2, 0, 2, 0, 0, 0};
+  x.resize(dofs);
+  xd.resize(dofs);
+  for (std::size_t i = 0; i < dofs; ++i) {
+    x[i] = base[i] + amplitude[i] * s;
+    xd[i] = amplitude[i] * c;
+  }
+}
+
+// A coupled body carrying rod 1 and three lines, and a coupled or coupled-pinned rod: the drop-in's
+// Step gives the loads of moorsim's own C API (moorsim_dynamics_set_body_motion, _body_loads)
+// driven with MoorDyn's end-of-step kinematics (x + xd dt, the angles as R = Rx Ry Rz built here
+// by Eigen), in MoorDyn's layout; the body's getters read back the angles and rates given.
+void coupled_bodies_equal_the_native_c_api(const std::string& rod_attachment,
+                                           unsigned int rod_dofs) {
+  const std::string path = coupled_bodies_deck(rod_attachment, "coupled_" + rod_attachment);
   MoorDyn system = MoorDyn_Create(path.c_str());
   ASSERT_NE(system, nullptr) << moorsim_moordyn_last_error();
   unsigned int dof = 0;
   ASSERT_EQ(MoorDyn_NCoupledDOF(system, &dof), MOORDYN_SUCCESS);
-  EXPECT_EQ(dof, 12u);  // body 1 and rod 2, 6 each; the points are on the body or fixed
+  ASSERT_EQ(dof, 6 + rod_dofs);  // the points are on the body or fixed
   int type = 99;
   ASSERT_EQ(MoorDyn_GetBodyType(MoorDyn_GetBody(system, 1), &type), MOORDYN_SUCCESS);
   EXPECT_EQ(type, MOORDYN_BODY_COUPLED);
   ASSERT_EQ(MoorDyn_GetRodType(MoorDyn_GetRod(system, 2), &type), MOORDYN_SUCCESS);
-  EXPECT_EQ(type, MOORDYN_ROD_COUPLED);
-  const double x[12] = {};
-  EXPECT_EQ(MoorDyn_Init(system, x, x), MOORDYN_NON_IMPLEMENTED);
-  const std::string message = moorsim_moordyn_last_error();
-  EXPECT_NE(message.find("MoorDyn_Init"), std::string::npos) << message;
-  EXPECT_NE(message.find("body 1"), std::string::npos) << message;
-  double t = 0.0, dt = kDt, f[12];
-  EXPECT_EQ(MoorDyn_Step(system, x, x, f, &t, &dt), MOORDYN_INVALID_VALUE);  // not initialised
+  EXPECT_EQ(type, rod_dofs == 6 ? MOORDYN_ROD_COUPLED : MOORDYN_ROD_CPLDPIN);
+  std::vector<double> x, xd, f(dof);
+  coupled_motion(0.0, dof, x, xd);
+  ASSERT_EQ(MoorDyn_Init(system, x.data(), xd.data()), MOORDYN_SUCCESS)
+      << moorsim_moordyn_last_error();
+
+  moorsim_system* native = nullptr;
+  ASSERT_EQ(moorsim_system_create_from_file(path.c_str(), std::nan(""), &native), MOORSIM_OK);
+  int objects = 0;
+  ASSERT_EQ(moorsim_system_coupled_body_count(native, &objects), MOORSIM_OK);
+  ASSERT_EQ(objects, 2);
+  // Object 0 is the body (6 DOFs at x[0]), object 1 the rod (rod_dofs at x[6]).
+  const auto move = [&](const std::vector<double>& p, const std::vector<double>& v, double dt) {
+    for (int k = 0; k < 2; ++k) {
+      const std::size_t at = 6 * static_cast<std::size_t>(k);
+      const bool turns = k == 0 || rod_dofs == 6;
+      double position[3], velocity[3], angles[3], omega[3], rotation[9];
+      for (std::size_t i = 0; i < 3; ++i) {
+        position[i] = p[at + i] + v[at + i] * dt;
+        velocity[i] = v[at + i];
+        if (turns) {
+          angles[i] = p[at + 3 + i] + v[at + 3 + i] * dt;
+          omega[i] = v[at + 3 + i];
+        }
+      }
+      if (turns) {
+        const Eigen::Matrix3d r = xyz_rotation(angles);
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j)
+            rotation[3 * i + j] = r(i, j);
+        }
+      }
+      ASSERT_EQ(moorsim_dynamics_set_body_motion(native, k, position, turns ? rotation : nullptr,
+                                                 velocity, turns ? omega : nullptr, nullptr),
+                MOORSIM_OK)
+          << moorsim_last_error();
+    }
+  };
+  move(x, xd, 0.0);
+  double dtm = 0.0;
+  ASSERT_EQ(MoorDyn_GetDt(system, &dtm), MOORDYN_SUCCESS);
+  ASSERT_EQ(moorsim_dynamics_init(native, 0.0, dtm, nullptr, nullptr), MOORSIM_OK)
+      << moorsim_last_error();
+
+  double t = 0.0, largest = 0.0, difference = 0.0, tension_difference = 0.0, largest_tension = 0.0;
+  for (int n = 0; n < 10; ++n) {
+    const double tn = t;
+    coupled_motion(tn, dof, x, xd);
+    double dt = kDt;
+    ASSERT_EQ(MoorDyn_Step(system, x.data(), xd.data(), f.data(), &t, &dt), MOORDYN_SUCCESS)
+        << moorsim_moordyn_last_error();
+    move(x, xd, kDt);
+    ASSERT_EQ(moorsim_dynamics_step(native, tn, kDt, nullptr, nullptr, nullptr), MOORSIM_OK)
+        << moorsim_last_error();
+    double loads[12];
+    ASSERT_EQ(moorsim_dynamics_body_loads(native, loads), MOORSIM_OK);
+    for (unsigned int i = 0; i < dof; ++i) {
+      largest = std::max(largest, std::abs(loads[i]));
+      difference = std::max(difference, std::abs(f[i] - loads[i]));
+    }
+    for (unsigned int l = 0; l < 3; ++l) {
+      double mine = 0.0, theirs = 0.0;
+      ASSERT_EQ(MoorDyn_GetLineFairTen(MoorDyn_GetLine(system, l + 1), &mine), MOORDYN_SUCCESS);
+      ASSERT_EQ(moorsim_dynamics_fairlead_tension(native, static_cast<int>(l), &theirs),
+                MOORSIM_OK);
+      largest_tension = std::max(largest_tension, theirs);
+      tension_difference = std::max(tension_difference, std::abs(mine - theirs));
+    }
+    // The body where it was sent: MoorDyn's angles and rates read back.
+    double r[6], rd[6];
+    ASSERT_EQ(MoorDyn_GetBodyState(MoorDyn_GetBody(system, 1), r, rd), MOORDYN_SUCCESS);
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(r[i], x[i] + xd[i] * kDt, kAngleTolerance) << "step " << n << ", DOF " << i;
+      EXPECT_EQ(rd[i], xd[i]) << "step " << n << ", DOF " << i;
+    }
+  }
+  // The bound: 1e-12 of the loads (the rotations built by two codes differ by rounding).
+  EXPECT_LE(difference, 1e-12 * largest);
+  EXPECT_LE(tension_difference, 1e-12 * largest_tension);
+  EXPECT_GT(largest, 1e5);          // the lines' and the rods' loads
+  EXPECT_GT(largest_tension, 1e4);  // the nylon lines' tension
+  EXPECT_NEAR(t, 0.1, 1e-12);
+  // A step from another time is refused with MoorDyn's code and a message.
+  double wrong = t + 1.0, dt = kDt;
+  EXPECT_EQ(MoorDyn_Step(system, x.data(), xd.data(), f.data(), &wrong, &dt),
+            MOORDYN_INVALID_VALUE);
+  EXPECT_NE(std::string(moorsim_moordyn_last_error()).find("not the system's time"),
+            std::string::npos);
+  moorsim_system_destroy(native);
   EXPECT_EQ(MoorDyn_Close(system), MOORDYN_SUCCESS);
 }
 
-// VTK snapshots: the lines (all, or one) with their node tensions, a rod with its nodes' forces;
-// MoorDyn's codes before Init and for a file that cannot be written.
+TEST(MoorDynDropIn, CoupledBodyAndRodEqualTheNativeCApi) {
+  coupled_bodies_equal_the_native_c_api("Coupled", 6);
+}
+
+TEST(MoorDynDropIn, CoupledBodyAndPinnedRodEqualTheNativeCApi) {
+  coupled_bodies_equal_the_native_c_api("CoupledPinned", 3);
+}
+
+// VTK snapshots: the lines (all, or one) with their node tensions, a rod with its nodes' forces, a
+// body's axes, a point; MoorDyn's codes before Init and for a file that cannot be written.
 TEST(MoorDynDropIn, VtkSnapshotsOfLinesAndRods) {
   const std::string path = validation_deck("md_BodiesAndRods", "bodies_vtk");
   const fs::path dir = fs::path(path).parent_path();
@@ -853,7 +984,57 @@ TEST(MoorDynDropIn, VtkSnapshotsOfLinesAndRods) {
   EXPECT_EQ(MoorDyn_SaveVTK(system, nowhere.c_str()), MOORDYN_INVALID_OUTPUT_FILE);
   EXPECT_NE(std::string(moorsim_moordyn_last_error()).find(nowhere), std::string::npos);
   EXPECT_EQ(MoorDyn_SaveRodVTK(rod, nowhere.c_str()), MOORDYN_INVALID_OUTPUT_FILE);
-  EXPECT_EQ(MoorDyn_SaveBodyVTK(MoorDyn_GetBody(system, 1), all.c_str()), MOORDYN_NON_IMPLEMENTED);
+  // A body as its three unit axes from the reference point, a point as a vertex with its force.
+  MoorDynBody body = MoorDyn_GetBody(system, 1);
+  MoorDynPoint point = MoorDyn_GetPoint(system, 2);
+  const std::string body_file = (dir / "body1.vtp").string(),
+                    point_file = (dir / "point2.vtp").string();
+  ASSERT_EQ(MoorDyn_SaveBodyVTK(body, body_file.c_str()), MOORDYN_SUCCESS)
+      << moorsim_moordyn_last_error();
+  ASSERT_EQ(MoorDyn_SavePointVTK(point, point_file.c_str()), MOORDYN_SUCCESS)
+      << moorsim_moordyn_last_error();
+  const std::string bt = read_text(body_file), pt = read_text(point_file);
+  EXPECT_NE(bt.find("NumberOfPoints=\"4\" NumberOfVerts=\"0\" NumberOfLines=\"3\""),
+            std::string::npos)
+      << bt;
+  EXPECT_NE(pt.find("NumberOfPoints=\"1\" NumberOfVerts=\"1\" NumberOfLines=\"0\""),
+            std::string::npos)
+      << pt;
+  const auto row = [](const double* v) {
+    std::string out = "          ";
+    for (int k = 0; k < 3; ++k) {
+      std::array<char, 32> c{};
+      out += std::string(c.data(), std::to_chars(c.data(), c.data() + c.size(), v[k]).ptr);
+      out += k < 2 ? " " : "\n";
+    }
+    return out;
+  };
+  // The points written are the body's reference point and the tip of its x axis, the point's
+  // position, and its net force.
+  double pose[6], rates[6], p[3], f[3];
+  ASSERT_EQ(MoorDyn_GetBodyState(body, pose, rates), MOORDYN_SUCCESS);
+  const Eigen::Matrix3d rotation = xyz_rotation(pose + 3);
+  EXPECT_NE(bt.find(row(pose)), std::string::npos) << bt;
+  // After "<Points>" and its DataArray line: the reference point, then the axes' tips.
+  std::istringstream points(bt.substr(bt.find("<Points>")));
+  std::string skip;
+  std::getline(points, skip);
+  std::getline(points, skip);
+  for (int axis = -1; axis < 3; ++axis) {
+    for (int k = 0; k < 3; ++k) {
+      double v = 0.0;
+      points >> v;
+      const double expected = pose[k] + (axis < 0 ? 0.0 : rotation(k, axis));
+      EXPECT_NEAR(v, expected, kAngleTolerance) << axis << k;  // R rebuilt from the angles
+    }
+  }
+  ASSERT_EQ(MoorDyn_GetPointPos(point, p), MOORDYN_SUCCESS);
+  ASSERT_EQ(MoorDyn_GetPointForce(point, f), MOORDYN_SUCCESS);
+  EXPECT_NE(pt.find(row(p)), std::string::npos) << pt;
+  EXPECT_NE(pt.find(row(f)), std::string::npos) << pt;
+  EXPECT_EQ(MoorDyn_SavePointVTK(point, nowhere.c_str()), MOORDYN_INVALID_OUTPUT_FILE);
+  EXPECT_EQ(MoorDyn_SaveBodyVTK(body, nowhere.c_str()), MOORDYN_INVALID_OUTPUT_FILE);
+  EXPECT_EQ(MoorDyn_UseBodyVTK(body, body_file.c_str()), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_Close(system), MOORDYN_SUCCESS);
 }
 
@@ -889,9 +1070,9 @@ TEST(MoorDynDropIn, BodyAndRodGettersCheckTheirArguments) {
         MoorDyn_UseBodyVTK(body, nullptr)})
     invalid(code);
   // Before Init the rods' nodes, forces and masses and the body's force and mass are not known.
-  for (const int code :
-       {MoorDyn_GetRodNodePos(rod, 0, v), MoorDyn_GetRodNodeVel(rod, 0, v),
-        MoorDyn_GetRodForce(rod, v6), MoorDyn_GetRodM(rod, m6), MoorDyn_GetBodyForce(body, v6)})
+  for (const int code : {MoorDyn_GetRodNodePos(rod, 0, v), MoorDyn_GetRodNodeVel(rod, 0, v),
+                         MoorDyn_GetRodForce(rod, v6), MoorDyn_GetRodM(rod, m6),
+                         MoorDyn_GetBodyForce(body, v6), MoorDyn_GetBodyM(body, m6)})
     invalid(code);
   ASSERT_EQ(MoorDyn_Init(system, nullptr, nullptr), MOORDYN_SUCCESS)
       << moorsim_moordyn_last_error();

@@ -128,6 +128,10 @@ struct BodyResult {
   /// Net load about the reference point without the inertial terms: weight, buoyancy, drag,
   /// external loads and everything attached (N, N m).
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  /// Mass matrix about the reference point (translation, rotation; world frame), kg and kg m^2:
+  /// the body's mass, inertia and added mass with everything attached (its points with their line
+  /// ends, its rods: a pinned rod as the lump at its pin, theory (R12)).
+  Eigen::Matrix<double, 6, 6> mass = Eigen::Matrix<double, 6, 6>::Zero();
   /// Coupled and pinned bodies: the load of the body (with everything on it) on what moves it,
   /// about the reference point (N, N m; docs/theory.md, (R14)). Coupled: force and moment above.
   /// Pinned: the pin's force with the inertia of the free rotation, force + inertial - M_tr
@@ -226,8 +230,8 @@ struct DynamicState {
   /// A discrete state, changed only at the end of a coupling step (DynamicModel::step); empty
   /// before the first failure.
   std::vector<FailureEvent> failures;
-  /// Per line, the points its ends A and B hang on now (indices into the DynamicResults point arrays: a
-  /// detached end's is its failure's free end). Follows from `failures` (DynamicModel::
+  /// Per line, the points its ends A and B hang on now (indices into the DynamicResults point
+  /// arrays: a detached end's is its failure's free end). Follows from `failures` (DynamicModel::
   /// attach_line_ends); empty when the model has no failures.
   std::vector<std::array<int, 2>> line_ends;
   /// GenAlpha: the integrator's discrete states (see GenAlphaHistory).

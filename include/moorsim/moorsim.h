@@ -380,6 +380,12 @@ MOORSIM_C_API int moorsim_dynamics_body_velocity(const moorsim_system* system, i
 MOORSIM_C_API int moorsim_dynamics_body_load(const moorsim_system* system, int body,
                                              double load[6]);
 
+/** A body's 6x6 mass matrix about its reference point, row by row (translation, rotation; world
+ * frame; kg, kg m, kg m^2): its mass, inertia and added mass with everything attached, as its
+ * dynamics uses it. */
+MOORSIM_C_API int moorsim_dynamics_body_mass(const moorsim_system* system, int body,
+                                             double mass[36]);
+
 /** Rod node kinematics at the handle's time: position in m, velocity in m/s. */
 MOORSIM_C_API int moorsim_dynamics_rod_node_position(const moorsim_system* system, int rod,
                                                      int node, double position[3]);

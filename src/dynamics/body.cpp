@@ -510,6 +510,7 @@ void RigidSystem::dynamics(const Eigen::VectorXd& x, const CoupledKinematics& co
     }
     o.force = acc.force.head<3>();
     o.moment = acc.force.tail<3>();
+    o.mass = acc.mass;
     o.reaction_force.setZero();
     o.reaction_moment.setZero();
     if (d.kind == BodyKind::Coupled) {

@@ -187,8 +187,15 @@ def test_bodies_and_rods(tmp_path):
     assert r[:3] == moordyn.GetBodyPos(body) and r[3:] == moordyn.GetBodyAngle(body)
     assert rd[:3] == moordyn.GetBodyVel(body) and rd[3:] == moordyn.GetBodyAngVel(body)
     assert len(moordyn.GetBodyForce(body)) == 6
-    with pytest.raises(NotImplementedError, match="MoorDyn_GetBodyM"):
-        moordyn.GetBodyM(body)
+    m = moordyn.GetBodyM(body)
+    assert len(m) == 6 and all(len(row) == 6 for row in m)
+    assert m[0][0] >= 1e6  # the body's own mass; its rods and lines add theirs
+    assert all(m[i][j] == pytest.approx(m[j][i], rel=1e-12, abs=1e-6) for i in range(6) for j in range(6))
+    assert moordyn.SaveBodyVTK(body, str(tmp_path / "body.vtp")) == moordyn.ERRCODE_SUCCESS
+    assert 'NumberOfPoints="4" NumberOfVerts="0" NumberOfLines="3"' in (tmp_path / "body.vtp").read_text()
+    point = moordyn.GetPoint(system, 2)
+    assert moordyn.SavePointVTK(point, str(tmp_path / "point.vtp")) == moordyn.ERRCODE_SUCCESS
+    assert 'NumberOfPoints="1" NumberOfVerts="1"' in (tmp_path / "point.vtp").read_text()
     # Rod 1 is rigidly on the body from (0, 0, 2) to (0, 0, 15) in its frame: end A is the body's
     # reference point plus its rotated offset, 13 m below end B.
     a, b = moordyn.GetRodNodePos(rods[0], 0), moordyn.GetRodNodePos(rods[0], 3)
@@ -202,3 +209,86 @@ def test_bodies_and_rods(tmp_path):
     with pytest.raises(moorsim.InputError, match="numbered from 1"):
         moordyn.GetBody(system, 2)
     assert moordyn.Close(system) == 0
+
+
+def coupled_body_deck(tmp_path, attachment, fairleads):
+    """A massless coupled body with three 10-segment lines on it (attachment "Body1"), or the same
+    lines with coupled points as fairleads (attachment "Vessel", at `fairleads`)."""
+    head = """coupled body
+--- LINE TYPES ---
+TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
+(-) (m) (kg/m) (N) (-) (N-m^2) (-) (-) (-) (-)
+chain 0.1 20.0 4.0e8 -0.8 0.0 1.2 1.0 0.2 0.1
+"""
+    body = """--- BODIES ---
+ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
+(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
+1 Coupled 0 0 -6 0 0 0 0 0 0 0 0 0
+"""
+    points = "--- POINTS ---\nID Attachment X Y Z Mass Volume CdA Ca\n(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)\n"
+    anchors = [(260.0, 0.0), (-130.0, 225.17), (-130.0, -225.17)]
+    for k, (f, a) in enumerate(zip(fairleads, anchors)):
+        points += f"{2 * k + 1} {attachment} {f[0]!r} {f[1]!r} {f[2]!r} 0 0 0 0\n"
+        points += f"{2 * k + 2} Fixed {a[0]} {a[1]} -100 0 0 0 0\n"
+    tail = """--- LINES ---
+ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
+(#) (name) (#) (#) (m) (-) (-)
+1 chain 2 1 280 10 -
+2 chain 4 3 280 10 -
+3 chain 6 5 280 10 -
+--- OPTIONS ---
+0.001 dtM
+100 WtrDpth
+0 TmaxIC
+--- OUTPUTS ---
+END
+"""
+    path = tmp_path / attachment / "lines.txt"
+    path.parent.mkdir()
+    path.write_text(head + (body if attachment == "Body1" else "") + points + tail)
+    return path
+
+
+def test_a_coupled_body_carries_the_loads_of_its_fairleads(tmp_path):
+    """A coupled body driven through moorsim.moordyn with its 6 DOFs (surging and heaving at fixed
+    MoorDyn angles a, b, c): its load is that of the same lines with their fairleads as coupled
+    points where R = Rx(a) Ry(b) Rz(c) puts them, run through moorsim's own Simulation."""
+    fairleads = np.array([[8.0, 0.0, -4.0], [-4.0, 6.9282, -4.0], [-4.0, -6.9282, -4.0]])
+    angles = np.array([0.1, -0.05, 0.3])
+    a, b, c = angles
+    rx = np.array([[1, 0, 0], [0, math.cos(a), -math.sin(a)], [0, math.sin(a), math.cos(a)]])
+    ry = np.array([[math.cos(b), 0, math.sin(b)], [0, 1, 0], [-math.sin(b), 0, math.cos(b)]])
+    rz = np.array([[math.cos(c), -math.sin(c), 0], [math.sin(c), math.cos(c), 0], [0, 0, 1]])
+    arms = fairleads @ (rx @ ry @ rz).T  # the fairleads about the reference point, world frame
+
+    def motion(t):
+        return np.array([0.0, 0.0, -6.0]) + np.array([2.0 * math.sin(t), 0.0, 0.5 * math.sin(t)]), np.array(
+            [2.0 * math.cos(t), 0.0, 0.5 * math.cos(t)]
+        )
+
+    body = moordyn.Create(str(coupled_body_deck(tmp_path, "Body1", fairleads)))
+    assert moordyn.NCoupledDOF(body) == 6
+    assert moordyn.GetBodyType(moordyn.GetBody(body, 1)) == moordyn.BODY_TYPE_COUPLED
+    r0, v0 = motion(0.0)
+    assert moordyn.Init(body, [*r0, *angles], [*v0, 0.0, 0.0, 0.0]) == moordyn.ERRCODE_SUCCESS
+    points = moorsim.System.from_file(coupled_body_deck(tmp_path, "Vessel", arms + r0))
+    sim = moorsim.Simulation(points, arms + r0, np.zeros((3, 3)), relax=False)
+    t = 0.0
+    for _ in range(25):
+        r, v = motion(t)
+        loads = moordyn.Step(body, [*r, *angles], [*v, 0.0, 0.0, 0.0], t, DT)
+        forces = sim.step(DT, arms + r + v * DT, np.tile(v, (3, 1)))
+        t += DT
+    assert len(loads) == 6
+    scale = np.abs(forces).max()
+    assert scale > 1e4  # the lines' weight
+    # Round-off of sums of a few forces of 1e4-1e5 N (the two paths place the fairleads by
+    # different arithmetic), times the 10 m arms for the moment.
+    np.testing.assert_allclose(loads[:3], forces.sum(axis=0), rtol=0, atol=1e-9 * scale)
+    np.testing.assert_allclose(loads[3:], np.cross(arms, forces).sum(axis=0), rtol=0, atol=1e-8 * scale)
+    state, rates = moordyn.GetBodyState(moordyn.GetBody(body, 1))
+    np.testing.assert_allclose(state[3:], angles, rtol=0, atol=1e-12)
+    assert rates[3:] == (0.0, 0.0, 0.0)
+    m = moordyn.GetBodyM(moordyn.GetBody(body, 1))
+    assert len(m) == 6 and all(len(row) == 6 for row in m)
+    assert moordyn.Close(body) == 0

@@ -12,11 +12,13 @@
  *   message naming the function.
  * - Lines, points, rods and bodies are numbered from 1 in deck order, as in MoorDyn; line nodes
  *   from 0 (end A) to N (end B).
- * - Coupled degrees of freedom, MoorDyn's order: the coupled bodies (x, y, z and MoorDyn's angles
- *   a, b, c of R = Rx(a) Ry(b) Rz(c); 3 for a pinned body), then the coupled rods (6 each, 3 for a
- *   pinned one), then the coupled points (x, y, z), each group in deck order. moorsim's dynamics
- *   does not take coupled bodies or rods yet: MoorDyn_Init answers MOORDYN_NON_IMPLEMENTED for a
- *   deck with them. */
+ * - Coupled degrees of freedom, MoorDyn's order: the coupled bodies (x, y, z of the reference
+ *   point and MoorDyn's angles a, b, c of R = Rx(a) Ry(b) Rz(c), rad; 3 for a pinned body), then
+ *   the coupled rods (end A and the angles of the rod's turn from its deck direction; 3 for a
+ *   pinned one), then the coupled points (x, y, z), each group in deck order. In xd the rates:
+ *   velocity, then the angular velocity (world frame, rad/s). MoorDyn_Step writes into f the
+ *   same layout: force, then the moment about the reference point (a rod's end A); 3 for a pinned
+ *   object or a point. */
 #ifndef MOORSIM_MOORDYN2_H
 #define MOORSIM_MOORDYN2_H
 
@@ -63,9 +65,9 @@ MOORSIM_MOORDYN_API int MoorDyn_Init(MoorDyn system, const double* x, const doub
  * without them starts from the lines' catenary shapes). */
 MOORSIM_MOORDYN_API int MoorDyn_Init_NoIC(MoorDyn system, const double* x, const double* xd);
 
-/** Advances from *t by *dt with the coupled points at x, moving at xd (their position at *t + *dt
- * is x + xd *dt), writes the forces on the coupled points at the new time into f (optional) and
- * sets *t to the new time. *dt = 0 writes the forces without stepping. */
+/** Advances from *t by *dt with the coupled objects at x, moving at xd (their position and angles
+ * at *t + *dt are x + xd *dt), writes the loads on the coupled objects at the new time into f
+ * (optional) and sets *t to the new time. *dt = 0 writes the loads without stepping. */
 MOORSIM_MOORDYN_API int MoorDyn_Step(MoorDyn system, const double* x, const double* xd, double* f,
                                      double* t, double* dt);
 

@@ -252,7 +252,9 @@ def _init_with(function, instance, x, v):
 
 
 def Init(instance, x, v):
-    """Initial condition with the coupled points at x moving at v; returns 0 or an error code."""
+    """Initial condition with the coupled objects at x moving at v (MoorDyn's layout: 6 per coupled
+    body or rod, x, y, z and the angles a, b, c of R = Rx(a) Ry(b) Rz(c), their rates the velocity
+    and angular velocity; 3 per pinned one or coupled point); returns 0 or an error code."""
     return _init_with(_init, instance, x, v)
 
 
@@ -262,8 +264,9 @@ def Init_NoIC(instance, x, v):
 
 
 def Step(instance, x, v, t, dt):
-    """Advances from t by dt with the coupled points at x moving at v; returns the forces on the
-    coupled points at t + dt (a list, 3 per point). Raises on failure."""
+    """Advances from t by dt with the coupled objects at x moving at v (Init's layout); returns the
+    loads on them at t + dt (a list in the same layout: force, then the moment of a body or rod).
+    Raises on failure."""
     n = NCoupledDOF(instance)
     forces = (_double * max(n, 1))()
     tt, dtt = _double(t), _double(dt)
@@ -496,7 +499,8 @@ def GetPointAttached(instance, i):
 
 
 def SavePointVTK(instance, filename):
-    """Not in moorsim here: returns ERRCODE_NON_IMPLEMENTED."""
+    """Writes the point as VTK PolyData (.vtp, a vertex with its net force); returns 0 or an error
+    code."""
     return _point_vtk(_ptr(instance), _encode(filename))
 
 
@@ -767,12 +771,14 @@ def GetBodyForce(instance):
 
 
 def GetBodyM(instance):
-    """Not in moorsim here: raises NotImplementedError."""
+    """The body's 6x6 mass matrix about its reference point with everything attached (6 rows of
+    6)."""
     return _matrix6(_body_m, instance)
 
 
 def SaveBodyVTK(instance, filename):
-    """Not in moorsim here: returns ERRCODE_NON_IMPLEMENTED."""
+    """Writes the body as VTK PolyData (.vtp, its three unit axes from the reference point);
+    returns 0 or an error code."""
     return _body_vtk(_ptr(instance), _encode(filename))
 
 
