@@ -812,11 +812,12 @@ std::string coupled_bodies_deck(const std::string& rod, const std::string& folde
   return write_deck(folder, deck);
 }
 
-// The prescribed motion of the coupled objects at t, MoorDyn's layout: the body surging, heaving
-// and turning about all three axes, rod 2's end A (deck (2, 0, 2)) moving and, with 6 DOFs, the
-// rod turning.
+// The prescribed motion of the coupled objects at t, MoorDyn's layout (half a radian into its
+// cycle at t = 0): the body surging, heaving and turning about all three axes, rod 2's end A (deck
+// (2, 0, 2)) moving and, with 6 DOFs, the rod turning.
 void coupled_motion(double t, std::size_t dofs, std::vector<double>& x, std::vector<double>& xd) {
-  const double w = 2.0 * std::numbers::pi / 5.0, s = std::sin(w * t), c = w * std::cos(w * t);
+  const double w = 2.0 * std::numbers::pi / 5.0, s = std::sin(w * t + 0.5),
+               c = w * std::cos(w * t + 0.5);
   const std::array<double, 12> amplitude = {1.0, 0.2,  0.5,  0.05, 0.03, 0.08,
                                             0.3, -0.2, 0.25, 0.04, 0.06, 0.02};
   const std::array<double, 12> base = {0, 0, 0, 0, 0, 0, 2, 0, 2, 0, 0, 0};
@@ -849,6 +850,11 @@ void coupled_bodies_equal_the_native_c_api(const std::string& rod_attachment,
   coupled_motion(0.0, dof, x, xd);
   ASSERT_EQ(MoorDyn_Init(system, x.data(), xd.data()), MOORDYN_SUCCESS)
       << moorsim_moordyn_last_error();
+  // Init puts the body where x says (a motion half a radian into its cycle, not the deck's pose).
+  double r0[6], rd0[6];
+  ASSERT_EQ(MoorDyn_GetBodyState(MoorDyn_GetBody(system, 1), r0, rd0), MOORDYN_SUCCESS);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(r0[i], x[i], kAngleTolerance) << "after Init, DOF " << i;
 
   moorsim_system* native = nullptr;
   ASSERT_EQ(moorsim_system_create_from_file(path.c_str(), std::nan(""), &native), MOORSIM_OK);
@@ -924,7 +930,7 @@ void coupled_bodies_equal_the_native_c_api(const std::string& rod_attachment,
   EXPECT_LE(difference, 1e-12 * largest);
   EXPECT_LE(tension_difference, 1e-12 * largest_tension);
   EXPECT_GT(largest, 1e5);          // the lines' and the rods' loads
-  EXPECT_GT(largest_tension, 1e4);  // the nylon lines' tension
+  EXPECT_GT(largest_tension, 5e3);  // the nylon lines' tension, near 9 kN
   EXPECT_NEAR(t, 0.1, 1e-12);
   // A step from another time is refused with MoorDyn's code and a message.
   double wrong = t + 1.0, dt = kDt;

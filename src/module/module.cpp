@@ -380,6 +380,8 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   u0.coupled = in.coupled.positions.empty() && in.coupled.velocities.empty()
                    ? m.vessel_kinematics(Pose{})
                    : in.coupled;
+  // Without coupled points the bodies' and rods' motions given still apply.
+  if (!in.coupled.rigid.empty()) u0.coupled.rigid = in.coupled.rigid;
   if (u0.coupled.rigid.empty()) u0.coupled.rigid = m.deck_rigid_motion();
   detail::check_inputs(params, u0, "init: initial input");
 

@@ -272,7 +272,7 @@ def test_a_coupled_body_carries_the_loads_of_its_fairleads(tmp_path):
     r0, v0 = motion(0.0)
     assert moordyn.Init(body, [*r0, *angles], [*v0, 0.0, 0.0, 0.0]) == moordyn.ERRCODE_SUCCESS
     points = moorsim.System.from_file(coupled_body_deck(tmp_path, "Vessel", arms + r0))
-    sim = moorsim.Simulation(points, arms + r0, np.zeros((3, 3)), relax=False)
+    sim = moorsim.Simulation(points, arms + r0, np.tile(v0, (3, 1)), relax=False)
     t = 0.0
     for _ in range(25):
         r, v = motion(t)
