@@ -523,6 +523,17 @@ int moorsim_system_line_length(const moorsim_system* system, int line, double* l
   });
 }
 
+int moorsim_system_line_node_outputs(const moorsim_system* system, int line, char* buffer,
+                                     size_t capacity) {
+  return guarded(__func__, [&] {
+    const auto& s = need_handle(system);
+    need(buffer, "buffer");
+    const std::string& letters =
+        s.deck.system.lines[need_index(line, s.deck.system.lines.size(), "line")].node_outputs;
+    copy_text(letters == "-" ? std::string() : letters, buffer, capacity);
+  });
+}
+
 int moorsim_system_line_points(const moorsim_system* system, int line, int* point_a, int* point_b) {
   return guarded(__func__, [&] {
     const auto& s = need_handle(system);

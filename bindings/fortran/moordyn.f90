@@ -33,7 +33,10 @@ module moordyn
             MD_GetBody, MD_GetBodyID, MD_GetBodyType, MD_GetBodyState, MD_GetBodyPos, &
             MD_GetBodyAngle, MD_GetBodyVel, MD_GetBodyAngVel, MD_GetBodyForce, MD_GetBodyM, &
             MD_GetRod, MD_GetRodID, MD_GetRodType, MD_GetRodN, MD_GetRodNumberNodes, &
-            MD_GetRodNodePos, MD_GetRodNodeVel, MD_GetRodForce, MD_GetRodM
+            MD_GetRodNodePos, MD_GetRodNodeVel, MD_GetRodForce, MD_GetRodM, MD_GetWaves, &
+            MD_ExternalWaveKinInit, MD_ExternalWaveKinGetN, MD_ExternalWaveKinGetCoordinates, &
+            MD_ExternalWaveKinSet, MD_GetLineNodeCurv, MD_SaveVTK, MD_SaveLineVTK, MD_SaveRodVTK, &
+            MD_SavePointVTK, MD_SaveBodyVTK
 
   interface
     type(c_ptr) function c_create(f) bind(c, name='MoorDyn_Create')
@@ -381,6 +384,76 @@ module moordyn
       type(c_ptr), value, intent(in) :: instance
       real(c_double), intent(out) :: t
     end function MD_GetLineMaxTen
+
+    ! Waves: moorsim takes no external kinematics (MD_NON_IMPLEMENTED; the Init and GetN give 0).
+    type(c_ptr) function MD_GetWaves(instance) bind(c, name='MoorDyn_GetWaves')
+      import :: c_ptr
+      type(c_ptr), value, intent(in) :: instance
+    end function MD_GetWaves
+
+    integer(c_int) function MD_ExternalWaveKinInit(instance, n) &
+        bind(c, name='MoorDyn_ExternalWaveKinInit')
+      import :: c_ptr, c_int
+      type(c_ptr), value, intent(in) :: instance
+      integer(c_int), intent(out) :: n
+    end function MD_ExternalWaveKinInit
+
+    integer(c_int) function MD_ExternalWaveKinGetN(instance, n) &
+        bind(c, name='MoorDyn_ExternalWaveKinGetN')
+      import :: c_ptr, c_int
+      type(c_ptr), value, intent(in) :: instance
+      integer(c_int), intent(out) :: n
+    end function MD_ExternalWaveKinGetN
+
+    integer(c_int) function c_wave_coordinates(instance, r) &
+        bind(c, name='MoorDyn_ExternalWaveKinGetCoordinates')
+      import :: c_ptr, c_int
+      type(c_ptr), value, intent(in) :: instance, r
+    end function c_wave_coordinates
+
+    integer(c_int) function c_wave_set(instance, u, ud, t) bind(c, name='MoorDyn_ExternalWaveKinSet')
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value, intent(in) :: instance, u, ud
+      real(c_double), value, intent(in) :: t
+    end function c_wave_set
+
+    integer(c_int) function MD_GetLineNodeCurv(instance, n, c) bind(c, name='MoorDyn_GetLineNodeCurv')
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value, intent(in) :: instance
+      integer(c_int), value, intent(in) :: n
+      real(c_double), intent(out) :: c
+    end function MD_GetLineNodeCurv
+
+    ! VTK snapshots (.vtp) of the system's lines, a line, a rod, a point, a body.
+    integer(c_int) function c_save_vtk(instance, f) bind(c, name='MoorDyn_SaveVTK')
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value, intent(in) :: instance
+      character(kind=c_char), intent(in) :: f(*)
+    end function c_save_vtk
+
+    integer(c_int) function c_save_line_vtk(instance, f) bind(c, name='MoorDyn_SaveLineVTK')
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value, intent(in) :: instance
+      character(kind=c_char), intent(in) :: f(*)
+    end function c_save_line_vtk
+
+    integer(c_int) function c_save_rod_vtk(instance, f) bind(c, name='MoorDyn_SaveRodVTK')
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value, intent(in) :: instance
+      character(kind=c_char), intent(in) :: f(*)
+    end function c_save_rod_vtk
+
+    integer(c_int) function c_save_point_vtk(instance, f) bind(c, name='MoorDyn_SavePointVTK')
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value, intent(in) :: instance
+      character(kind=c_char), intent(in) :: f(*)
+    end function c_save_point_vtk
+
+    integer(c_int) function c_save_body_vtk(instance, f) bind(c, name='MoorDyn_SaveBodyVTK')
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value, intent(in) :: instance
+      character(kind=c_char), intent(in) :: f(*)
+    end function c_save_body_vtk
   end interface
 
 contains
@@ -610,4 +683,51 @@ contains
     MD_GetRodM = MD_INVALID_VALUE
     if (size(m) >= 36) MD_GetRodM = c_rod_m(instance, c_loc(m))
   end function MD_GetRodM
+
+  ! r: 3 values per point of MD_ExternalWaveKinGetN (moorsim: none).
+  integer function MD_ExternalWaveKinGetCoordinates(instance, r)
+    type(c_ptr), intent(in) :: instance
+    real(c_double), intent(inout), target, contiguous :: r(:)
+    MD_ExternalWaveKinGetCoordinates = MD_INVALID_VALUE
+    if (size(r) >= 1) MD_ExternalWaveKinGetCoordinates = c_wave_coordinates(instance, c_loc(r))
+  end function MD_ExternalWaveKinGetCoordinates
+
+  integer function MD_ExternalWaveKinSet(instance, u, ud, t)
+    type(c_ptr), intent(in) :: instance
+    real(c_double), intent(in), target, contiguous :: u(:), ud(:)
+    real(c_double), intent(in) :: t
+    MD_ExternalWaveKinSet = MD_INVALID_VALUE
+    if (size(u) >= 1 .and. size(ud) >= 1) &
+      MD_ExternalWaveKinSet = c_wave_set(instance, c_loc(u), c_loc(ud), t)
+  end function MD_ExternalWaveKinSet
+
+  integer function MD_SaveVTK(instance, f)
+    type(c_ptr), intent(in) :: instance
+    character(*), intent(in) :: f
+    MD_SaveVTK = c_save_vtk(instance, trim(f) // c_null_char)
+  end function MD_SaveVTK
+
+  integer function MD_SaveLineVTK(instance, f)
+    type(c_ptr), intent(in) :: instance
+    character(*), intent(in) :: f
+    MD_SaveLineVTK = c_save_line_vtk(instance, trim(f) // c_null_char)
+  end function MD_SaveLineVTK
+
+  integer function MD_SaveRodVTK(instance, f)
+    type(c_ptr), intent(in) :: instance
+    character(*), intent(in) :: f
+    MD_SaveRodVTK = c_save_rod_vtk(instance, trim(f) // c_null_char)
+  end function MD_SaveRodVTK
+
+  integer function MD_SavePointVTK(instance, f)
+    type(c_ptr), intent(in) :: instance
+    character(*), intent(in) :: f
+    MD_SavePointVTK = c_save_point_vtk(instance, trim(f) // c_null_char)
+  end function MD_SavePointVTK
+
+  integer function MD_SaveBodyVTK(instance, f)
+    type(c_ptr), intent(in) :: instance
+    character(*), intent(in) :: f
+    MD_SaveBodyVTK = c_save_body_vtk(instance, trim(f) // c_null_char)
+  end function MD_SaveBodyVTK
 end module moordyn

@@ -124,6 +124,17 @@ contains
     if (MD_GetBodyState(body, r6(1:5), rd6) /= MD_INVALID_VALUE) error stop "short state"
     if (MD_GetRodForce(rod, f6(1:3)) /= MD_INVALID_VALUE) error stop "short force"
     if (MD_GetLineNodeTen(MD_GetLine(system, 1), 51, v3) /= MD_INVALID_VALUE) error stop "node 51"
+    ! VTK snapshots of a body and a point, and what moorsim lacks: MoorDyn's code.
+    if (MD_SaveBodyVTK(body, "body1.vtp") /= MD_SUCCESS) error stop "MD_SaveBodyVTK"
+    if (MD_SavePointVTK(MD_GetPoint(system, 2), "point2.vtp") /= MD_SUCCESS) &
+      error stop "MD_SavePointVTK"
+    if (MD_SaveRodVTK(rod, "rod1.vtp") /= MD_SUCCESS) error stop "MD_SaveRodVTK"
+    if (MD_SaveVTK(system, "lines.vtp") /= MD_SUCCESS) error stop "MD_SaveVTK"
+    if (MD_ExternalWaveKinInit(system, count) /= MD_NON_IMPLEMENTED .or. count /= 0) &
+      error stop "MD_ExternalWaveKinInit: not in moorsim"
+    if (MD_ExternalWaveKinSet(system, v3, v3, 0.0_c_double) /= MD_NON_IMPLEMENTED) &
+      error stop "MD_ExternalWaveKinSet: not in moorsim"
+    if (c_associated(MD_GetWaves(system))) error stop "MD_GetWaves: no waves handle"
     if (MD_Close(system) /= MD_SUCCESS) error stop "MD_Close (bodies) failed"
   end subroutine bodies_and_rods
 

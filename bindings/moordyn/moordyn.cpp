@@ -78,12 +78,22 @@ struct moorsim_moordyn_system {
   // The output file beside the deck.
   std::string out_path;
   std::FILE* out = nullptr;
+  // MoorDyn's line files <deck folder>/<deck name>_Line<id>.out of the lines whose LineOutputs ask
+  // for positions (p), velocities (v) or segment tensions (t).
+  struct LineFile {
+    int line = 0;
+    std::string letters;  // of "pvt", in that order (MoorDyn's)
+    std::FILE* file = nullptr;
+  };
+  std::vector<LineFile> line_files;
   std::vector<double> row;
   std::vector<char> line;  // a row's text
   double dt_out = 0.0, next_out = 0.0;
 
   ~moorsim_moordyn_system() {
     if (out != nullptr) std::fclose(out);
+    for (const auto& l : line_files)
+      std::fclose(l.file);
     moorsim_system_destroy(ms);
   }
 };
@@ -302,6 +312,85 @@ int write_object_vtk(System* s, const char* filename, std::string_view function,
   return success();
 }
 
+// Opens the line files the deck asks for, with MoorDyn's channel names (Node<i>px ... for p and
+// v, nodes 0 to N; Seg<i>Te for t, segments 1 to N) and units, tab-separated as the main file.
+int open_line_files(System* s, std::string_view function) {
+  for (const auto& l : s->line_files)
+    std::fclose(l.file);
+  s->line_files.clear();
+  const std::filesystem::path main(s->out_path);
+  for (std::size_t l = 0; l < s->lines.size(); ++l) {
+    const int line = static_cast<int>(l);
+    std::array<char, 64> flags{};
+    int id = 0, segments = 0;
+    if (moorsim_system_line_node_outputs(s->ms, line, flags.data(), flags.size()) != MOORSIM_OK)
+      continue;  // more letters than MoorDyn has
+    moorsim_system_line_id(s->ms, line, &id);
+    moorsim_system_line_segment_count(s->ms, line, &segments);
+    const std::string_view given(flags.data());
+    std::string letters;
+    for (const char c : {'p', 'v', 't'}) {
+      if (given.find(c) != std::string_view::npos) letters += c;
+    }
+    if (letters.empty()) continue;
+    std::string names = "Time", units = "(s)";
+    for (const char c : letters) {
+      if (c == 't') {
+        for (int i = 1; i <= segments; ++i) {
+          names += "\tSeg" + std::to_string(i) + "Te";
+          units += "\t(N)";
+        }
+        continue;
+      }
+      for (int i = 0; i <= segments; ++i) {
+        for (const char axis : {'x', 'y', 'z'}) {
+          ((names += "\tNode" + std::to_string(i)) += c) += axis;
+          units += c == 'p' ? "\t(m)" : "\t(m/s)";
+        }
+      }
+    }
+    const std::filesystem::path path =
+        main.parent_path() / (main.stem().string() + "_Line" + std::to_string(id) + ".out");
+    std::FILE* file = std::fopen(path.string().c_str(), "w");
+    if (file == nullptr) {
+      return failure(s, MOORDYN_INVALID_OUTPUT_FILE, function,
+                     "cannot write the line file '" + path.string() + "'");
+    }
+    std::fprintf(file, "%s\n%s\n", names.c_str(), units.c_str());
+    s->line_files.push_back({line, letters, file});
+  }
+  return MOORDYN_SUCCESS;
+}
+
+// A row of each line file at time t (with the main file's rows).
+void write_line_rows(System* s, double t) {
+  for (const auto& f : s->line_files) {
+    s->line.clear();
+    put_number(s->line, t);
+    int segments = 0;
+    moorsim_system_line_segment_count(s->ms, f.line, &segments);
+    for (const char c : f.letters) {
+      for (int i = 0; i <= (c == 't' ? segments - 1 : segments); ++i) {
+        std::array<double, 3> v{};
+        const int n = c == 't' ? 1 : 3;
+        if (c == 't') {
+          moorsim_dynamics_segment_tension(s->ms, f.line, i, v.data());
+        } else {
+          (c == 'p' ? moorsim_dynamics_node_position : moorsim_dynamics_node_velocity)(
+              s->ms, f.line, i, v.data());
+        }
+        for (int k = 0; k < n; ++k) {
+          s->line.push_back('\t');
+          put_number(s->line, v[static_cast<std::size_t>(k)]);
+        }
+      }
+    }
+    s->line.push_back('\n');
+    std::fwrite(s->line.data(), 1, s->line.size(), f.file);
+    std::fflush(f.file);
+  }
+}
+
 // Opens the output file and writes its two header lines (names, units), tab-separated.
 int open_output(System* s, std::string_view function) {
   if (s->out != nullptr) std::fclose(s->out);
@@ -323,7 +412,7 @@ int open_output(System* s, std::string_view function) {
   std::fprintf(s->out, "%s\n%s\n", names.c_str(), units.c_str());
   s->row.assign(static_cast<std::size_t>(count), 0.0);
   moorsim_dynamics_get_option(s->ms, "dtOut", &s->dt_out);
-  return MOORDYN_SUCCESS;
+  return open_line_files(s, function);
 }
 
 // Writes the row at the handle's time t when it is due (every step for dtOut 0).
@@ -342,6 +431,7 @@ void write_row(System* s, double t, bool force) {
   s->line.push_back('\n');
   std::fwrite(s->line.data(), 1, s->line.size(), s->out);
   std::fflush(s->out);
+  write_line_rows(s, t);
   if (s->dt_out > 0.0) s->next_out = t + s->dt_out;
 }
 

@@ -271,6 +271,60 @@ TEST(MoorDynDropIn, OutputFileBesideTheDeck) {
     EXPECT_NEAR(times[k], 0.05 * k, 1e-9);
 }
 
+// A line whose LineOutputs ask for positions and segment tensions ("tp": MoorDyn's order is p,
+// then t) gets MoorDyn's line file lines_Line1.out beside the deck, a row with every row of
+// lines.out, holding the state's node positions and segment tensions.
+TEST(MoorDynDropIn, LineFileTheDeckAsksFor) {
+  std::string deck = kHanging;
+  const std::string row = "1     chain      1        2         100.0     20      -";
+  ASSERT_NE(deck.find(row), std::string::npos);
+  deck.replace(deck.find(row), row.size(),
+               "1     chain      1        2         100.0     20      tp");
+  const std::string path = write_deck("line_file", deck);
+  std::vector<double> x0;
+  MoorDyn system = initialised(path, x0);
+  ASSERT_NE(system, nullptr);
+  double t = 0.0;
+  run_steps(system, x0, t, 3);
+  moorsim_system* ms = moorsim_moordyn_handle(system);
+  std::vector<double> expected;
+  for (int i = 0; i <= 20; ++i) {
+    double r[3];
+    ASSERT_EQ(moorsim_dynamics_node_position(ms, 0, i, r), MOORSIM_OK);
+    expected.insert(expected.end(), r, r + 3);
+  }
+  for (int i = 0; i < 20; ++i) {
+    double tension = 0.0;
+    ASSERT_EQ(moorsim_dynamics_segment_tension(ms, 0, i, &tension), MOORSIM_OK);
+    expected.push_back(tension);
+  }
+  MoorDyn_Close(system);
+  std::ifstream in(fs::path(path).parent_path() / "lines_Line1.out");
+  ASSERT_TRUE(in) << "no lines_Line1.out beside " << path;
+  std::string names, units, line, last;
+  std::getline(in, names);
+  std::getline(in, units);
+  EXPECT_EQ(names.rfind("Time\tNode0px\tNode0py\tNode0pz\tNode1px\t", 0), 0u) << names;
+  EXPECT_NE(names.find("\tNode20pz\tSeg1Te\t"), std::string::npos);
+  EXPECT_EQ(names.substr(names.size() - 8), "\tSeg20Te");
+  EXPECT_EQ(units.substr(0, 12), "(s)\t(m)\t(m)\t");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    last = line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);  // after Init and after each of the 3 steps (dtOut 0)
+  std::istringstream values(last);
+  double time = 0.0;
+  values >> time;
+  EXPECT_EQ(time, t);
+  std::vector<double> written;
+  for (double v = 0.0; values >> v;)
+    written.push_back(v);
+  EXPECT_EQ(written, expected);     // the shortest text that reads back: the same doubles
+  EXPECT_GT(expected.back(), 1e4);  // the top segment holds the line and the clump, about 40 kN
+}
+
 TEST(MoorDynDropIn, SaveLoadAndSerializeContinueBitIdentically) {
   const std::string path = write_deck("oc3_save", kOc3);
   const std::string saved = (fs::path(path).parent_path() / "state.bin").string();

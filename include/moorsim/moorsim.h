@@ -125,6 +125,12 @@ MOORSIM_C_API int moorsim_system_line_segment_count(const moorsim_system* system
 MOORSIM_C_API int moorsim_system_line_length(const moorsim_system* system, int line,
                                              double* length);
 
+/** A line's node outputs as its deck gives them (MoorDyn's LineOutputs letters, e.g. "pt"; "" for
+ * none), copied NUL-terminated into `buffer` of `capacity` bytes (MOORSIM_ERROR_INPUT when it does
+ * not fit). */
+MOORSIM_C_API int moorsim_system_line_node_outputs(const moorsim_system* system, int line,
+                                                   char* buffer, size_t capacity);
+
 /** The point indices of a line's end A (anchor) and end B (fairlead). */
 MOORSIM_C_API int moorsim_system_line_points(const moorsim_system* system, int line, int* point_a,
                                              int* point_b);

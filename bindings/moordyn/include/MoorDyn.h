@@ -15,7 +15,8 @@ MOORSIM_MOORDYN_API int MoorDynStep(const double x[], const double xd[], double 
                                     double* dt);
 MOORSIM_MOORDYN_API int MoorDynClose(void);
 
-/** External wave kinematics: not in moorsim yet (0 points; the others do nothing). */
+/** External wave kinematics: not in moorsim, which computes the deck's sea state at the nodes
+ * itself (0 points; the others do nothing; the message in moorsim_moordyn_last_error). */
 MOORSIM_MOORDYN_API int externalWaveKinInit(void);
 MOORSIM_MOORDYN_API void getWaveKinCoordinates(double r_out[]);
 MOORSIM_MOORDYN_API void setWaveKin(const double U_in[], const double Ud_in[], double t_in);

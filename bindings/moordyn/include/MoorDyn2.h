@@ -74,7 +74,9 @@ MOORSIM_MOORDYN_API int MoorDyn_Step(MoorDyn system, const double* x, const doub
 /** Releases the system (its line and point handles become invalid). NULL is accepted. */
 MOORSIM_MOORDYN_API int MoorDyn_Close(MoorDyn system);
 
-/* ---- Waves and seafloor (not in moorsim yet: NULL and MOORDYN_NON_IMPLEMENTED) --------------- */
+/* ---- Waves and seafloor (not in moorsim: NULL and MOORDYN_NON_IMPLEMENTED) ------------------- */
+/* moorsim computes the deck's sea state at the nodes inside its force evaluation and takes no
+ * external kinematics; ExternalWaveKinInit and ExternalWaveKinGetN write 0. */
 
 MOORSIM_MOORDYN_API MoorDynWaves MoorDyn_GetWaves(MoorDyn system);
 MOORSIM_MOORDYN_API MoorDynSeafloor MoorDyn_GetSeafloor(MoorDyn system);
@@ -122,8 +124,9 @@ MOORSIM_MOORDYN_API int MoorDyn_Load(MoorDyn system, const char* filepath);
 
 /** The lines at the system's time as VTK XML PolyData (.vtp whatever the file's extension; the
  * format of `moorsim run --vtk`: a polyline per line, the node tensions). MoorDyn_SaveLineVTK
- * writes one line, MoorDyn_SaveRodVTK one rod (its nodes' forces); points and bodies answer
- * MOORDYN_NON_IMPLEMENTED. MOORDYN_INVALID_OUTPUT_FILE when the file cannot be written. */
+ * writes one line, MoorDyn_SaveRodVTK one rod (its nodes' forces), MoorDyn_SavePointVTK a point (a
+ * vertex with its net force), MoorDyn_SaveBodyVTK a body (its three unit axes from the reference
+ * point). MOORDYN_INVALID_OUTPUT_FILE when the file cannot be written. */
 MOORSIM_MOORDYN_API int MoorDyn_SaveVTK(MoorDyn system, const char* filename);
 MOORSIM_MOORDYN_API int MoorDyn_DrawWithGL(MoorDyn system);
 

@@ -291,7 +291,7 @@ def Close(instance):
 
 
 def GetWaves(instance):
-    """None: moorsim has no wave kinematics yet."""
+    """None: moorsim's sea state (the deck's WAVES settings) has no MoorDyn waves handle."""
     return None
 
 
@@ -301,23 +301,24 @@ def GetSeafloor(instance):
 
 
 def ExternalWaveKinInit(instance):
-    """Not in moorsim yet: returns ERRCODE_NON_IMPLEMENTED."""
+    """Not in moorsim (it computes the deck's sea state at the nodes itself and takes no external
+    kinematics): returns ERRCODE_NON_IMPLEMENTED."""
     n = _uint()
     return _extwave_init(_ptr(instance), ctypes.byref(n))
 
 
 def ExternalWaveKinGetN(instance):
-    """Not in moorsim yet: returns ERRCODE_NON_IMPLEMENTED."""
+    """Not in moorsim (see ExternalWaveKinInit): returns ERRCODE_NON_IMPLEMENTED."""
     return ExternalWaveKinInit(instance)
 
 
 def GetWaveKinCoordinates(instance):
-    """Not in moorsim yet: raises NotImplementedError."""
+    """Not in moorsim (see ExternalWaveKinInit): raises NotImplementedError."""
     _check(_extwave_coords(_ptr(instance), (_double * 3)()))
 
 
 def SetWaveKin(instance, u, a, t):
-    """Not in moorsim yet: returns ERRCODE_NON_IMPLEMENTED."""
+    """Not in moorsim (see ExternalWaveKinInit): returns ERRCODE_NON_IMPLEMENTED."""
     return _extwave_set(_ptr(instance), (_double * 3)(), (_double * 3)(), float(t))
 
 
