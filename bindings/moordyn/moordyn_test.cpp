@@ -992,6 +992,26 @@ void coupled_bodies_equal_the_native_c_api(const std::string& rod_attachment,
             MOORDYN_INVALID_VALUE);
   EXPECT_NE(std::string(moorsim_moordyn_last_error()).find("not the system's time"),
             std::string::npos);
+  // Serialized and restored into a fresh system, the coupled objects continue bit for bit.
+  size_t bytes = 0;
+  ASSERT_EQ(MoorDyn_Serialize(system, &bytes, nullptr), MOORDYN_SUCCESS);
+  std::vector<uint64_t> data(bytes / 8);
+  ASSERT_EQ(MoorDyn_Serialize(system, nullptr, data.data()), MOORDYN_SUCCESS);
+  MoorDyn other = MoorDyn_Create(path.c_str());
+  ASSERT_NE(other, nullptr);
+  ASSERT_EQ(MoorDyn_Init_NoIC(other, x.data(), xd.data()), MOORDYN_SUCCESS);
+  ASSERT_EQ(MoorDyn_Deserialize(other, data.data()), MOORDYN_SUCCESS)
+      << moorsim_moordyn_last_error();
+  coupled_motion(t, dof, x, xd);
+  std::vector<double> f_other(dof);
+  double t_other = t;
+  ASSERT_EQ(MoorDyn_Step(system, x.data(), xd.data(), f.data(), &t, &dt), MOORDYN_SUCCESS);
+  ASSERT_EQ(MoorDyn_Step(other, x.data(), xd.data(), f_other.data(), &t_other, &dt),
+            MOORDYN_SUCCESS)
+      << moorsim_moordyn_last_error();
+  EXPECT_EQ(f_other, f);
+  EXPECT_EQ(t_other, t);
+  EXPECT_EQ(MoorDyn_Close(other), MOORDYN_SUCCESS);
   moorsim_system_destroy(native);
   EXPECT_EQ(MoorDyn_Close(system), MOORDYN_SUCCESS);
 }
