@@ -9,6 +9,7 @@ import pytest
 
 import moorsim
 import moorsim.moordyn as moordyn
+import test_coupled_bodies
 from conftest import SHARED_DIR, SOURCE_DIR
 
 DT = 0.01
@@ -212,40 +213,12 @@ def test_bodies_and_rods(tmp_path):
 
 
 def coupled_body_deck(tmp_path, attachment, fairleads):
-    """A massless coupled body with three 10-segment lines on it (attachment "Body1"), or the same
-    lines with coupled points as fairleads (attachment "Vessel", at `fairleads`)."""
-    head = """coupled body
---- LINE TYPES ---
-TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
-(-) (m) (kg/m) (N) (-) (N-m^2) (-) (-) (-) (-)
-chain 0.1 20.0 4.0e8 -0.8 0.0 1.2 1.0 0.2 0.1
-"""
-    body = """--- BODIES ---
-ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
-(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
-1 Coupled 0 0 -6 0 0 0 0 0 0 0 0 0
-"""
-    points = "--- POINTS ---\nID Attachment X Y Z Mass Volume CdA Ca\n(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)\n"
-    anchors = [(260.0, 0.0), (-130.0, 225.17), (-130.0, -225.17)]
-    for k, (f, a) in enumerate(zip(fairleads, anchors)):
-        points += f"{2 * k + 1} {attachment} {f[0]!r} {f[1]!r} {f[2]!r} 0 0 0 0\n"
-        points += f"{2 * k + 2} Fixed {a[0]} {a[1]} -100 0 0 0 0\n"
-    tail = """--- LINES ---
-ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
-(#) (name) (#) (#) (m) (-) (-)
-1 chain 2 1 280 10 -
-2 chain 4 3 280 10 -
-3 chain 6 5 280 10 -
---- OPTIONS ---
-0.001 dtM
-100 WtrDpth
-0 TmaxIC
---- OUTPUTS ---
-END
-"""
+    """test_coupled_bodies.py's massless coupled body with three lines on it (attachment "Body1"),
+    or the same lines with coupled points as fairleads (attachment "Vessel", at `fairleads`), in a
+    folder of its own."""
     path = tmp_path / attachment / "lines.txt"
     path.parent.mkdir()
-    path.write_text(head + (body if attachment == "Body1" else "") + points + tail)
+    path.write_text(test_coupled_bodies.deck(attachment, fairleads))
     return path
 
 
@@ -253,7 +226,7 @@ def test_a_coupled_body_carries_the_loads_of_its_fairleads(tmp_path):
     """A coupled body driven through moorsim.moordyn with its 6 DOFs (surging and heaving at fixed
     MoorDyn angles a, b, c): its load is that of the same lines with their fairleads as coupled
     points where R = Rx(a) Ry(b) Rz(c) puts them, run through moorsim's own Simulation."""
-    fairleads = np.array([[8.0, 0.0, -4.0], [-4.0, 6.9282, -4.0], [-4.0, -6.9282, -4.0]])
+    fairleads = test_coupled_bodies.FAIRLEADS
     angles = np.array([0.1, -0.05, 0.3])
     a, b, c = angles
     rx = np.array([[1, 0, 0], [0, math.cos(a), -math.sin(a)], [0, math.sin(a), math.cos(a)]])
@@ -262,9 +235,7 @@ def test_a_coupled_body_carries_the_loads_of_its_fairleads(tmp_path):
     arms = fairleads @ (rx @ ry @ rz).T  # the fairleads about the reference point, world frame
 
     def motion(t):
-        return np.array([0.0, 0.0, -6.0]) + np.array([2.0 * math.sin(t), 0.0, 0.5 * math.sin(t)]), np.array(
-            [2.0 * math.cos(t), 0.0, 0.5 * math.cos(t)]
-        )
+        return test_coupled_bodies.position(t), test_coupled_bodies.velocity(t)
 
     body = moordyn.Create(str(coupled_body_deck(tmp_path, "Body1", fairleads)))
     assert moordyn.NCoupledDOF(body) == 6
