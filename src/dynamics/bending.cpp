@@ -3,9 +3,9 @@
 
 #include <Eigen/Geometry>
 
-namespace moorsim::detail {
+#include "common/vectors.hpp"
 
-using Vec3 = Eigen::Vector3d;
+namespace moorsim::detail {
 
 void spline_through(std::span<const Vec3> r, const SplineEnds& ends, SplineWork& w) {
   const auto n = r.size() - 1;  // segments

@@ -10,11 +10,6 @@
 
 namespace moorsim::detail {
 
-// In moorsim::detail itself, as in bending.cpp and implicit.hpp: in the anonymous namespace they
-// would shadow those when a unity build puts the files in one source (Clang -Wshadow).
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-
 namespace {
 
 Mat3 skew(const Vec3& v) {

@@ -15,12 +15,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/vectors.hpp"
 #include "moorsim/dynamics.hpp"
 
 namespace moorsim::detail {
-
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 /// Loads and masses of rigidly connected lumps gathered about one reference point moving with
 /// angular velocity omega: each lump (mass matrix M at world offset rho) adds

@@ -13,14 +13,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/vectors.hpp"
 #include "dynamics/workspace.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/force_jacobian.hpp"
 
 namespace moorsim::detail {
-
-using Mat3 = Eigen::Matrix3d;
-using Vec3 = Eigen::Vector3d;
 
 /// A 3x3 block matrix over the unknown blocks: diagonal, tridiagonal along the lines, and the
 /// couplings that involve a free point.

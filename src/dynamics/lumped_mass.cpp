@@ -14,6 +14,7 @@
 #include "axial.hpp"
 #include "bending.hpp"
 #include "body.hpp"
+#include "common/vectors.hpp"
 #include "dynamics/failure.hpp"
 #include "dynamics/workspace.hpp"
 #include "moorsim/dynamics.hpp"
@@ -31,8 +32,8 @@
 namespace moorsim {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+using moorsim::detail::Mat3;
+using moorsim::detail::Vec3;
 
 // Current velocity at height z (linear interpolation, constant beyond the samples).
 Vec3 current_at(const Environment& env, double z) {

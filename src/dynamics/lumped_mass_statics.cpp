@@ -12,14 +12,15 @@
 
 #include "axial.hpp"
 #include "bending.hpp"
+#include "common/vectors.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
 
 namespace moorsim {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+using moorsim::detail::Mat3;
+using moorsim::detail::Vec3;
 using Triplet = Eigen::Triplet<double>;
 
 /// The round-off floor of the nodal forces as a share of the largest one (a segment of tension T

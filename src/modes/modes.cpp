@@ -11,13 +11,14 @@
 #include <limits>
 #include <numbers>
 
+#include "common/vectors.hpp"
 #include "moorsim/error.hpp"
 
 namespace moorsim {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+using moorsim::detail::Mat3;
+using moorsim::detail::Vec3;
 
 Mat3 skew(const Vec3& v) {
   Mat3 s;

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "common/vectors.hpp"
 #include "dynamics/body.hpp"
 #include "dynamics/failure.hpp"
 #include "dynamics/implicit.hpp"
@@ -20,7 +21,7 @@
 namespace moorsim::module {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
+using moorsim::detail::Vec3;
 
 bool finite(const Vec3& v) {
   return v.allFinite();

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string_view>
 
+#include "common/vectors.hpp"
 #include "moorsim/driver.hpp"
 #include "moorsim/run_loop.hpp"
 #include "moorsim/water_kinematics.hpp"
@@ -22,7 +23,7 @@ namespace moorsim {
 namespace {
 
 namespace fs = std::filesystem;
-using Vec3 = Eigen::Vector3d;
+using moorsim::detail::Vec3;
 
 // Coupled-point positions at time t (velocities are formed by central differences).
 using PositionsAt = std::function<void(double t, std::vector<Vec3>& positions)>;
