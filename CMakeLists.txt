@@ -24,11 +24,14 @@ if(MOORSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     # base_dir: paths below the clone's parent folder are hashed relative to the build folder, so that clones at
     # other paths (CI's fresh clone, git worktrees) hit the same cache entries. The sloppiness lets the test
     # programs' precompiled header be cached (pch_defines, time_macros) and reused (include_file_mtime/ctime).
-    # NOHASHDIR: builds with line tables (the sanitizer build) hash no working folder either.
+    # NOHASHDIR: builds with line tables (the sanitizer build) hash no working folder either. PCH_EXTSUM: a test
+    # object hashes the sum of what its precompiled header is made of (cmake/pch-sum.cmake), not the header, which
+    # records absolute paths. cmake/ccache-launch.sh makes the absolute paths that CMake passes through -Xclang
+    # (Clang's precompiled header) relative, which base_dir does not.
     get_filename_component(_moorsim_ccache_base "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
     set(_moorsim_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${_moorsim_ccache_base}
         CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime CCACHE_NOHASHDIR=1
-        ${MOORSIM_CCACHE_PROGRAM})
+        CCACHE_PCH_EXTSUM=1 ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ccache-launch.sh ${MOORSIM_CCACHE_PROGRAM})
     set(CMAKE_CXX_COMPILER_LAUNCHER ${_moorsim_launcher})
     # The test programs' precompiled header goes through ccache's depend mode (tests/support/CMakeLists.txt).
     set(MOORSIM_CCACHE_DEPEND_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_DEPEND=1 ${_moorsim_launcher})

@@ -30,4 +30,21 @@ if(MOORSIM_TEST_PCH)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     target_compile_options(moorsim_test_pch PRIVATE -Xclang -fno-pch-timestamp)
   endif()
+  # The header's sum for ccache (CCACHE_PCH_EXTSUM, cmake/pch-sum.cmake), which the test objects hash instead of
+  # the header and its absolute paths: written after the header and before any test program's sources compile
+  # (moorsim_add_test_program depends on it), so that a clone at another path hits the cache.
+  if(MOORSIM_CCACHE_DEPEND_LAUNCHER)
+    set(_pch_dir ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/moorsim_test_pch.dir)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      set(_pch ${_pch_dir}/cmake_pch.hxx.gch)
+    else()
+      set(_pch ${_pch_dir}/cmake_pch.hxx.pch)
+    endif()
+    add_custom_target(moorsim_test_pch_sum
+      COMMAND ${CMAKE_COMMAND} -DPCH=${_pch} -DDEPFILE=${_pch}.d -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}
+              -DFLAGS=${_pch_dir}/flags.make "-DROOTS=${PROJECT_BINARY_DIR}$<SEMICOLON>${PROJECT_SOURCE_DIR}"
+              -P ${PROJECT_SOURCE_DIR}/cmake/pch-sum.cmake
+      VERBATIM)
+    add_dependencies(moorsim_test_pch_sum moorsim_test_pch)
+  endif()
 endif()
