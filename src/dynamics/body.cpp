@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "workspace.hpp"
+
 namespace moorsim::detail {
 
 namespace {
@@ -59,6 +61,14 @@ void Lumped6::add_lump(const Vec3& at, const Mat3& m, const Vec3& f, const Mat3&
 void Lumped6::add_force(const Vec3& at, const Vec3& f) {
   force.head<3>() += f;
   force.tail<3>() += (at - reference).cross(f);
+}
+
+void Lumped6::reset(const Vec3& at, const Vec3& w) {
+  reference = at;
+  omega = w;
+  mass.setZero();
+  force.setZero();
+  inertial.setZero();
 }
 
 void Lumped6::add_inertia(const Mat3& inertia) {
@@ -349,13 +359,13 @@ void RigidSystem::dynamics(const Eigen::VectorXd& x, const CoupledKinematics& co
   };
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
-  // Rod loads, and each rod's sums about its end A.
-  std::vector<Lumped6> about_a(rods_.size());
+  // Rod loads, and each rod's sums about its end A (in the workspace: no allocation).
+  std::vector<Lumped6>& about_a = space.rod_sums;
+  if (about_a.size() != rods_.size()) about_a.resize(rods_.size());
   for (std::size_t r = 0; r < rods_.size(); ++r) {
     rod_loads(r, out, point_mass, drag_scale, t, space);
     RodResult& o = out.rods[r];
-    about_a[r].reference = o.node_positions.front();
-    about_a[r].omega = o.angular_velocity;
+    about_a[r].reset(o.node_positions.front(), o.angular_velocity);
     add_rod(r, out, about_a[r]);
     o.force = about_a[r].force.head<3>();
     o.moment = about_a[r].force.tail<3>();

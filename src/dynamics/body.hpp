@@ -39,6 +39,8 @@ struct Lumped6 {
   void add_force(const Eigen::Vector3d& at, const Eigen::Vector3d& f);
   /// A rotational inertia (world frame, about its own centroid) turning with omega.
   void add_inertia(const Eigen::Matrix3d& inertia);
+  /// Empty again, about `at` turning with `w`.
+  void reset(const Eigen::Vector3d& at, const Eigen::Vector3d& w);
 };
 
 class RigidSystem {
@@ -70,9 +72,14 @@ class RigidSystem {
   /// `point_mass`), accelerations, the rigid part of dxdt, the attached points' accelerations and
   /// the coupled objects' reactions. `t`: the time, s (for the waves); `space`: the state's
   /// workspace (the rods' fluid kinematics are kept in it).
-  void dynamics(const Eigen::VectorXd& x, const CoupledKinematics& coupled, Eigen::VectorXd& dxdt,
-                DynamicResults& out, const std::vector<Eigen::Matrix3d>& point_mass,
-                double drag_scale, double t, detail::DynamicWorkspace& space) const;
+  // Flattened (every call inlined where it can be): the fixed-size Eigen kernels it calls would
+  // otherwise be out-of-line template instances, which the linker may take from a test program's
+  // -O0 objects (the first copy it reads wins): a Release body test spent half its time in -O0
+  // copies of 6x6 matrices.
+  [[gnu::flatten]] void dynamics(const Eigen::VectorXd& x, const CoupledKinematics& coupled,
+                                 Eigen::VectorXd& dxdt, DynamicResults& out,
+                                 const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale,
+                                 double t, detail::DynamicWorkspace& space) const;
   /// Value of a Body, Rod or RodNode channel.
   double channel_value(const DynamicResults& s, const OutputChannel& c) const;
   /// "body 2" or "rod 1" for the state entry k of x, "" when k is not a rigid state.

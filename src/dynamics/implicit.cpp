@@ -11,6 +11,7 @@
 #include <iterator>
 #include <limits>
 
+#include "dynamics/body.hpp"
 #include "dynamics/implicit.hpp"
 #include "model/deep_handle_impl.hpp"
 #include "moorsim/dynamics.hpp"

@@ -13,6 +13,8 @@
 
 namespace moorsim::detail {
 
+struct Lumped6;  // body.hpp
+
 struct DynamicWorkspace {
   DynamicWorkspace();
   ~DynamicWorkspace();
@@ -51,6 +53,9 @@ struct DynamicWorkspace {
   std::vector<WaveTrack> wave_tracks;
   /// In waves, per rod and node: the sea's kinematics at the last evaluation (rod.cpp, (W13)).
   std::vector<std::vector<FluidKinematics>> rod_fluid;
+  /// Per rod: its loads and masses summed about its end A at the last evaluation (body.cpp; sized
+  /// by its first evaluation, not copied with the workspace).
+  std::vector<Lumped6> rod_sums;
   double evaluated_time = 0.0;
   /// Set by relax() while it runs (and cleared when it returns; copies start cleared): the VIV lift
   /// is off in dynamic relaxation and the lift phases are held, as in MoorDyn's IC generation.
