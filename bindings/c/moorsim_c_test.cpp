@@ -1405,43 +1405,15 @@ TEST(CApi, DropInGetters) {
 
 namespace {
 
-// A coupled body (no mass or volume of its own) on three 10-segment lines (points 1, 3, 5 on it).
-const char* const kCoupledBodyDeck = R"(coupled body
---- LINE TYPES ---
-TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
-(-) (m) (kg/m) (N) (-) (N-m^2) (-) (-) (-) (-)
-chain 0.1 20.0 4.0e8 -0.8 0.0 1.2 1.0 0.2 0.1
---- BODIES ---
-ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
-(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
-1 Coupled 0 0 -6 0 0 15 0 0 0 0 0 0
---- POINTS ---
-ID Attachment X Y Z Mass Volume CdA Ca
-(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
-1 Body1 8 0 -4 0 0 0 0
-2 Fixed 260 0 -100 0 0 0 0
-3 Body1 -4 6.9282 -4 0 0 0 0
-4 Fixed -130 225.17 -100 0 0 0 0
-5 Body1 -4 -6.9282 -4 0 0 0 0
-6 Fixed -130 -225.17 -100 0 0 0 0
---- LINES ---
-ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
-(#) (name) (#) (#) (m) (-) (-)
-1 chain 2 1 280 10 -
-2 chain 4 3 280 10 -
-3 chain 6 5 280 10 -
---- OPTIONS ---
-0.001 dtM
-100 WtrDpth
-0 TmaxIC
---- OUTPUTS ---
-END
-)";
+// A coupled body (no mass or volume of its own) at yaw 15 degrees on three 10-segment lines
+// (points 1, 3, 5 on it): tests/data/moordyn/coupled_body.dat, the Python tests' deck too.
+const std::string kCoupledBodyDeck =
+    read_text(moorsim::testing::source_path("tests/data/moordyn/coupled_body.dat"));
 
 }  // namespace
 
 TEST(CApi, CoupledBodyMotionAndLoads) {
-  System s(kCoupledBodyDeck);
+  System s(kCoupledBodyDeck.c_str());
   int count = -1, is_rod = -1, id = -1, pinned = -1;
   ASSERT_EQ(moorsim_system_coupled_body_count(s.h, &count), MOORSIM_OK) << moorsim_last_error();
   EXPECT_EQ(count, 1);
@@ -1514,7 +1486,7 @@ TEST(CApi, CoupledBodyMotionAndLoads) {
   ASSERT_EQ(moorsim_checkpoint_save(s.h, nullptr, 0, &size), MOORSIM_OK);
   std::vector<unsigned char> bytes(size);
   ASSERT_EQ(moorsim_checkpoint_save(s.h, bytes.data(), size, &size), MOORSIM_OK);
-  System other(kCoupledBodyDeck);
+  System other(kCoupledBodyDeck.c_str());
   ASSERT_EQ(moorsim_checkpoint_restore(other.h, bytes.data(), size), MOORSIM_OK)
       << moorsim_last_error();
   position[0] += 0.5 * kDt;

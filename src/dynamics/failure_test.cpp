@@ -23,30 +23,17 @@ constexpr int kSegments = 10;
 // -10 m to free point 2 of no mass below it; failure 1 releases its top when the tension there
 // reaches 1 N (at the end of the first step) or, in `by_time`, at t = `time`.
 System hanging_chain(double time = 0.0, double tension = 1.0) {
-  System s;
-  s.environment.depth = 1000.0;
-  s.environment.water_density = 0.0;
-  LineType t;
-  t.name = "chain";
-  t.diameter = 0.1;
-  t.mass_per_length = kMass;
-  t.axial_stiffness = 1e8;
-  s.line_types.push_back(t);
-  Point top, bottom;
-  top.id = 1;
-  top.kind = PointKind::Fixed;
-  top.position = {0.0, 0.0, -10.0};
-  bottom.id = 2;
-  bottom.kind = PointKind::Free;
-  bottom.position = {0.0, 0.0, -10.0 - kLength};
-  s.points = {top, bottom};
-  Line l;
-  l.id = 1;
-  l.unstretched_length = kLength;
-  l.segments = kSegments;
-  l.anchor = 1;    // end A at the bottom
-  l.fairlead = 0;  // end B at the top
-  s.lines.push_back(l);
+  testing::HangingChain c;
+  c.ea = 1e8;
+  c.mass = kMass;
+  c.length = kLength;
+  c.density = 0.0;
+  c.depth = 1000.0;
+  c.bottom = {0.0, 0.0, -10.0 - kLength};
+  c.segments = kSegments;
+  System s = testing::hanging_chain_system(c);
+  s.lines[0].anchor = 1;    // end A at the bottom
+  s.lines[0].fairlead = 0;  // end B at the top
   LineFailure f;
   f.id = 1;
   f.point = 0;

@@ -464,8 +464,6 @@ TEST(LumpedMass, RejectsNonFiniteInputs) {
 // tensions cancel) against the Morison integral over the submerged length of
 // 0.5 rho Cd D |u| u + rho (1 + Ca) A du/dt, at grid times of the sea state (no interpolation).
 TEST(LumpedMass, MorisonForceOnAFixedVerticalCylinderInARegularWave) {
-  System s;
-  s.environment.depth = 50.0;
   LineType t;
   t.name = "cylinder";
   t.diameter = 1.0;
@@ -473,22 +471,8 @@ TEST(LumpedMass, MorisonForceOnAFixedVerticalCylinderInARegularWave) {
   t.axial_stiffness = 1e9;
   t.drag_normal = 1.2;
   t.added_mass_normal = 1.0;
-  s.line_types.push_back(t);
-  Point bottom, top;
-  bottom.id = 1;
-  bottom.kind = PointKind::Fixed;
-  bottom.position = {0, 0, -20};
-  top.id = 2;
-  top.kind = PointKind::Fixed;
-  top.position = {0, 0, 6};
-  s.points = {bottom, top};
-  Line l;
-  l.id = 1;
-  l.anchor = 0;
-  l.fairlead = 1;
-  l.unstretched_length = 26.0;
-  l.segments = 520;
-  s.lines.push_back(l);
+  System s = testing::fixed_line_system(t, {0, 0, -20}, {0, 0, 6}, 26.0, 520, 50.0);
+  const Line& l = s.lines[0];
   WaveOptions w;
   w.kind = WaveKind::Regular;
   w.height = 4.0;
@@ -539,32 +523,19 @@ TEST(LumpedMass, MorisonForceOnAFixedVerticalCylinderInARegularWave) {
 // Theory (W14): a point in waves carries drag on the wave velocity and the fluid inertia
 // rho V (1 + Ca) of the wave acceleration; the same point in still water only its applied force.
 TEST(LumpedMass, PointInARegularWaveCarriesDragAndFluidInertia) {
-  System s;
-  s.environment.depth = 50.0;
   LineType t;
   t.name = "wire";
   t.diameter = 0.05;
   t.mass_per_length = 10.0;
   t.axial_stiffness = 1e8;
-  s.line_types.push_back(t);
-  Point a, b, buoy;
-  a.id = 1;
-  a.position = {0, 0, -40};
-  b.id = 2;
-  b.position = {10, 0, -40};
+  System s = testing::fixed_line_system(t, {0, 0, -40}, {10, 0, -40}, 10.0, 2, 50.0);
+  Point buoy;
   buoy.id = 3;
   buoy.position = {3, 1, -4};
   buoy.drag_area = 2.0;
   buoy.volume = 1.5;
   buoy.added_mass = 0.8;
-  s.points = {a, b, buoy};
-  Line l;
-  l.id = 1;
-  l.anchor = 0;
-  l.fairlead = 1;
-  l.unstretched_length = 10.0;
-  l.segments = 2;
-  s.lines.push_back(l);
+  s.points.push_back(buoy);
   const DynamicModel still(s, options(1e-3));
   DynamicState st = still.make_state({});
   still.evaluate(st);

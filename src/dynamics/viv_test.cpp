@@ -13,6 +13,7 @@
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
 #include "moorsim/force_jacobian.hpp"
+#include "support/systems.hpp"
 
 namespace moorsim {
 namespace {
@@ -29,10 +30,6 @@ constexpr double kRoundoff = 1e-12;
 // (across the line): the VIV line type of r-test md_VIV, made neutrally buoyant so that the line
 // starts straight.
 System viv_line(double lift_coefficient, int segments = 4, double speed = 0.2) {
-  System s;
-  s.environment.depth = 50.0;
-  s.environment.water_density = 1000.0;
-  s.environment.current = {{0.0, Vec3(0.0, 0.0, speed)}};
   LineType t;
   t.name = "cable";
   t.diameter = 0.024;
@@ -44,22 +41,10 @@ System viv_line(double lift_coefficient, int segments = 4, double speed = 0.2) {
   t.drag_axial = 0.08;
   t.added_mass_axial = 0.08;
   t.lift_coefficient = lift_coefficient;
-  s.line_types.push_back(t);
-  for (const double x : {0.0, 10.0}) {
-    Point p;
-    p.id = static_cast<int>(s.points.size()) + 1;
-    p.kind = PointKind::Fixed;
-    p.position = Vec3(x, 0.0, -20.0);
-    s.points.push_back(p);
-  }
-  Line l;
-  l.id = 1;
-  l.type = 0;
-  l.unstretched_length = 9.99;
-  l.anchor = 0;
-  l.fairlead = 1;
-  l.segments = segments;
-  s.lines.push_back(l);
+  System s = testing::fixed_line_system(t, Vec3(0.0, 0.0, -20.0), Vec3(10.0, 0.0, -20.0), 9.99,
+                                        segments, 50.0);
+  s.environment.water_density = 1000.0;
+  s.environment.current = {{0.0, Vec3(0.0, 0.0, speed)}};
   return s;
 }
 

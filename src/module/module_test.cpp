@@ -94,6 +94,16 @@ struct Instance {
     in.channels = {fair};
     init(in, p, u, x, z, other, y, info);
   }
+  // A new instance of `model`, never initialised, restored from the checkpoint `bytes` taken after
+  // coupling step `steps` of an instance with the parameters `like` (its options and channels),
+  // with the outputs at the restored state: it continues the surge from there.
+  Instance(std::shared_ptr<const DynamicModel> model, const Parameters& like,
+           const std::vector<std::uint8_t>& bytes, int steps, double amplitude = 5.0)
+      : p(make_parameters(std::move(model), like.options, like.channels)), n(steps),
+        amplitude_(amplitude) {
+    t = restore_checkpoint(bytes, p, u, x, z, other);
+    calc_output(t, u, p, x, z, other, y);
+  }
   // One coupling step under the surge motion, with the inputs at t_n and t_{n+1}.
   void step() {
     const Inputs next = surge(*p.model, t + kDt, amplitude_);
@@ -302,35 +312,22 @@ TEST(Module, CheckpointRestoreContinueIsBitwise) {
   EXPECT_EQ(info.model_identity, first.p.model_identity);
 
   // A new instance of an equal (separately built) model, never initialised, continues the run.
-  const auto model = oc3_model();
-  Parameters p = make_parameters(model, first.p.options, first.p.channels);
-  Inputs u;
-  ContinuousStates x;
-  ConstraintStates z;
-  OtherStates other;
-  const double t = restore_checkpoint(bytes, p, u, x, z, other);
-  EXPECT_EQ(t, first.t);
-  Outputs y;
-  calc_output(t, u, p, x, z, other, y);
-  EXPECT_TRUE(bitwise_equal(y, first.y));
-  double time = t;
-  for (int n = 30; n < 60; ++n) {
-    const Inputs next = surge(*model, time + kDt);
-    const Inputs inputs[2] = {u, next};
-    const double times[2] = {time, time + kDt};
-    update_states(time, n, inputs, times, p, x, z, other);
-    time = (n + 1) * kDt;
-    u = next;
-  }
-  calc_output(time, u, p, x, z, other, y);
-  EXPECT_TRUE(bitwise_equal(x.x, straight.x.x));
-  EXPECT_TRUE(bitwise_equal(y, straight.y));
+  Instance restored(oc3_model(), first.p, bytes, 30);
+  EXPECT_EQ(restored.t, first.t);
+  EXPECT_TRUE(bitwise_equal(restored.y, first.y));
+  while (restored.n < 60)
+    restored.step();
+  EXPECT_TRUE(bitwise_equal(restored.x.x, straight.x.x));
+  EXPECT_TRUE(bitwise_equal(restored.y, straight.y));
 
   // Through a file.
   const auto path = std::filesystem::temp_directory_path() / "moorsim_module_test.ckpt";
   save_checkpoint_file(path.string(), first.t, first.u, first.p, first.x, first.z);
+  Inputs u;
   ContinuousStates xf;
-  EXPECT_EQ(restore_checkpoint_file(path.string(), p, u, xf, z, other), first.t);
+  ConstraintStates z;
+  OtherStates other;
+  EXPECT_EQ(restore_checkpoint_file(path.string(), restored.p, u, xf, z, other), first.t);
   EXPECT_TRUE(bitwise_equal(xf.x, first.x.x));
   std::filesystem::remove(path);
 }
@@ -371,27 +368,13 @@ TEST(Module, CheckpointsKeepLineFailures) {
     EXPECT_EQ(first.x.failures.size(), at < 20 ? 0u : at < 45 ? 1u : 2u);
     const std::vector<std::uint8_t> bytes =
         save_checkpoint(first.t, first.u, first.p, first.x, first.z);
-    const auto model = oc3_failing();
-    Parameters p = make_parameters(model, first.p.options, first.p.channels);
-    Inputs u;
-    ContinuousStates x;
-    ConstraintStates z;
-    OtherStates other;
-    double time = restore_checkpoint(bytes, p, u, x, z, other);
-    EXPECT_EQ(x.failures, first.x.failures);
-    for (int n = at; n < 60; ++n) {
-      const Inputs next = surge(*model, time + kDt);
-      const Inputs inputs[2] = {u, next};
-      const double times[2] = {time, time + kDt};
-      update_states(time, n, inputs, times, p, x, z, other);
-      time = (n + 1) * kDt;
-      u = next;
-    }
-    Outputs y;
-    calc_output(time, u, p, x, z, other, y);
-    EXPECT_TRUE(bitwise_equal(x.x, straight.x.x)) << at;
-    EXPECT_EQ(x.failures, straight.x.failures) << at;
-    EXPECT_TRUE(bitwise_equal(y, straight.y)) << at;
+    Instance restored(oc3_failing(), first.p, bytes, at);
+    EXPECT_EQ(restored.x.failures, first.x.failures);
+    while (restored.n < 60)
+      restored.step();
+    EXPECT_TRUE(bitwise_equal(restored.x.x, straight.x.x)) << at;
+    EXPECT_EQ(restored.x.failures, straight.x.failures) << at;
+    EXPECT_TRUE(bitwise_equal(restored.y, straight.y)) << at;
   }
   // A failed line's fairlead carries nothing to the vessel.
   EXPECT_LT(straight.y.coupled_forces[0].norm(), 1e-9);
@@ -711,25 +694,13 @@ TEST(Module, GenAlphaCheckpointAndCopyContinueBitIdentically) {
       save_checkpoint(first.t, first.u, first.p, first.x, first.z);
   Instance copy = first;
   copy.other = OtherStates{};  // nothing carried over in the scratch space
-  Parameters p = make_parameters(model, first.p.options, first.p.channels);
-  Inputs u;
-  ContinuousStates x;
-  ConstraintStates z;
-  OtherStates other;
-  double time = restore_checkpoint(bytes, p, u, x, z, other);
-  for (int n = 30; n < 60; ++n) {
-    const Inputs next = surge(*model, time + kDt);
-    const Inputs inputs[2] = {u, next};
-    const double times[2] = {time, time + kDt};
-    update_states(time, n, inputs, times, p, x, z, other);
-    time = (n + 1) * kDt;
-    u = next;
+  Instance restored(model, first.p, bytes, 30);
+  while (restored.n < 60) {
+    restored.step();
     copy.step();
   }
-  Outputs y;
-  calc_output(time, u, p, x, z, other, y);
-  EXPECT_TRUE(bitwise_equal(x.x, straight.x.x)) << "restored from the checkpoint";
-  EXPECT_TRUE(bitwise_equal(y, straight.y));
+  EXPECT_TRUE(bitwise_equal(restored.x.x, straight.x.x)) << "restored from the checkpoint";
+  EXPECT_TRUE(bitwise_equal(restored.y, straight.y));
   EXPECT_TRUE(bitwise_equal(copy.x.x, straight.x.x)) << "a copy of the states";
   EXPECT_TRUE(bitwise_equal(copy.y, straight.y));
 }
@@ -760,13 +731,8 @@ TEST(Module, FrictionAnchorsAreCarriedInTheStates) {
   const auto bytes = save_checkpoint(a.t, a.u, a.p, a.x, a.z);
   Instance copy = a;
   copy.other = OtherStates{};  // nothing carried over in the scratch space
-  Parameters p = make_parameters(model, a.p.options, a.p.channels);
-  Inputs u;
-  ContinuousStates x;
-  ConstraintStates z;
-  OtherStates other;
-  restore_checkpoint(bytes, p, u, x, z, other);
-  EXPECT_EQ(x.friction_anchors, a.x.friction_anchors);
+  const Instance restored(model, a.p, bytes, a.n);
+  EXPECT_EQ(restored.x.friction_anchors, a.x.friction_anchors);
   for (int k = 0; k < 30; ++k) {
     a.step();
     copy.step();

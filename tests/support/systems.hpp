@@ -139,11 +139,35 @@ struct TautLine {
   double axial_mass() const { return mass + density * area() * ca_axial; }
 };
 
-inline System taut_line_system(const TautLine& t) {
+// A single line of `type` (line type 0) from fixed point 1 at `a` (its end A) to fixed point 2 at `b`
+// (its end B), of unstretched length `length` in `segments`, in water `depth` deep (the
+// environment's other settings at their defaults).
+inline System fixed_line_system(const LineType& type, const Eigen::Vector3d& a,
+                                const Eigen::Vector3d& b, double length, int segments,
+                                double depth) {
   System s;
-  s.environment.depth = 1000.0;
-  s.environment.gravity = t.gravity;
-  s.environment.water_density = t.density;
+  s.environment.depth = depth;
+  s.line_types.push_back(type);
+  Point pa, pb;
+  pa.id = 1;
+  pa.kind = PointKind::Fixed;
+  pa.position = a;
+  pb.id = 2;
+  pb.kind = PointKind::Fixed;
+  pb.position = b;
+  s.points = {pa, pb};
+  Line l;
+  l.id = 1;
+  l.type = 0;
+  l.anchor = 0;
+  l.fairlead = 1;
+  l.unstretched_length = length;
+  l.segments = segments;
+  s.lines.push_back(l);
+  return s;
+}
+
+inline System taut_line_system(const TautLine& t) {
   LineType type;
   type.name = "taut";
   type.diameter = t.diameter;
@@ -151,20 +175,10 @@ inline System taut_line_system(const TautLine& t) {
   type.axial_stiffness = t.ea;
   type.added_mass_normal = t.ca;
   type.added_mass_axial = t.ca_axial;
-  s.line_types.push_back(type);
-  Point a, b;
-  a.id = 1;
-  a.position = {0.0, 0.0, -100.0};
-  b.id = 2;
-  b.position = {t.span, 0.0, -100.0};
-  s.points = {a, b};
-  Line l;
-  l.id = 1;
-  l.anchor = 0;
-  l.fairlead = 1;
-  l.unstretched_length = t.length;
-  l.segments = t.segments;
-  s.lines.push_back(l);
+  System s = fixed_line_system(type, {0.0, 0.0, -100.0}, {t.span, 0.0, -100.0}, t.length,
+                               t.segments, 1000.0);
+  s.environment.gravity = t.gravity;
+  s.environment.water_density = t.density;
   return s;
 }
 
