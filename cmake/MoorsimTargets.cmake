@@ -78,12 +78,16 @@ endfunction()
 function(moorsim_test_settings name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE moorsim_test_support GTest::gtest fmt::fmt Eigen3::Eigen moorsim_options)
-  # The test code itself at -O0, whatever the build type (the libraries it tests keep theirs: -O3 in Release,
-  # -O1 under the sanitizers, where it is still instrumented): it compiles in about 60% of its -O1 time
-  # (instrumented module_test: 38 s against 62 s), and the tests spend their time in the libraries. Tests that
-  # compute much in their own code run slower for it (module_test's eigenvalue check under the sanitizers: 23 s),
-  # less than the build gains.
-  target_compile_options(${name} PRIVATE -O0)
+  # The test code itself at -O0 in the other builds (the libraries it tests keep theirs: -O3 in Release): it compiles
+  # in about 60% of its -O1 time, and the tests spend their time in the libraries. Under the sanitizers
+  # (MOORSIM_SANITIZE) at the libraries' -O1: a library function that does not inline one of Eigen's templates calls
+  # an out-of-line copy, and the linker keeps the first copy it reads, a test object's. At -O0 with ASan every
+  # accessor in such a copy (rows(), coeff(), the evaluators) was a call of its own: the line loop of
+  # LumpedMass.FreePointHangsUnderItsLine spent 4% of its time in the library's code (perf, 2026-12-22). In Release
+  # GCC's -O3 inlines nearly all of them (body.hpp: RigidSystem::dynamics is flattened for the rest).
+  if(NOT MOORSIM_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
 endfunction()
 
 # moorsim_add_test(NAME SOURCES ... DEPS ... LABELS ... [GROUP G]): GoogleTest sources registered with CTest. With
