@@ -139,8 +139,8 @@ struct TautLine {
   double axial_mass() const { return mass + density * area() * ca_axial; }
 };
 
-// A single line of `type` (line type 0) from fixed point 1 at `a` (its end A) to fixed point 2 at `b`
-// (its end B), of unstretched length `length` in `segments`, in water `depth` deep (the
+// A single line of `type` (line type 0) from fixed point 1 at `a` (its end A) to fixed point 2 at
+// `b` (its end B), of unstretched length `length` in `segments`, in water `depth` deep (the
 // environment's other settings at their defaults).
 inline System fixed_line_system(const LineType& type, const Eigen::Vector3d& a,
                                 const Eigen::Vector3d& b, double length, int segments,
@@ -234,30 +234,15 @@ inline System hanging_chain_system(const HangingChain& c) {
 // N = 100.
 inline System sloped_seabed_system() {
   const double slope = 10.0 * std::numbers::pi / 180.0;
-  System s;
-  s.environment.depth = 100.0;
-  s.environment.seabed_gradient = {std::tan(slope), 0.0};  // rising toward +x, through (0, 0, -100)
+  const Environment env;  // the default gravity and water density
   LineType t;
   t.name = "chain";
   t.diameter = 0.05;
   t.axial_stiffness = 1e12;
   const double area = std::numbers::pi * t.diameter * t.diameter / 4.0;
-  t.mass_per_length =
-      100.0 / s.environment.gravity + s.environment.water_density * area;  // w = 100 N/m in water
-  s.line_types.push_back(t);
-  Point a, b;
-  a.id = 1;
-  a.position = {0.0, 0.0, -100.0};
-  b.id = 2;
-  b.position = {60.0, 0.0, -60.0};
-  s.points = {a, b};
-  Line l;
-  l.id = 1;
-  l.anchor = 0;
-  l.fairlead = 1;
-  l.unstretched_length = 80.0;
-  l.segments = 100;
-  s.lines.push_back(l);
+  t.mass_per_length = 100.0 / env.gravity + env.water_density * area;  // w = 100 N/m in water
+  System s = fixed_line_system(t, {0.0, 0.0, -100.0}, {60.0, 0.0, -60.0}, 80.0, 100, 100.0);
+  s.environment.seabed_gradient = {std::tan(slope), 0.0};  // rising toward +x, through (0, 0, -100)
   return s;
 }
 
