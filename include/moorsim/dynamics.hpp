@@ -211,8 +211,9 @@ struct DynamicState {
   /// (N-1) each); then per free point its position and velocity; then per viscoelastic line the
   /// strain of each segment's static spring (N values, docs/theory.md, Section 18); then per VIV
   /// line the phase of the lift on each interior node (N-1 values, rad, docs/theory.md, Section
-  /// 21); then per System::failures entry the position and velocity of the free end it makes (zero
-  /// until it fails).
+  /// 21); then per SYROPE line the mean tension of each segment, then the largest mean tension of
+  /// each (N values each, N; docs/theory.md, Section 22); then per System::failures entry the
+  /// position and velocity of the free end it makes (zero until it fails).
   Eigen::VectorXd x;
   CoupledKinematics coupled;  ///< coupled-point kinematics at `time`
 
@@ -460,6 +461,18 @@ class DynamicModel {
     /// (rad/m), and the start in x of the interior nodes' lift phases (-1: no VIV).
     double viv_lift_full = 0, viv_rate_center = 0, viv_rate_range = 0;
     Eigen::Index viv_offset = -1;
+    /// SYROPE lines and lines with a damping table (docs/theory.md, Section 22), whose segments
+    /// take the rope model (`rope`): the SYROPE model with the start in x of its states (per
+    /// segment the mean tension, then per segment the largest mean tension so far, N; -1: not a
+    /// SYROPE line) and the line's initial largest mean tension (Line::syrope_max_tension); the
+    /// damping table extended to every rate (empty: linear damping `damping`, which is then the
+    /// table's steepest slope for the step estimates). A SYROPE line's `damping` is BA_s and
+    /// `damping_dynamic` BA_D, its `tension_curve` the static curve at its initial state.
+    SyropeModel syrope;
+    Eigen::Index syrope_offset = -1;
+    double syrope_initial_max = 0;
+    std::vector<DampingRatePoint> damping_curve;
+    bool rope = false;
   };
   const std::vector<LineData>& lines() const { return lines_; }
 
@@ -494,6 +507,7 @@ class DynamicModel {
   std::vector<int> coupled_bodies_, coupled_rods_;  ///< see coupled_bodies()
   /// Bodies and rods (body.cpp): their states follow the free points' in x. Null without any.
   std::shared_ptr<const detail::RigidSystem> rigid_;
+  bool has_syrope_ = false;                ///< some line takes the SYROPE model (rope.hpp)
   std::vector<int> coupled_index_;         ///< per point: index in CoupledKinematics or -1
   std::vector<Eigen::Index> free_offset_;  ///< per point: offset of its states in x or -1
   Eigen::Index state_size_ = 0;

@@ -122,6 +122,9 @@ enum class ChannelQuantity {
   MomentY,
   MomentZ,
   Submerged,  ///< submerged fraction of a rod's length, -
+  /// Line failures (moorsim's Fail<n> channel): the line ends failure `id` has detached so far, -
+  /// (0 before it fails, then the number of its lines).
+  Detached,
 };
 
 /// What an output channel refers to.
@@ -131,6 +134,7 @@ enum class ChannelObject {
   Body,      ///< body `id` (its reference point)
   Rod,       ///< rod `id` (its end A; its direction, submerged fraction, net load)
   RodNode,   ///< node `node` of rod `id` (0 = end A ... N = end B; -1: end B)
+  Failure,   ///< the failure with FailureID `id` (System::failures)
 };
 
 /// One requested output channel, e.g. FAIRTEN1, L1N10T, P4FX, Con4Fx.

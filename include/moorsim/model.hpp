@@ -101,6 +101,41 @@ struct TensionStrainPoint {
   double tension = 0.0;  ///< axial tension at that strain, N
 };
 
+/// One point of a nonlinear damping table (MoorDyn's BA given as a file name): the damping force
+/// of a segment at a strain rate.
+struct DampingRatePoint {
+  double strain_rate = 0.0;  ///< axial strain rate, 1/s
+  double force = 0.0;        ///< axial damping force at that rate, N
+};
+
+/// The shape of the SYROPE working curves (MoorDyn v2's WCType; docs/theory.md, Section 22).
+enum class WorkingCurveShape {
+  Linear,       ///< T = Tmax xi
+  Quadratic,    ///< T = Tmax xi (k2 xi + 1 - k2)
+  Exponential,  ///< T = Tmax (1 - exp(k2 xi)) / (1 - exp(k2))
+};
+
+/// The SYROPE model of a polyester rope (MoorDyn v2's EA "SYROPE:file|alpha|beta" and BA
+/// "BA_s|BA_d"; docs/theory.md, Section 22): a slow spring that follows the original working curve
+/// (OWC) above the largest mean tension Tmax the segment has seen and the working curve of Tmax
+/// below it, with the dashpot BA_s (LineType::internal_damping), in series with a fast spring of
+/// stiffness alpha + beta T_mean about the mean tension with the dashpot BA_D
+/// (LineType::dynamic_damping). Empty `original_curve`: not a SYROPE line.
+struct SyropeModel {
+  /// The original working curve, strain strictly increasing from a first point of zero tension,
+  /// tension strictly increasing.
+  std::vector<TensionStrainPoint> original_curve;
+  WorkingCurveShape shape = WorkingCurveShape::Linear;
+  /// The working curve of Tmax spans the strains [eps_min, eps_max], eps_max the OWC's strain at
+  /// Tmax and eps_min = eps_0 + k1 (eps_max - eps_0) (eps_0 the OWC's first strain, 0 <= k1 < 1);
+  /// a Linear curve with k1 >= 1 takes k1 as its stiffness, N: eps_min = eps_max - Tmax / k1.
+  double k1 = 0.0;
+  /// The curvature of the Quadratic (0 <= k2 <= 1) and Exponential (k2 != 0) curves, -.
+  double k2 = 0.0;
+  double alpha = 0.0;  ///< the fast spring's stiffness at zero mean tension, N (> 0)
+  double beta = 0.0;   ///< its growth with the mean tension, - (>= 0)
+};
+
 /// Properties of a line material (MAP's LINE DICTIONARY, MoorDyn's LINE TYPES).
 struct LineType {
   std::string name;
@@ -136,6 +171,15 @@ struct LineType {
   /// shedding frequency stays positive).
   double viv_frequency_center = 0.18;
   double viv_frequency_range = 0.08;
+  /// Nonlinear internal damping (MoorDyn's BA given as a file name; docs/theory.md, Section 22):
+  /// the damping force of a segment against its strain rate, rates strictly increasing, linear
+  /// between the points and through the origin, extended with the last slope beyond the ends; a
+  /// table of positive rates only is mirrored (odd) for compression. Empty: `internal_damping`.
+  std::vector<DampingRatePoint> damping_curve;
+  /// The SYROPE model (empty original curve: not a SYROPE line); `axial_stiffness` is then the
+  /// OWC's first slope (for the step-size estimates), `internal_damping` BA_s and
+  /// `dynamic_damping` BA_D.
+  SyropeModel syrope;
   /// Minimum breaking load MBL, N (0: unknown, and no tension over MBL is reported). Set by the
   /// line-type library (moorsim/line_library.hpp).
   double breaking_load = 0.0;
@@ -149,6 +193,8 @@ struct LineType {
   double submerged_weight_per_length(const Environment& env) const;
   /// True for the viscoelastic (static-dynamic) model.
   bool viscoelastic() const { return dynamic_axial_stiffness > 0.0; }
+  /// True for the SYROPE model.
+  bool is_syrope() const { return !syrope.original_curve.empty(); }
   /// True when the line feels the VIV lift (lift_coefficient > 0).
   bool viv() const { return lift_coefficient > 0.0; }
   /// Throws InputError naming the bad value (with `source` when known).
@@ -228,6 +274,12 @@ struct Line {
   /// none).
   std::string node_outputs;
   LineEnd end_a, end_b;  ///< bending end conditions (pinned unless clamped)
+  /// A SYROPE line's initial condition (MoorDyn's SYROPE IC Tmax0, Tmean0), N: the largest mean
+  /// tension seen before the run (0: none, every segment starts on the original working curve)
+  /// and the mean tension the deck states (kept for the writer: every segment starts at rest on
+  /// its working curve at its initial strain, which a consistent Tmean0 is).
+  double syrope_max_tension = 0.0;
+  double syrope_mean_tension = 0.0;
   SourceLocation source;
 
   void validate() const;

@@ -670,6 +670,7 @@ double RigidSystem::channel_value(const DynamicResults& s, const OutputChannel& 
         return sub;
       case Q::Tension:
       case Q::BendingMoment:
+      case Q::Detached:
         break;
     }
     throw InputError(c.source,

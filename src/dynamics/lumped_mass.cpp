@@ -19,6 +19,7 @@
 #include "dynamics/workspace.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
+#include "rope.hpp"
 #include "viv.hpp"
 
 // The per-node load lambda of the force loop is inlined by hand: left out of line (GCC 12 does once
@@ -209,6 +210,29 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
       d.viv_rate_center = 2.0 * std::numbers::pi * t.viv_frequency_center / t.diameter;
       d.viv_rate_range = 2.0 * std::numbers::pi * t.viv_frequency_range / t.diameter;
     }
+    if (t.is_syrope()) {  // the SYROPE model (rope.hpp); its states follow the VIV phases
+      d.syrope = t.syrope;
+      d.syrope_initial_max = l.syrope_max_tension;
+      d.damping_dynamic = t.dynamic_damping;
+      d.tension_curve = detail::syrope_static_curve(t.syrope, l.syrope_max_tension);
+      d.ea = (d.tension_curve.front().tension) / d.tension_curve.front().strain;
+      if (d.tension_curve.size() > 1) {
+        const auto& a = d.tension_curve[0];
+        const auto& b = d.tension_curve[1];
+        d.ea = std::max(d.ea, (b.tension - a.tension) / (b.strain - a.strain));
+      }
+      d.rope = true;
+    }
+    if (!t.damping_curve.empty()) {  // a damping table (rope.hpp): `damping` its steepest slope
+      d.damping_curve = detail::extended_damping_table(t.damping_curve);
+      d.damping = 0.0;
+      for (std::size_t k = 1; k < d.damping_curve.size(); ++k) {
+        const auto& a = d.damping_curve[k - 1];
+        const auto& b = d.damping_curve[k];
+        d.damping = std::max(d.damping, (b.force - a.force) / (b.strain_rate - a.strain_rate));
+      }
+      d.rope = true;
+    }
     d.bending_stiffness = options_.bending ? t.bending_stiffness : 0.0;
     d.end_a = l.end_a;
     d.end_b = l.end_b;
@@ -272,6 +296,23 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
     }
     d.viv_offset = offset;
     offset += d.segments - 1;
+  }
+  // SYROPE lines (rope.hpp): each segment's mean tension, then each one's largest so far, after the
+  // VIV phases (the failures' free ends follow).
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    LineData& d = lines_[l];
+    if (!d.rope) continue;
+    if (options_.scheme == TimeScheme::GenAlpha) {
+      throw InputError(system_.lines[l].source,
+                       fmt::format("line {}: a SYROPE line type or a damping table needs an "
+                                   "explicit time scheme (RK2 or RK4; GenAlpha has no Jacobian "
+                                   "of their forces yet)",
+                                   system_.lines[l].id));
+    }
+    if (d.syrope.original_curve.empty()) continue;
+    d.syrope_offset = offset;
+    offset += 2 * d.segments;
+    has_syrope_ = true;
   }
   // Line failures (failure.cpp): the free end each makes is a point after the system's, with its
   // states after every other state.
@@ -520,6 +561,7 @@ DynamicState DynamicModel::make_state(const CoupledKinematics& coupled,
   attach_line_ends(s);
   evaluate(s);
   detail::set_viscoelastic_rest(lines_, s);
+  detail::set_syrope_rest(lines_, s);
   s.friction_anchors = res.node_positions;  // every grounded node starts stuck where it is
   evaluate(s);
   return s;
@@ -773,7 +815,9 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
     for (auto& fi : f)
       fi.setZero();
     double* const segp = seg.data();
-    if (d.viscoelastic_offset < 0)
+    if (d.rope)  // SYROPE and damping tables, out of line (rope.cpp)
+      detail::rope_segment_forces(d, rp, vp, xp, fp, segp, dx);
+    else if (d.viscoelastic_offset < 0)
       segment_forces<false>(d, rp, vp, xp, fp, segp, dx);
     else
       segment_forces<true>(d, rp, vp, xp, fp, segp, dx);
@@ -1233,6 +1277,8 @@ void DynamicModel::step(DynamicState& state, const CoupledKinematics& next,
     // evaluate again.
     evaluate(state);
   }
+  // SYROPE segments remember their largest mean tension (rope.cpp); the forces do not change.
+  if (has_syrope_) detail::update_syrope_maxima(lines_, state);
   // Line failures at the step's end (failure.cpp): the detached ends' forces change.
   if (!system_.failures.empty() && apply_failures(state)) evaluate(state);
 }
@@ -1416,7 +1462,27 @@ double DynamicModel::stable_step_estimate(std::string* limiting_term) const {
       }
     }
     ea = std::max(ea, d.ea_dynamic);  // a viscoelastic line's dynamic spring is the stiffer one
-    double h_axial = stable_step(m_axial, 4.0 * d.damping / l0, 4.0 * ea / l0, options_.scheme);
+    if (d.syrope_offset >= 0) {
+      // A SYROPE line's fast spring at the OWC's largest tension, with its dashpot BA_D.
+      ea = std::max(ea, d.syrope.alpha + d.syrope.beta * d.syrope.original_curve.back().tension);
+    }
+    const double axial_damping = d.syrope_offset >= 0 ? d.damping_dynamic : d.damping;
+    double h_axial = stable_step(m_axial, 4.0 * axial_damping / l0, 4.0 * ea / l0, options_.scheme);
+    if (d.syrope_offset >= 0) {
+      // The mean tension relaxes at the rate EA_D^2 / ((EA_D - K) (BA_s + BA_D)) (theory (S7)),
+      // largest with the steepest static curve K and the stiffest fast spring.
+      double rate = 0.0;
+      for (std::size_t k = 1; k < d.tension_curve.size(); ++k) {
+        const auto& a = d.tension_curve[k - 1];
+        const auto& b = d.tension_curve[k];
+        const double ea_d = d.syrope.alpha + d.syrope.beta * a.tension;
+        const double slope =
+            std::min((b.tension - a.tension) / (b.strain - a.strain), 0.999 * ea_d);
+        rate = std::max(rate, ea_d * ea_d / ((ea_d - slope) * (d.damping + d.damping_dynamic)));
+      }
+      if (rate > 0.0)
+        h_axial = std::min(h_axial, (options_.scheme == TimeScheme::RK4 ? 2.785 : 2.0) / rate);
+    }
     if (d.viscoelastic_offset >= 0) {
       // The static spring's strain relaxes as e1' = -e1 / tau, tau = (BA + BA_D) / (EA_1 + EA_D)
       // (EA_D at its smallest, EA_1 at its largest): an explicit step must stay below 2 tau (RK2)
@@ -1556,10 +1622,21 @@ double DynamicModel::channel_value(const DynamicState& s, const OutputChannel& c
       case ChannelQuantity::MomentY:
       case ChannelQuantity::MomentZ:
       case ChannelQuantity::Submerged:
-        break;  // bodies and rods only (body.cpp)
+      case ChannelQuantity::Detached:
+        break;  // bodies and rods only (body.cpp), failures below
     }
     return 0.0;
   };
+  if (c.object == ChannelObject::Failure) {  // the line ends it has detached (state.failures)
+    std::size_t f = 0;
+    while (f < system_.failures.size() && system_.failures[f].id != c.id)
+      ++f;
+    if (f == system_.failures.size())
+      throw InputError(c.source, fmt::format("channel {}: no failure {}", c.name, c.id));
+    return static_cast<double>(
+        std::count_if(s.failures.begin(), s.failures.end(),
+                      [f](const FailureEvent& e) { return e.failure == static_cast<int>(f); }));
+  }
   if (c.object == ChannelObject::Body || c.object == ChannelObject::Rod ||
       c.object == ChannelObject::RodNode) {
     if (!rigid_)

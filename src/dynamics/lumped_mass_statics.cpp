@@ -15,6 +15,7 @@
 #include "common/vectors.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
+#include "rope.hpp"
 
 namespace moorsim {
 namespace {
@@ -664,6 +665,11 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   if (std::any_of(lines_.begin(), lines_.end(),
                   [](const LineData& d) { return d.viscoelastic_offset >= 0; })) {
     detail::set_viscoelastic_rest(lines_, state);
+    evaluate(state);
+  }
+  // SYROPE lines at rest on it too (rope.hpp): each segment on its working curve.
+  if (has_syrope_) {
+    detail::set_syrope_rest(lines_, state);
     evaluate(state);
   }
   return sum;

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include "moorsim/dynamics.hpp"
 #include "moorsim/io.hpp"
+#include "moorsim/statics.hpp"
 #include "support/csv.hpp"
 #include "support/pattern.hpp"
 
@@ -131,6 +133,31 @@ TEST(FailureDeck, MalformedRowsNameFileAndLine) {
       matches_pattern(none.system.warnings[0], R"(^fail\.dat:22: failure 1 has neither .*)"));
   EXPECT_TRUE(matches_pattern(none.system.warnings[1],
                               R"(^fail\.dat:23: failure 2 detaches every line of free point 2.*)"));
+}
+
+// moorsim's failure channel Fail<n> in the time series: 0 until failure n detaches, then the number
+// of line ends it detached; a channel naming no failure is a file:line error.
+TEST(FailureDeck, FailChannelMarksTheFailureInTheOutputs) {
+  std::string text = deck("1 4 3 0.05 0\n2 2 1,2 0 1e12\n");
+  text.replace(text.find("--- OUTPUTS ---\n"), 16, "--- OUTPUTS ---\nFail1 Failure2 FairTen3\n");
+  const Deck d = parse_moordyn_deck(text, "fail.dat");
+  ASSERT_EQ(d.outputs.size(), 3u);
+  EXPECT_EQ(d.outputs[0].object, ChannelObject::Failure);
+  EXPECT_EQ(d.outputs[1].unit, "(-)");
+  const DynamicModel model(d.system, d.dynamics);
+  DynamicState state = model.make_state(model.vessel_kinematics(Pose{}));
+  const CoupledKinematics hold = state.coupled;
+  EXPECT_EQ(model.channel_value(state, d.outputs[0]), 0.0);
+  for (int k = 0; k < 4; ++k)
+    model.step(state, hold, 0.01);
+  EXPECT_EQ(model.channel_value(state, d.outputs[0]), 0.0) << "t = " << state.time;
+  for (int k = 0; k < 2; ++k)
+    model.step(state, hold, 0.01);
+  EXPECT_EQ(model.channel_value(state, d.outputs[0]), 1.0) << "t = " << state.time;
+  EXPECT_EQ(model.channel_value(state, d.outputs[1]), 0.0);  // its tension limit is never reached
+  text.replace(text.find("Fail1 "), 6, "Fail9 ");
+  EXPECT_TRUE(moorsim::testing::matches_pattern(
+      error_of(text), R"(^fail\.dat:\d+: output channel 'Fail9': there is no failure 9 .*)"));
 }
 
 TEST(FailureDeck, WriterRoundTrip) {

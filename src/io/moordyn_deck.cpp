@@ -62,7 +62,8 @@ using detail::is_rule;
 using detail::rule_title;
 
 constexpr std::string_view kSectionList =
-    "LINE TYPES, ROD TYPES, BODIES, RODS, POINTS, LINES, EXTERNAL LOADS, FAILURE, OPTIONS, "
+    "LINE TYPES, ROD TYPES, BODIES, RODS, POINTS, LINES, EXTERNAL LOADS, FAILURE, SYROPE IC, "
+    "OPTIONS, "
     "OUTPUTS, moorsim's LINE ENDS (and CONTROL, which moorsim does not support yet)";
 
 // One non-blank row of the deck, trimmed, as written (comments not yet removed).
@@ -323,6 +324,97 @@ std::vector<TensionStrainPoint> read_tension_curve(const std::string& path) {
   return curve;
 }
 
+// A two-column table of numbers after header lines without numbers (any count): a SYROPE original
+// working curve (strain, tension) or a damping table (strain rate, force). `what` names it.
+std::vector<std::pair<double, double>> read_number_pairs(const std::string& path,
+                                                         std::string_view what,
+                                                         std::string_view first,
+                                                         std::string_view second) {
+  const std::string text = detail::read_text_file(path);
+  const auto lines = detail::split_lines(text, path);
+  std::vector<std::pair<double, double>> rows;
+  SourceLocation last{path, 0};
+  for (const auto& line : lines) {
+    const std::string_view t = strip_comment(line.text);
+    const SourceLocation where{path, line.number};
+    if (t.empty()) continue;
+    last = where;
+    const auto f = split_fields(t);
+    if (rows.empty() && !has_number(f)) continue;  // a header line
+    if (f.size() != 2) {
+      throw InputError(where, fmt::format("{}: expected 2 columns ({} {}), found {}", what, first,
+                                          second, f.size()));
+    }
+    const double a = require_number(f[0], where, first);
+    const double b = require_number(f[1], where, second);
+    if (!rows.empty() && !(a > rows.back().first)) {
+      throw InputError(where, fmt::format("{}: {} must increase from row to row, got {} after {}",
+                                          what, first, a, rows.back().first));
+    }
+    rows.emplace_back(a, b);
+  }
+  if (rows.empty()) throw InputError(last, fmt::format("{}: no data rows", what));
+  return rows;
+}
+
+// The SYROPE settings file of EA "SYROPE:file|alpha|beta" (MoorDyn v2): four rows "value key", the
+// original working curve's file (relative to the settings file), WCType (LINEAR, QUADRATIC or
+// EXP), k1 and k2.
+void read_syrope_settings(const std::string& path, SyropeModel& m) {
+  const std::string text = detail::read_text_file(path);
+  const auto lines = detail::split_lines(text, path);
+  std::string owc;
+  bool have_shape = false, have_k1 = false, have_k2 = false;
+  SourceLocation last{path, 0};
+  for (const auto& line : lines) {
+    const std::string_view t = strip_comment(line.text);
+    const SourceLocation where{path, line.number};
+    if (t.empty()) continue;
+    last = where;
+    const auto f = split_fields(t);
+    if (f.size() < 2) {
+      throw InputError(
+          where, fmt::format("SYROPE settings: expected 'value key', found {}", detail::quoted(t)));
+    }
+    const std::string_view key = f[1];
+    if (iequals(key, "OWC")) {
+      owc = std::string(f[0]);
+    } else if (iequals(key, "WCType")) {
+      if (iequals(f[0], "LINEAR")) {
+        m.shape = WorkingCurveShape::Linear;
+      } else if (iequals(f[0], "QUADRATIC")) {
+        m.shape = WorkingCurveShape::Quadratic;
+      } else if (iequals(f[0], "EXP")) {
+        m.shape = WorkingCurveShape::Exponential;
+      } else {
+        throw InputError(where, fmt::format("SYROPE settings: WCType {} is none of LINEAR, "
+                                            "QUADRATIC, EXP",
+                                            detail::quoted(f[0])));
+      }
+      have_shape = true;
+    } else if (iequals(key, "k1")) {
+      m.k1 = require_number(f[0], where, "k1");
+      have_k1 = true;
+    } else if (iequals(key, "k2")) {
+      m.k2 = require_number(f[0], where, "k2");
+      have_k2 = true;
+    } else {
+      throw InputError(where, fmt::format("SYROPE settings: unknown key {} (expected OWC, WCType, "
+                                          "k1, k2)",
+                                          detail::quoted(key)));
+    }
+  }
+  if (owc.empty() || !have_shape || !have_k1 || !have_k2) {
+    throw InputError(last, "SYROPE settings: the file needs the rows OWC, WCType, k1 and k2");
+  }
+  namespace fs = std::filesystem;
+  fs::path owc_path(owc);
+  if (owc_path.is_relative()) owc_path = fs::path(path).parent_path() / owc_path;
+  for (const auto& [strain, tension] :
+       read_number_pairs(owc_path.string(), "SYROPE original working curve", "Strain", "Tension"))
+    m.original_curve.push_back({strain, tension});
+}
+
 // A field of values separated by bars ("3e8|4e8|0.4"): 2 to `most` numbers, else an error naming
 // the column.
 std::vector<double> read_bar_values(std::string_view token, const SourceLocation& where,
@@ -359,6 +451,34 @@ std::vector<double> read_bar_values(std::string_view token, const SourceLocation
 // EA: a number, or the name of a tension-strain file relative to the deck's folder.
 void read_axial_stiffness(std::string_view token, LineType& t, const SourceLocation& where,
                           const std::string& deck_name) {
+  if (detail::istarts_with(token, "SYROPE:")) {
+    // The SYROPE model (docs/theory.md, Section 22): "SYROPE:settings|alpha|beta".
+    const std::string_view rest = token.substr(7);
+    const std::size_t bar = rest.find('|');
+    if (bar == std::string_view::npos || bar == 0) {
+      throw InputError(where, fmt::format("line type '{}': column EA: {} is not "
+                                          "SYROPE:file|alpha|beta",
+                                          t.name, detail::quoted(token)));
+    }
+    const std::vector<double> v = read_bar_values(rest.substr(bar + 1), where, t.name, "EA", 2);
+    namespace fs = std::filesystem;
+    fs::path path(std::string{rest.substr(0, bar)});
+    if (path.is_relative()) path = fs::path(deck_name).parent_path() / path;
+    try {
+      read_syrope_settings(path.string(), t.syrope);
+    } catch (const InputError& e) {
+      if (e.where().line > 0) throw;  // an error inside a file, at its own line
+      throw InputError(where, fmt::format("line type '{}': column EA: reading the SYROPE settings "
+                                          "{} failed: {}",
+                                          t.name, detail::quoted(path.string()), e.what()));
+    }
+    t.syrope.alpha = v[0];
+    t.syrope.beta = v[1];
+    const auto& c = t.syrope.original_curve;
+    t.axial_stiffness =
+        c.size() > 1 ? (c[1].tension - c[0].tension) / (c[1].strain - c[0].strain) : 0.0;
+    return;
+  }
   if (token.find('|') != std::string_view::npos) {
     // The viscoelastic model: "static|dynamic" or "static|dynamic|slope".
     const std::vector<double> v = read_bar_values(token, where, t.name, "EA", 3);
@@ -495,9 +615,14 @@ std::vector<LineType> read_line_types(const Section& section, const std::string&
     t.diameter = number(1);
     t.mass_per_length = number(2);
     read_axial_stiffness(f[3], t, row.where, deck_name);
+    if (t.is_syrope() && f[4].find('|') == std::string_view::npos) {
+      throw InputError(row.where, fmt::format("line type '{}': column BA/-zeta: a SYROPE line "
+                                              "type takes BA_s|BA_D, got {}",
+                                              t.name, detail::quoted(f[4])));
+    }
     if (f[4].find('|') != std::string_view::npos) {
       // The viscoelastic model's damping: the static spring's BA (or -zeta), the dynamic's BA_D.
-      if (!t.viscoelastic()) {
+      if (!t.viscoelastic() && !t.is_syrope()) {
         throw InputError(row.where,
                          fmt::format("line type '{}': column BA/-zeta: {} is a static|dynamic "
                                      "damping pair, which needs a viscoelastic EA "
@@ -507,6 +632,22 @@ std::vector<LineType> read_line_types(const Section& section, const std::string&
       const std::vector<double> ba = read_bar_values(f[4], row.where, t.name, "BA/-zeta", 2);
       t.internal_damping = ba[0];
       t.dynamic_damping = ba[1];
+    } else if (!detail::to_number(f[4]) && !looks_numeric(f[4])) {
+      // A damping table (MoorDyn's nonlinear BA): strain rate and damping force per row.
+      namespace fs = std::filesystem;
+      fs::path path(std::string{f[4]});
+      if (path.is_relative()) path = fs::path(deck_name).parent_path() / path;
+      try {
+        for (const auto& [rate, force] :
+             read_number_pairs(path.string(), "damping table", "StrainRate", "Force"))
+          t.damping_curve.push_back({rate, force});
+      } catch (const InputError& e) {
+        if (e.where().line > 0) throw;
+        throw InputError(row.where, fmt::format("line type '{}': column BA/-zeta: {} is not a "
+                                                "number, and reading it as a damping table "
+                                                "failed: {}",
+                                                t.name, detail::quoted(f[4]), e.what()));
+      }
     } else {
       t.internal_damping = number(4);  // negative: a damping ratio, kept as MoorDyn writes it
     }
@@ -1242,6 +1383,71 @@ int failure_point(std::string_view token, const System& system, const SourceLoca
 // Rows `FailureID Node Line(s) FailTime FailTen`: the lines a comma-separated list of line IDs
 // (spaces after the commas allowed); a zero time or tension leaves that condition out. As MoorDyn,
 // a row with neither, or one detaching every line of a free point, is ignored with a warning.
+// The line IDs of fields [first, last) of a row, separated by commas ("1,2", "1, 2"; FAILURE and
+// SYROPE IC), as indices into system.lines; `what` begins the message of a missing line.
+std::vector<int> read_line_list(const std::vector<std::string_view>& f, std::size_t first,
+                                std::size_t last, const System& system, const SourceLocation& where,
+                                const std::string& what) {
+  std::string list;
+  for (std::size_t k = first; k < last; ++k)
+    list += f[k];
+  std::vector<int> out;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', begin), list.size());
+    const std::string_view token = std::string_view(list).substr(begin, comma - begin);
+    const int line_id = require_integer(token, where, "Line(s)");
+    const auto l = std::find_if(system.lines.begin(), system.lines.end(),
+                                [&](const Line& x) { return x.id == line_id; });
+    if (l == system.lines.end()) {
+      throw InputError(where,
+                       fmt::format("{}: column Line(s): there is no line {}", what, line_id));
+    }
+    out.push_back(static_cast<int>(l - system.lines.begin()));
+    begin = comma + 1;
+  }
+  return out;
+}
+
+// --- SYROPE IC (MoorDyn v2): the SYROPE lines' initial largest and mean tensions
+// --------------------------------------------------------------------------------------------------
+
+void read_syrope_ic(const Section& section, System& system, std::vector<std::string>& warnings) {
+  const Table table = read_table(section);
+  bool any = false;
+  for (const LineType& t : system.line_types)
+    any = any || t.is_syrope();
+  if (!any) {
+    warnings.push_back(located(section.where,
+                               "section SYROPE IC without a SYROPE line type: "
+                               "ignored"));
+    return;
+  }
+  for (const DataRow& row : table.rows) {
+    const auto& f = row.fields;
+    if (f.size() < 3) {
+      throw InputError(
+          row.where, fmt::format("expected 3 columns (Line(s) Tmax0 Tmean0), found {}", f.size()));
+    }
+    const double tmax = require_number(f[f.size() - 2], row.where, "Tmax0");
+    const double tmean = require_number(f[f.size() - 1], row.where, "Tmean0");
+    if (!(tmax >= 0.0) || !(tmean >= 0.0) || !std::isfinite(tmax) || !std::isfinite(tmean)) {
+      throw InputError(row.where, fmt::format("SYROPE IC: Tmax0 and Tmean0 must be non-negative, "
+                                              "got {} and {}",
+                                              tmax, tmean));
+    }
+    for (const int index : read_line_list(f, 0, f.size() - 2, system, row.where, "SYROPE IC")) {
+      Line& l = system.lines[static_cast<std::size_t>(index)];
+      if (!system.line_types[static_cast<std::size_t>(l.type)].is_syrope()) {
+        throw InputError(row.where,
+                         fmt::format("SYROPE IC: line {} is not of a SYROPE line type", l.id));
+      }
+      l.syrope_max_tension = tmax;
+      l.syrope_mean_tension = tmean;
+    }
+  }
+}
+
 std::vector<LineFailure> read_failures(const Section& section, const System& system,
                                        std::vector<std::string>& warnings) {
   const Table table = read_table(section);
@@ -1257,23 +1463,8 @@ std::vector<LineFailure> read_failures(const Section& section, const System& sys
     failure.source = row.where;
     failure.id = require_integer(f[0], row.where, "FailureID");
     failure.point = failure_point(f[1], system, row.where, failure.id);
-    std::string list;
-    for (std::size_t k = 2; k + 2 < f.size(); ++k)
-      list += f[k];
-    std::size_t begin = 0;
-    while (begin <= list.size()) {
-      const std::size_t comma = std::min(list.find(',', begin), list.size());
-      const std::string_view token = std::string_view(list).substr(begin, comma - begin);
-      const int line_id = require_integer(token, row.where, "Line(s)");
-      const auto l = std::find_if(system.lines.begin(), system.lines.end(),
-                                  [&](const Line& x) { return x.id == line_id; });
-      if (l == system.lines.end()) {
-        throw InputError(row.where, fmt::format("failure {}: column Line(s): there is no line {}",
-                                                failure.id, line_id));
-      }
-      failure.lines.push_back(static_cast<int>(l - system.lines.begin()));
-      begin = comma + 1;
-    }
+    failure.lines = read_line_list(f, 2, f.size() - 2, system, row.where,
+                                   fmt::format("failure {}", failure.id));
     failure.time = require_number(f[f.size() - 2], row.where, "FailTime");
     failure.tension = require_number(f[f.size() - 1], row.where, "FailTen");
     if (failure.time == 0.0 && failure.tension == 0.0) {
@@ -1897,6 +2088,8 @@ const char* unit_of(ChannelQuantity q) {
       return "(deg/s)";
     case Q::Submerged:
       return "(frac)";
+    case Q::Detached:
+      return "(-)";
   }
   return "";
 }
@@ -1906,7 +2099,7 @@ constexpr std::string_view kChannelGrammar =
     "(k a node number, A or B), or Con<n><q>, Connect<n><q>, Point<n><q> or P<n><q>, with q one of "
     "PX PY PZ VX VY VZ AX AY AZ FX FY FZ T (and M, the bending moment, for line nodes), or "
     "Body<n><q> and Rod<n><q> (q also RX RY RZ RVX RVY RVZ MX MY MZ, Sub for rods) and "
-    "Rod<n>N<k><q>";
+    "Rod<n>N<k><q>, or Fail<n> (the line ends FAILURE n has detached)";
 
 // MoorDyn's channel grammar, case-insensitive. nullopt: not a channel name.
 std::optional<ChannelName> parse_channel(std::string_view written,
@@ -1921,6 +2114,14 @@ std::optional<ChannelName> parse_channel(std::string_view written,
       const auto id = take_number(rest);
       if (!id || !rest.empty()) return std::nullopt;
       return ChannelName{ChannelObject::LineNode, *id, node, ChannelQuantity::Tension};
+    }
+  }
+  for (const auto prefix : {"failure", "fail"}) {  // moorsim's failure channel
+    std::string_view rest = s;
+    if (take(rest, prefix) && starts_with_digit(rest)) {
+      const auto id = take_number(rest);
+      if (!id || !rest.empty()) return std::nullopt;
+      return ChannelName{ChannelObject::Failure, *id, 0, ChannelQuantity::Detached};
     }
   }
   {
@@ -2019,6 +2220,13 @@ OutputChannel resolve_channel(std::string_view written, const SourceLocation& wh
     if (ch.node > line->segments) {
       throw InputError(where, fmt::format("output channel {}: line {} has nodes 0 to {}, not {}",
                                           detail::quoted(written), ch.id, line->segments, ch.node));
+    }
+  } else if (ch.object == ChannelObject::Failure) {
+    if (std::none_of(system.failures.begin(), system.failures.end(),
+                     [&](const LineFailure& f) { return f.id == ch.id; })) {
+      throw InputError(where, fmt::format("output channel {}: there is no failure {} (in the "
+                                          "FAILURE section, before OUTPUTS)",
+                                          detail::quoted(written), ch.id));
     }
   } else if (ch.object == ChannelObject::Body) {
     if (body_index(system.bodies, ch.id) < 0) {
@@ -2283,6 +2491,7 @@ Deck parse_moordyn_deck(std::string_view text, const std::string& name,
     read_line_ends(*ends, system.lines);
   if (const Section* s = with_data(Kind::Failures))
     system.failures = read_failures(*s, system, warnings);
+  if (const Section* s = with_data(Kind::SyropeIc)) read_syrope_ic(*s, system, warnings);
 
   EnvironmentSettings env;
   read_options(split.preamble, false, deck, env);

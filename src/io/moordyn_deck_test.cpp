@@ -1267,3 +1267,145 @@ TEST(ClosestName, NearMissesOnly) {
 
 }  // namespace
 }  // namespace moorsim
+
+namespace moorsim {
+namespace {
+
+// A SYROPE deck (MoorDyn v2's form: EA SYROPE:settings|alpha|beta, BA BA_s|BA_D, a settings file
+// naming the OWC table, a SYROPE IC section) and a damping table (BA a file name), written to a
+// folder of their own; `ea`, `ba` and `ic` replace the parts a malformed case changes.
+struct RopeDeck {
+  std::filesystem::path dir;
+  explicit RopeDeck(const std::string& tag) {
+    dir = std::filesystem::temp_directory_path() / ("moorsim_rope_deck_" + tag);
+    std::filesystem::create_directories(dir / "rope");
+    write("rope/owc.dat", "Strain Tension\n(-) (N)\n0 0\n0.01 7e5\n0.03 2.3e6\n0.06 5e6\n");
+    write("rope/syrope.dat",
+          "owc.dat  OWC  the original working curve\nQUADRATIC WCType\n0.25 k1\n0.5 k2\n");
+    write("damping.dat", "nonlinear damping\nStrainRate Force\n(1/s) (N)\n0.01 2e4\n0.05 5e4\n");
+  }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+  }
+  std::string deck(const std::string& ea = "SYROPE:rope/syrope.dat|1.53e8|23.12",
+                   const std::string& ba = "2e9|1e5",
+                   const std::string& ic = "1,2  1.4e6  4.3e5\n") const {
+    const std::string text =
+        "rope deck\n"
+        "--- LINE TYPES ---\n"
+        "Name Diam MassDen EA BA/-zeta EI Cd Ca CdAx CaAx\n"
+        "(-) (m) (kg/m) (N) (N-s/-) (-) (-) (-) (-) (-)\n"
+        "poly 0.2 40 " +
+        ea + " " + ba +
+        " 0 1.2 1 0.05 0\n"
+        "nylon 0.1 10 1e7 damping.dat 0 1.2 1 0.05 0\n"
+        "--- POINTS ---\n"
+        "ID Attachment X Y Z M V CdA CA\n"
+        "(-) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)\n"
+        "1 Fixed 0 0 -50 0 0 0 0\n"
+        "2 Coupled 100 0 -5 0 0 0 0\n"
+        "3 Fixed 0 50 -50 0 0 0 0\n"
+        "--- LINES ---\n"
+        "ID LineType AttachA AttachB UnstrLen NumSegs Outputs\n"
+        "(-) (-) (-) (-) (m) (-) (-)\n"
+        "1 poly 1 2 108 4 -\n"
+        "2 poly 3 2 118 4 -\n"
+        "3 nylon 1 3 60 4 -\n"
+        "--- SYROPE IC ---\n"
+        "Line(s) Tmax0 Tmean0\n"
+        "(-) (N) (N)\n" +
+        ic +
+        "--- OPTIONS ---\n"
+        "100 WtrDpth\n"
+        "--- OUTPUTS ---\n"
+        "END\n";
+    write("rope.dat", text);
+    return (dir / "rope.dat").string();
+  }
+};
+
+std::string read_error(const std::string& path) {
+  try {
+    read_moordyn_deck(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MoorDynDeck, ReadsSyropeTypesTheirInitialStateAndDampingTables) {
+  const RopeDeck files("read");
+  const Deck d = read_moordyn_deck(files.deck());
+  const LineType& poly = d.system.line_types[0];
+  ASSERT_TRUE(poly.is_syrope());
+  EXPECT_EQ(poly.syrope.shape, WorkingCurveShape::Quadratic);
+  EXPECT_EQ(poly.syrope.k1, 0.25);
+  EXPECT_EQ(poly.syrope.k2, 0.5);
+  EXPECT_EQ(poly.syrope.alpha, 1.53e8);
+  EXPECT_EQ(poly.syrope.beta, 23.12);
+  ASSERT_EQ(poly.syrope.original_curve.size(), 4u);  // the settings' folder: rope/owc.dat
+  EXPECT_EQ(poly.syrope.original_curve[2].tension, 2.3e6);
+  EXPECT_DOUBLE_EQ(poly.axial_stiffness, 7e7);  // the OWC's first slope
+  EXPECT_EQ(poly.internal_damping, 2e9);
+  EXPECT_EQ(poly.dynamic_damping, 1e5);
+  for (int l : {0, 1}) {
+    EXPECT_EQ(d.system.lines[static_cast<std::size_t>(l)].syrope_max_tension, 1.4e6);
+    EXPECT_EQ(d.system.lines[static_cast<std::size_t>(l)].syrope_mean_tension, 4.3e5);
+  }
+  EXPECT_EQ(d.system.lines[2].syrope_max_tension, 0.0);
+  const LineType& nylon = d.system.line_types[1];
+  ASSERT_EQ(nylon.damping_curve.size(), 2u);
+  EXPECT_EQ(nylon.damping_curve[1].strain_rate, 0.05);
+  EXPECT_EQ(nylon.damping_curve[1].force, 5e4);
+  // Two SYROPE lines of 4 segments: 16 states after the 3 x 3 x 6 of the nodes.
+  const DynamicModel model(d.system, d.dynamics);
+  EXPECT_EQ(model.lines()[0].syrope_offset, 54);
+  EXPECT_EQ(model.state_size(), 54 + 16);
+}
+
+TEST(MoorDynDeck, MalformedSyropeAndDampingTablesNameFileAndLine) {
+  using moorsim::testing::matches_pattern;
+  const RopeDeck f("malformed");
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:rope/syrope.dat")),
+      R"(.*rope\.dat:5: line type 'poly': column EA: .* is not SYROPE:file\|alpha\|beta$)"));
+  EXPECT_TRUE(matches_pattern(read_error(f.deck("SYROPE:rope/syrope.dat|1e8|x")),
+                              R"(.*rope\.dat:5: line type 'poly': column EA: .*is no number.*)"));
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:nofile.dat|1e8|2")),
+      R"(.*rope\.dat:5: line type 'poly': column EA: reading the SYROPE settings .*)"));
+  EXPECT_EQ(read_error(f.deck()), "");
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:rope/syrope.dat|1.53e8|23.12", "2e9")),
+      R"(.*rope\.dat:5: line type 'poly': column BA/-zeta: a SYROPE line type takes BA_s\|BA_D.*)"));
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:rope/syrope.dat|1e6|23.12")),
+      R"(.*rope\.dat:5: line type 'poly': SYROPE: the original working curve's slope .*)"));
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:rope/syrope.dat|1.53e8|23.12", "2e9|1e5", "7 1e6 1e5\n")),
+      R"(.*rope\.dat:22: SYROPE IC: column Line\(s\): there is no line 7$)"));
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:rope/syrope.dat|1.53e8|23.12", "2e9|1e5", "3 1e6 1e5\n")),
+      R"(.*rope\.dat:22: SYROPE IC: line 3 is not of a SYROPE line type$)"));
+  EXPECT_TRUE(matches_pattern(
+      read_error(f.deck("SYROPE:rope/syrope.dat|1.53e8|23.12", "2e9|1e5", "1 -1 1e5\n")),
+      R"(.*rope\.dat:22: SYROPE IC: Tmax0 and Tmean0 must be non-negative.*)"));
+  f.write("rope/syrope.dat", "owc.dat OWC\nCUBIC WCType\n0.25 k1\n0.5 k2\n");
+  EXPECT_TRUE(matches_pattern(read_error(f.deck()),
+                              R"(.*syrope\.dat:2: SYROPE settings: WCType 'CUBIC' is none of .*)"));
+  f.write("rope/syrope.dat", "owc.dat OWC\nLINEAR WCType\n0.25 k1\n");
+  EXPECT_TRUE(matches_pattern(read_error(f.deck()),
+                              R"(.*syrope\.dat:3: SYROPE settings: the file needs the rows .*)"));
+  f.write("rope/syrope.dat", "owc.dat OWC\nLINEAR WCType\n0.25 k1\n0 k2\n");
+  f.write("rope/owc.dat", "Strain Tension\n0 0\n0.02 1e6\n0.01 2e6\n");
+  EXPECT_TRUE(
+      matches_pattern(read_error(f.deck()),
+                      R"(.*owc\.dat:4: SYROPE original working curve: Strain must increase .*)"));
+  f.write("rope/owc.dat", "Strain Tension\n0 0\n0.01 7e5\n0.03 2.3e6\n");
+  f.write("damping.dat", "StrainRate Force\n0.01 2e4 7\n");
+  EXPECT_TRUE(matches_pattern(read_error(f.deck()),
+                              R"(.*damping\.dat:2: damping table: expected 2 columns .*found 3$)"));
+}
+
+}  // namespace
+}  // namespace moorsim

@@ -131,6 +131,12 @@ void write_line_types(fmt::memory_buffer& out, const System& system, const Curve
       throw InputError(fmt::format("{}: {}: a MoorDyn deck needs a positive diameter, got {}",
                                    kWhere, item, t.diameter));
     }
+    if (t.is_syrope() || !t.damping_curve.empty()) {
+      // Their deck forms name files of their own (SYROPE settings and OWC, damping tables), which
+      // the writer does not write yet.
+      throw InputError(fmt::format("{}: {}: the writer has no deck form for a {} yet", kWhere, item,
+                                   t.is_syrope() ? "SYROPE line type" : "damping table"));
+    }
     std::string ea = t.tension_curve.empty() ? fmt::format("{}", t.axial_stiffness) : curves(t);
     std::string ba = fmt::format("{}", t.internal_damping);
     if (t.viscoelastic()) {  // MoorDyn's "static|dynamic[|slope]" and "static|dynamic"

@@ -379,9 +379,9 @@ constexpr SectionName kSectionNames[] = {
     {"BODY LIST", SectionKind::Bodies},
     {"EXTERNAL LOADS", SectionKind::ExternalLoads},
     {"FAILURE", SectionKind::Failures},
+    {"SYROPE IC", SectionKind::SyropeIc},
     // MoorDyn v2 sections moorsim does not model yet: refused when they hold data.
     {"CONTROL", SectionKind::Unsupported},
-    {"SYROPE IC", SectionKind::Unsupported},
 };
 
 }  // namespace

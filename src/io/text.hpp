@@ -103,6 +103,7 @@ enum class SectionKind {
   Bodies,
   ExternalLoads,
   Failures,
+  SyropeIc,
   Unsupported,
   Other
 };

@@ -185,6 +185,31 @@ struct FieldList<TensionStrainPoint> {
   }
 };
 
+inline constexpr std::array<std::string_view, 3> kWorkingCurveShapeNames = {"Linear", "Quadratic",
+                                                                            "Exponential"};
+
+template <>
+struct FieldList<DampingRatePoint> {
+  template <class V, class T>
+  static void visit(V& v, T& p) {
+    v.field("strain_rate", p.strain_rate);
+    v.field("force", p.force);
+  }
+};
+
+template <>
+struct FieldList<SyropeModel> {
+  template <class V, class T>
+  static void visit(V& v, T& m) {
+    v.list("original_curve", m.original_curve);
+    v.choice("shape", m.shape, kWorkingCurveShapeNames);
+    v.field("k1", m.k1);
+    v.field("k2", m.k2);
+    v.field("alpha", m.alpha);
+    v.field("beta", m.beta);
+  }
+};
+
 template <>
 struct FieldList<LineType> {
   template <class V, class T>
@@ -207,6 +232,8 @@ struct FieldList<LineType> {
     v.field("lift_coefficient", t.lift_coefficient);
     v.field("viv_frequency_center", t.viv_frequency_center);
     v.field("viv_frequency_range", t.viv_frequency_range);
+    v.list("damping_curve", t.damping_curve);
+    v.object("syrope", t.syrope);
     v.skip("breaking_load");     // reported against the tension, not part of the motion
     v.skip("material");          // the library's label of the figures above
     v.skip("nominal_diameter");  // as material
@@ -261,7 +288,9 @@ struct FieldList<Line> {
     v.skip("node_outputs");  // what MoorDyn writes per node, not how the line moves
     v.object("end_a", l.end_a);
     v.object("end_b", l.end_b);
-    v.skip("source");  // where the deck defined it, for messages
+    v.field("syrope_max_tension", l.syrope_max_tension);
+    v.skip("syrope_mean_tension");  // the deck's statement; the state starts at rest regardless
+    v.skip("source");               // where the deck defined it, for messages
   }
 };
 

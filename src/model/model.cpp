@@ -117,6 +117,65 @@ double LineType::submerged_weight_per_length(const Environment& env) const {
   return (mass_per_length - env.water_density * area) * env.gravity;
 }
 
+namespace {
+// The SYROPE model's figures (docs/theory.md, Section 22).
+void validate_syrope(const LineType& t, const std::string& item) {
+  const SyropeModel& m = t.syrope;
+  const auto fail = [&](const std::string& what) {
+    throw InputError(t.source, fmt::format("{}: SYROPE: {}", item, what));
+  };
+  const auto& c = m.original_curve;
+  if (c.size() < 2)
+    fail(fmt::format("the original working curve needs 2 points, got {}", c.size()));
+  if (c.front().tension != 0.0) {
+    fail(fmt::format("the original working curve must start at zero tension, got {} N",
+                     c.front().tension));
+  }
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    if (!(c[k].strain > c[k - 1].strain) || !(c[k].tension > c[k - 1].tension) ||
+        !std::isfinite(c[k].strain) || !std::isfinite(c[k].tension)) {
+      fail(
+          fmt::format("the original working curve's strain and tension must increase strictly "
+                      "(point {}: {}, {} N)",
+                      k + 1, c[k].strain, c[k].tension));
+    }
+    // The slow spring's compliance 1/K_owc - 1/(alpha + beta T) must stay positive.
+    const double slope = (c[k].tension - c[k - 1].tension) / (c[k].strain - c[k - 1].strain);
+    if (!(slope < m.alpha + m.beta * c[k - 1].tension)) {
+      fail(
+          fmt::format("the original working curve's slope {} N between points {} and {} must be "
+                      "below the dynamic stiffness alpha + beta T = {} N there",
+                      slope, k, k + 1, m.alpha + m.beta * c[k - 1].tension));
+    }
+  }
+  if (!(m.alpha > 0.0) || !std::isfinite(m.alpha))
+    fail(fmt::format("alpha must be positive, got {}", m.alpha));
+  if (!(m.beta >= 0.0) || !std::isfinite(m.beta))
+    fail(fmt::format("beta must be non-negative, got {}", m.beta));
+  if (!(m.k1 >= 0.0) || !std::isfinite(m.k1))
+    fail(fmt::format("k1 must be non-negative, got {}", m.k1));
+  if (m.shape != WorkingCurveShape::Linear && !(m.k1 < 1.0)) {
+    fail(
+        fmt::format("k1 of a quadratic or exponential working curve is a share of the strain "
+                    "range, below 1, got {}",
+                    m.k1));
+  }
+  if (m.shape == WorkingCurveShape::Quadratic && !(m.k2 >= -1.0 && m.k2 <= 1.0))
+    fail(fmt::format("k2 of a quadratic working curve must be in [-1, 1], got {}", m.k2));
+  if (m.shape == WorkingCurveShape::Exponential && (!std::isfinite(m.k2) || m.k2 == 0.0))
+    fail(fmt::format("k2 of an exponential working curve must be non-zero, got {}", m.k2));
+  if (!(t.internal_damping >= 0.0) || !(t.dynamic_damping >= 0.0) ||
+      !(t.internal_damping + t.dynamic_damping > 0.0)) {
+    fail(fmt::format("the dampings BA_s|BA_D must be non-negative with a positive sum, got {}|{}",
+                     t.internal_damping, t.dynamic_damping));
+  }
+  if (!t.tension_curve.empty() || t.dynamic_axial_stiffness != 0.0 ||
+      t.dynamic_stiffness_slope != 0.0) {
+    fail("a SYROPE line cannot also have a tension-strain curve or the static-dynamic model");
+  }
+}
+}  // namespace
+
 void LineType::validate() const {
   const std::string item = fmt::format("line type '{}'", name);
   if (name.empty()) throw InputError(source, "line type without a name");
@@ -160,6 +219,12 @@ void LineType::validate() const {
                                            "tension-strain curve",
                                            item));
     }
+  } else if (is_syrope()) {
+    validate_syrope(*this, item);
+  } else if (syrope.k1 != 0.0 || syrope.k2 != 0.0 || syrope.alpha != 0.0 || syrope.beta != 0.0 ||
+             syrope.shape != WorkingCurveShape::Linear) {
+    throw InputError(source,
+                     fmt::format("{}: SYROPE parameters without an original working curve", item));
   } else if (dynamic_stiffness_slope != 0.0 || dynamic_damping != 0.0) {
     throw InputError(source, fmt::format("{}: a dynamic stiffness slope or dynamic damping needs a "
                                          "dynamic stiffness EA_D",
@@ -183,6 +248,21 @@ void LineType::validate() const {
                                          "cF {} (the shedding frequency (cF +- dF) U / D must stay "
                                          "positive), got {}",
                                          item, viv_frequency_center, viv_frequency_range));
+  }
+  for (std::size_t k = 0; k < damping_curve.size(); ++k) {
+    const DampingRatePoint& p = damping_curve[k];
+    if (!std::isfinite(p.strain_rate) || !std::isfinite(p.force) ||
+        (k > 0 && !(p.strain_rate > damping_curve[k - 1].strain_rate))) {
+      throw InputError(source, fmt::format("{}: damping table point {}: strain rates must be "
+                                           "finite and strictly increasing, forces finite "
+                                           "(got {} 1/s, {} N)",
+                                           item, k + 1, p.strain_rate, p.force));
+    }
+  }
+  if (!damping_curve.empty() && (viscoelastic() || is_syrope())) {
+    throw InputError(source, fmt::format("{}: a damping table cannot be combined with the "
+                                         "viscoelastic or SYROPE model (their BA is two values)",
+                                         item));
   }
   require(source, item, "minimum breaking load MBL", breaking_load, non_negative,
           "non-negative and finite");
@@ -270,6 +350,10 @@ void Rod::validate() const {
 void Line::validate() const {
   const std::string item = fmt::format("line {}", id);
   require(source, item, "unstretched length", unstretched_length, positive, "positive and finite");
+  require(source, item, "SYROPE initial maximum tension Tmax0", syrope_max_tension, non_negative,
+          "non-negative and finite");
+  require(source, item, "SYROPE initial mean tension Tmean0", syrope_mean_tension, non_negative,
+          "non-negative and finite");
   if (segments < 1 || segments > 100000) {
     throw InputError(
         source,
@@ -363,6 +447,12 @@ void System::validate() const {
     if (l.type < 0 || l.type >= static_cast<int>(line_types.size())) {
       throw InputError(l.source,
                        fmt::format("line {}: line type index {} out of range", l.id, l.type));
+    }
+    if ((l.syrope_max_tension != 0.0 || l.syrope_mean_tension != 0.0) &&
+        !line_types[static_cast<std::size_t>(l.type)].is_syrope()) {
+      throw InputError(l.source, fmt::format("line {}: a SYROPE initial condition (Tmax0, Tmean0) "
+                                             "needs a SYROPE line type",
+                                             l.id));
     }
     const int n = static_cast<int>(points.size());
     if (l.anchor < 0 || l.anchor >= n || l.fairlead < 0 || l.fairlead >= n) {

@@ -111,6 +111,13 @@ LinearizedModel linearize(const DynamicModel& model, const DynamicState& equilib
                                    "VIV lift coefficient Cl yet",
                                    system.lines[l].id));
     }
+    if (lines[l].rope) {
+      // Nor the rope models (the Jacobian has no rows for their states and tables).
+      throw InputError(system.lines[l].source,
+                       fmt::format("line {}: the modal analysis does not cover SYROPE line types "
+                                   "or damping tables yet",
+                                   system.lines[l].id));
+    }
   }
   const auto np = system.points.size();
 

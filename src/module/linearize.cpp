@@ -63,6 +63,16 @@ std::vector<std::string> state_names(const DynamicModel& m) {
           fmt::format("line {} node {} VIV lift phase (rad)", s.lines[l].id, i);
     }
   }
+  // Then the SYROPE lines' mean tensions and largest mean tensions, one of each per segment.
+  for (std::size_t l = 0; l < m.lines().size(); ++l) {
+    const auto& d = m.lines()[l];
+    for (int i = 0; d.syrope_offset >= 0 && i < d.segments; ++i) {
+      names[static_cast<std::size_t>(d.syrope_offset + i)] =
+          fmt::format("line {} segment {} mean tension (N)", s.lines[l].id, i + 1);
+      names[static_cast<std::size_t>(d.syrope_offset + d.segments + i)] =
+          fmt::format("line {} segment {} largest mean tension (N)", s.lines[l].id, i + 1);
+    }
+  }
   // Then the free end each failure makes, 6 entries each, last in x.
   auto end = static_cast<std::size_t>(m.state_size()) - 6 * s.failures.size();
   for (const LineFailure& f : s.failures) {

@@ -38,7 +38,7 @@ void check_channels(const DynamicModel& model, const std::vector<OutputChannel>&
       continue;
     }
     if (c.object == ChannelObject::Body || c.object == ChannelObject::Rod ||
-        c.object == ChannelObject::RodNode) {
+        c.object == ChannelObject::RodNode || c.object == ChannelObject::Failure) {
       continue;  // checked by the deck reader; DynamicModel::channel_value names a missing one
     }
     std::size_t l = 0;

@@ -498,6 +498,8 @@ TEST(ModelIdentity, EveryFieldOfEveryStructIsListed) {
   EXPECT_EQ(listed_fields<SeabedGrid>(), aggregate_fields<SeabedGrid>());
   EXPECT_EQ(listed_fields<Environment>(), aggregate_fields<Environment>());
   EXPECT_EQ(listed_fields<TensionStrainPoint>(), aggregate_fields<TensionStrainPoint>());
+  EXPECT_EQ(listed_fields<DampingRatePoint>(), aggregate_fields<DampingRatePoint>());
+  EXPECT_EQ(listed_fields<SyropeModel>(), aggregate_fields<SyropeModel>());
   EXPECT_EQ(listed_fields<LineType>(), aggregate_fields<LineType>());
   EXPECT_EQ(listed_fields<Point>(), aggregate_fields<Point>());
   EXPECT_EQ(listed_fields<LineEnd>(), aggregate_fields<LineEnd>());
@@ -540,6 +542,18 @@ System every_part_filled() {
   rope.tension_curve = {{0.01, 1e6}, {0.02, 3e6}};
   s.line_types.push_back(rope);
   s.lines[1].type = 1;
+  // A SYROPE type with a damping table (the description lists them; no model is built from it).
+  LineType polyester = s.line_types[0];
+  polyester.syrope.original_curve = {{0.0, 0.0}, {0.02, 1e6}};
+  polyester.syrope.shape = WorkingCurveShape::Quadratic;
+  polyester.syrope.k1 = 0.2;
+  polyester.syrope.k2 = 0.5;
+  polyester.syrope.alpha = 1e8;
+  polyester.syrope.beta = 20.0;
+  polyester.damping_curve = {{0.01, 1e3}};
+  s.line_types.push_back(polyester);
+  s.lines[2].type = 2;
+  s.lines[2].syrope_max_tension = 5e5;
   s.lines[1].end_a.condition = EndCondition::Clamped;
   s.lines[1].end_a.direction = Vec3(0.6, 0.0, 0.8);
   LineFailure f;
