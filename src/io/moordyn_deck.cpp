@@ -283,56 +283,18 @@ bool looks_numeric(std::string_view token) {
   return detail::parse_number(token, v) == detail::NumberStatus::NotFinite;  // nan, inf
 }
 
-// A tension-strain table: three header lines, then rows "strain tension".
-std::vector<TensionStrainPoint> read_tension_curve(const std::string& path) {
-  const std::string text = detail::read_text_file(path);
-  const auto lines = detail::split_lines(text, path);
-  std::vector<TensionStrainPoint> curve;
-  int headers = 0;
-  SourceLocation last{path, 0};
-  for (const auto& line : lines) {
-    const std::string_view t = strip_comment(line.text);
-    const SourceLocation where{path, line.number};
-    if (t.empty()) continue;
-    last = where;
-    const auto f = split_fields(t);
-    if (headers < 3) {
-      if (has_number(f)) {
-        throw InputError(where, fmt::format("expected header line {} of 3 of a tension-strain "
-                                            "file (title, column names, units), found data",
-                                            headers + 1));
-      }
-      ++headers;
-      continue;
-    }
-    if (f.size() != 2) {
-      throw InputError(where,
-                       fmt::format("expected 2 columns (Strain Tension), found {}", f.size()));
-    }
-    const TensionStrainPoint p{require_number(f[0], where, "Strain"),
-                               require_number(f[1], where, "Tension")};
-    if (!curve.empty() && !(p.strain > curve.back().strain)) {
-      throw InputError(where, fmt::format("strain must increase from row to row, got {} after {}",
-                                          p.strain, curve.back().strain));
-    }
-    curve.push_back(p);
-  }
-  if (curve.size() < 2) {
-    throw InputError(
-        last, fmt::format("a tension-strain file needs at least 2 rows, found {}", curve.size()));
-  }
-  return curve;
-}
-
-// A two-column table of numbers after header lines without numbers (any count): a SYROPE original
-// working curve (strain, tension) or a damping table (strain rate, force). `what` names it.
+// A two-column table of numbers, rows "first second" with the first strictly increasing, after
+// `headers` header lines (-1: any number of lines without numbers): a tension-strain curve, a
+// SYROPE original working curve or a damping table. `what` begins the messages ("" for none).
 std::vector<std::pair<double, double>> read_number_pairs(const std::string& path,
                                                          std::string_view what,
                                                          std::string_view first,
-                                                         std::string_view second) {
+                                                         std::string_view second, int headers) {
   const std::string text = detail::read_text_file(path);
   const auto lines = detail::split_lines(text, path);
+  const std::string prefix = what.empty() ? std::string() : fmt::format("{}: ", what);
   std::vector<std::pair<double, double>> rows;
+  int seen = 0;
   SourceLocation last{path, 0};
   for (const auto& line : lines) {
     const std::string_view t = strip_comment(line.text);
@@ -340,21 +302,41 @@ std::vector<std::pair<double, double>> read_number_pairs(const std::string& path
     if (t.empty()) continue;
     last = where;
     const auto f = split_fields(t);
-    if (rows.empty() && !has_number(f)) continue;  // a header line
+    if (headers >= 0 && seen < headers) {
+      if (has_number(f)) {
+        throw InputError(where, fmt::format("{}expected header line {} of {} of a tension-strain "
+                                            "file (title, column names, units), found data",
+                                            prefix, seen + 1, headers));
+      }
+      ++seen;
+      continue;
+    }
+    if (headers < 0 && rows.empty() && !has_number(f)) continue;  // a header line
     if (f.size() != 2) {
-      throw InputError(where, fmt::format("{}: expected 2 columns ({} {}), found {}", what, first,
+      throw InputError(where, fmt::format("{}expected 2 columns ({} {}), found {}", prefix, first,
                                           second, f.size()));
     }
     const double a = require_number(f[0], where, first);
     const double b = require_number(f[1], where, second);
     if (!rows.empty() && !(a > rows.back().first)) {
-      throw InputError(where, fmt::format("{}: {} must increase from row to row, got {} after {}",
-                                          what, first, a, rows.back().first));
+      throw InputError(where, fmt::format("{}{} must increase from row to row, got {} after {}",
+                                          prefix, to_lower(first), a, rows.back().first));
     }
     rows.emplace_back(a, b);
   }
-  if (rows.empty()) throw InputError(last, fmt::format("{}: no data rows", what));
+  if (rows.size() < 2) {
+    throw InputError(last, fmt::format("{}a {} file needs at least 2 rows, found {}", prefix,
+                                       what.empty() ? "tension-strain" : "table", rows.size()));
+  }
   return rows;
+}
+
+// A tension-strain table: three header lines, then rows "strain tension".
+std::vector<TensionStrainPoint> read_tension_curve(const std::string& path) {
+  std::vector<TensionStrainPoint> curve;
+  for (const auto& [strain, tension] : read_number_pairs(path, "", "Strain", "Tension", 3))
+    curve.push_back({strain, tension});
+  return curve;
 }
 
 // The SYROPE settings file of EA "SYROPE:file|alpha|beta" (MoorDyn v2): four rows "value key", the
@@ -410,8 +392,8 @@ void read_syrope_settings(const std::string& path, SyropeModel& m) {
   namespace fs = std::filesystem;
   fs::path owc_path(owc);
   if (owc_path.is_relative()) owc_path = fs::path(path).parent_path() / owc_path;
-  for (const auto& [strain, tension] :
-       read_number_pairs(owc_path.string(), "SYROPE original working curve", "Strain", "Tension"))
+  for (const auto& [strain, tension] : read_number_pairs(
+           owc_path.string(), "SYROPE original working curve", "Strain", "Tension", -1))
     m.original_curve.push_back({strain, tension});
 }
 
@@ -639,7 +621,7 @@ std::vector<LineType> read_line_types(const Section& section, const std::string&
       if (path.is_relative()) path = fs::path(deck_name).parent_path() / path;
       try {
         for (const auto& [rate, force] :
-             read_number_pairs(path.string(), "damping table", "StrainRate", "Force"))
+             read_number_pairs(path.string(), "damping table", "StrainRate", "Force", -1))
           t.damping_curve.push_back({rate, force});
       } catch (const InputError& e) {
         if (e.where().line > 0) throw;

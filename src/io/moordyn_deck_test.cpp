@@ -1400,7 +1400,7 @@ TEST(MoorDynDeck, MalformedSyropeAndDampingTablesNameFileAndLine) {
   f.write("rope/owc.dat", "Strain Tension\n0 0\n0.02 1e6\n0.01 2e6\n");
   EXPECT_TRUE(
       matches_pattern(read_error(f.deck()),
-                      R"(.*owc\.dat:4: SYROPE original working curve: Strain must increase .*)"));
+                      R"(.*owc\.dat:4: SYROPE original working curve: strain must increase .*)"));
   f.write("rope/owc.dat", "Strain Tension\n0 0\n0.01 7e5\n0.03 2.3e6\n");
   f.write("damping.dat", "StrainRate Force\n0.01 2e4 7\n");
   EXPECT_TRUE(matches_pattern(read_error(f.deck()),
