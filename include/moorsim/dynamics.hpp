@@ -475,6 +475,8 @@ class DynamicModel {
     bool rope = false;
   };
   const std::vector<LineData>& lines() const { return lines_; }
+  /// The bodies and rods (src/dynamics/body.hpp), null in a system without any.
+  const detail::RigidSystem* rigid_system() const { return rigid_.get(); }
 
  private:
   void derivative(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
@@ -494,6 +496,12 @@ class DynamicModel {
                           double dt_coupling, double drag_scale) const;
   void assemble_jacobian(const DynamicState& evaluated, double drag_scale,
                          detail::ImplicitWork& work) const;
+  /// The Jacobian blocks of the bodies' and rods' degrees of freedom (rigid_jacobian.cpp): finite
+  /// differences of the derivative at (t, x, coupled) whose value is `dxdt`, added to the
+  /// assembly of assemble_jacobian. The state's results are those of a perturbed x afterwards.
+  void assemble_rigid_jacobian(double t, const Eigen::VectorXd& x, const CoupledKinematics& coupled,
+                               const Eigen::VectorXd& dxdt, double drag_scale, DynamicState& s,
+                               detail::ImplicitWork& work) const;
   double initial_mooring_step() const;
   /// The largest explicit step the quadratic drag allows at `state`'s velocities (infinite without
   /// drag); automatic explicit steps stay below auto_step_safety times it.

@@ -768,4 +768,64 @@ std::string RigidSystem::describe_state(Eigen::Index k) const {
   return "";
 }
 
+std::vector<RigidDofBlock> RigidSystem::dof_blocks() const {
+  std::vector<RigidDofBlock> out;
+  using K = RigidDofBlock::Kind;
+  const int nb = static_cast<int>(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const BodyData& d = bodies_[b];
+    const int object = static_cast<int>(b);
+    if (d.kind == BodyKind::Free) {
+      out.push_back({K::Translation, d.offset, d.offset + 7, object});
+      out.push_back({K::Quaternion, d.offset + 3, d.offset + 10, object});
+    } else if (d.kind == BodyKind::Pinned) {
+      out.push_back({K::Quaternion, d.offset, d.offset + 4, object});
+    }
+  }
+  for (std::size_t r = 0; r < rods_.size(); ++r) {
+    const RodData& d = rods_[r];
+    const int object = nb + static_cast<int>(r);
+    if (d.kind == RodKind::Free) {
+      out.push_back({K::Translation, d.offset, d.offset + 6, object});
+      out.push_back({K::Axis, d.offset + 3, d.offset + 9, object});
+    } else if (rod_is_pinned(d.kind)) {
+      out.push_back({K::Axis, d.offset, d.offset + 3, object});
+    }
+  }
+  return out;
+}
+
+std::vector<int> RigidSystem::objects_moving(int i) const {
+  std::vector<int> out;
+  const Point& p = system_.points[static_cast<std::size_t>(i)];
+  const auto body_states = [&](int b) {
+    if (b >= 0 && bodies_[static_cast<std::size_t>(b)].offset >= 0) out.push_back(b);
+  };
+  body_states(p.body);
+  if (p.rod >= 0) {
+    const RodData& d = rods_[static_cast<std::size_t>(p.rod)];
+    if (d.offset >= 0) out.push_back(static_cast<int>(bodies_.size()) + p.rod);
+    body_states(d.body);
+  }
+  return out;
+}
+
+void turn_attitude(RigidDofBlock::Kind kind, const double* in, const Vec3& theta, double* out) {
+  const double angle = theta.norm();
+  const Eigen::AngleAxisd turn(angle, angle > 0.0 ? Vec3(theta / angle) : Vec3::UnitZ());
+  if (kind == RigidDofBlock::Kind::Quaternion) {
+    const Eigen::Quaterniond q =
+        (Eigen::Quaterniond(turn) * Eigen::Quaterniond(in[0], in[1], in[2], in[3])).normalized();
+    out[0] = q.w();
+    out[1] = q.x();
+    out[2] = q.y();
+    out[3] = q.z();
+    return;
+  }
+  const Vec3 k = (turn * Vec3(in[0], in[1], in[2])).normalized();
+  out[0] = k.x();
+  out[1] = k.y();
+  out[2] = k.z();
+}
+
 }  // namespace moorsim::detail

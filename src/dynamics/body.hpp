@@ -43,6 +43,23 @@ struct Lumped6 {
   void reset(const Eigen::Vector3d& at, const Eigen::Vector3d& w);
 };
 
+/// A block of three rigid degrees of freedom for the implicit integrator (implicit.cpp): a
+/// translation (position and velocity in x, as a free point's) or a rotation (the attitude in x,
+/// a unit quaternion w x y z or a unit rod axis, turned by a world rotation vector; the angular
+/// velocity, world frame, in x).
+struct RigidDofBlock {
+  enum class Kind { Translation, Quaternion, Axis };
+  Kind kind = Kind::Translation;
+  Eigen::Index position = 0;  ///< x index of the position, quaternion or axis
+  Eigen::Index velocity = 0;  ///< x index of the velocity or angular velocity
+  int object = 0;             ///< body index, or number of bodies + rod index
+};
+
+/// `in` (a unit quaternion w x y z, or a unit axis) turned by the world rotation vector `theta`
+/// (rad): exp(theta) q, or R(theta) k; normalised. `in` and `out` may alias.
+void turn_attitude(RigidDofBlock::Kind kind, const double* in, const Eigen::Vector3d& theta,
+                   double* out);
+
 class RigidSystem {
  public:
   /// Precomputes the bodies and rods of `system`; their states start at `offset` in x; `moordyn`:
@@ -80,6 +97,12 @@ class RigidSystem {
                                  Eigen::VectorXd& dxdt, DynamicResults& out,
                                  const std::vector<Eigen::Matrix3d>& point_mass, double drag_scale,
                                  double t, detail::DynamicWorkspace& space) const;
+  /// The blocks of three degrees of freedom of the free and pinned bodies and rods, in state order
+  /// (a free object's translation, then its rotation).
+  std::vector<RigidDofBlock> dof_blocks() const;
+  /// The rigid objects (as RigidDofBlock::object) whose states move point `i` (a point on a body,
+  /// a rod end; the body a rod is on): empty for other points.
+  std::vector<int> objects_moving(int i) const;
   /// Value of a Body, Rod or RodNode channel.
   double channel_value(const DynamicResults& s, const OutputChannel& c) const;
   /// "body 2" or "rod 1" for the state entry k of x, "" when k is not a rigid state.

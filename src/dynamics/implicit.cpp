@@ -104,11 +104,32 @@ ImplicitWork& ensure_work(const DynamicModel& model, DynamicState& state) {
     w->chunks.push_back({3 * static_cast<Eigen::Index>(first), w->position_index[first],
                          w->velocity_index[first], 3 * static_cast<Eigen::Index>(count)});
   }
+  // Bodies and rods: their blocks after the free points' (rotations are not chunks).
+  w->rigid_first_block = w->blocks;
+  const RigidSystem* rigid = model.rigid_system();
+  const std::vector<RigidDofBlock> rigid_blocks =
+      rigid ? rigid->dof_blocks() : std::vector<RigidDofBlock>{};
+  for (const RigidDofBlock& b : rigid_blocks) {
+    w->position_index.push_back(b.position);
+    w->velocity_index.push_back(b.velocity);
+    w->rigid_block_kind.push_back(static_cast<int>(b.kind));
+    offset += b.kind == RigidDofBlock::Kind::Quaternion ? 7 : 6;
+    ++w->blocks;
+  }
   for (int b = w->interior_blocks; b < w->blocks; ++b) {
     const auto k = static_cast<std::size_t>(b);
-    w->chunks.push_back(
-        {3 * static_cast<Eigen::Index>(b), w->position_index[k], w->velocity_index[k], 3});
+    const auto dof = 3 * static_cast<Eigen::Index>(b);
+    if (b >= w->rigid_first_block) {
+      const auto kind = rigid_blocks[k - static_cast<std::size_t>(w->rigid_first_block)].kind;
+      if (kind != RigidDofBlock::Kind::Translation) {
+        w->rotations.push_back({dof, w->position_index[k], w->velocity_index[k],
+                                kind == RigidDofBlock::Kind::Quaternion});
+        continue;
+      }
+    }
+    w->chunks.push_back({dof, w->position_index[k], w->velocity_index[k], 3});
   }
+  w->rotation_base.setZero(3 * static_cast<Eigen::Index>(w->rotations.size()));
   if (offset != model.state_size()) {
     throw SolverError("implicit integrator: the state layout does not match the model (a bug)");
   }
@@ -121,6 +142,25 @@ ImplicitWork& ensure_work(const DynamicModel& model, DynamicState& state) {
       if (p == d.fairlead && d.fairlead == d.anchor) continue;
       w->couplings.push_back(
           {static_cast<int>(l), pb, std::vector<Mat3>(static_cast<std::size_t>(d.segments - 1))});
+    }
+  }
+  // A line with an end on a body or rod couples to the blocks of the objects that move it.
+  for (std::size_t l = 0; rigid && l < lines.size(); ++l) {
+    const auto& d = lines[l];
+    if (d.segments < 2) continue;
+    for (const int p : {d.anchor, d.fairlead}) {
+      for (const int object : rigid->objects_moving(p)) {
+        for (std::size_t k = 0; k < rigid_blocks.size(); ++k) {
+          if (rigid_blocks[k].object != object) continue;
+          const int block = w->rigid_first_block + static_cast<int>(k);
+          bool known = false;
+          for (const LinePointCoupling& c : w->couplings)
+            known = known || (c.line == static_cast<int>(l) && c.point_block == block);
+          if (known) continue;
+          w->couplings.push_back({static_cast<int>(l), block,
+                                  std::vector<Mat3>(static_cast<std::size_t>(d.segments - 1))});
+        }
+      }
     }
   }
   const auto nb = static_cast<std::size_t>(w->blocks);
@@ -263,8 +303,14 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
     start.orientations = s.coupled.orientations;
   for (std::size_t k = 0; k < start.orientations.size(); ++k)
     start.orientations[k] = s.coupled.orientations[k];
+  // Coupled bodies and rods: from their motion at the start to `next`'s (held when it has none),
+  // as in the explicit schemes.
+  if (start.rigid.size() != s.coupled.rigid.size()) start.rigid = s.coupled.rigid;
+  std::copy(s.coupled.rigid.begin(), s.coupled.rigid.end(), start.rigid.begin());
+  const std::vector<RigidMotion>& rigid_end = next.rigid.empty() ? start.rigid : next.rigid;
   for (CoupledKinematics* c : {&w.coupled_alpha, &w.coupled_end}) {
     if (c->orientations.size() != start.orientations.size()) c->orientations = start.orientations;
+    if (c->rigid.size() != start.rigid.size()) c->rigid = start.rigid;
   }
   const auto interpolate = [&](double tau, CoupledKinematics& into) {
     for (std::size_t k = 0; k < start.orientations.size(); ++k)
@@ -274,11 +320,15 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
       into.positions[k] = (1.0 - f) * start.positions[k] + f * next.positions[k];
       into.velocities[k] = (1.0 - f) * start.velocities[k] + f * next.velocities[k];
     }
+    for (std::size_t k = 0; k < start.rigid.size(); ++k)
+      detail::interpolate_motion(start.rigid[k], rigid_end[k], f, into.rigid[k]);
   };
 
   const auto gather_accelerations = [&](const Eigen::VectorXd& dxdt, Eigen::VectorXd& a) {
     for (const detail::ImplicitWork::Chunk& c : w.chunks)
       a.segment(c.dof, c.size) = dxdt.segment(c.velocity, c.size);
+    for (const detail::ImplicitWork::Rotation& r : w.rotations)
+      a.segment<3>(r.dof) = dxdt.segment<3>(r.velocity);
   };
   // The algorithmic acceleration a_n: kept from the last step when the state is where that step
   // left it, otherwise (first step, a state changed by relax, solve_static or the caller) the
@@ -328,11 +378,33 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
           r0 + (1.0 - ga.alpha_f) * (h * v0 + (h * h * (0.5 - ga.beta)) * an);
       w.x_new.segment(c.velocity, c.size) = v0 + ((1.0 - ga.alpha_f) * h * (1.0 - ga.gamma)) * an;
     }
+    // Rotations (bodies and rods): the same formulas for the angular velocity, and the attitude
+    // turned by the rotation vector that takes the place of r - r_n (theory (G8)).
+    for (std::size_t k = 0; k < w.rotations.size(); ++k) {
+      const detail::ImplicitWork::Rotation& r = w.rotations[k];
+      const auto an = a_n.segment<3>(r.dof);
+      const auto w0 = x_n.segment<3>(r.velocity);
+      w.x_new.segment<3>(r.velocity) = w0 + ((1.0 - ga.alpha_f) * h * (1.0 - ga.gamma)) * an;
+      w.rotation_base.segment<3>(3 * static_cast<Eigen::Index>(k)) =
+          (1.0 - ga.alpha_f) * (h * w0 + (h * h * (0.5 - ga.beta)) * an);
+    }
+    const auto kind_of = [](const detail::ImplicitWork::Rotation& r) {
+      return r.quaternion ? detail::RigidDofBlock::Kind::Quaternion
+                          : detail::RigidDofBlock::Kind::Axis;
+    };
     const auto alpha_state = [&](const Eigen::VectorXd& a) {
       for (const detail::ImplicitWork::Chunk& c : w.chunks) {
         const auto a1 = a.segment(c.dof, c.size);
         w.x_alpha.segment(c.position, c.size) = w.x_new.segment(c.position, c.size) + da_r * a1;
         w.x_alpha.segment(c.velocity, c.size) = w.x_new.segment(c.velocity, c.size) + da_v * a1;
+      }
+      for (std::size_t k = 0; k < w.rotations.size(); ++k) {
+        const detail::ImplicitWork::Rotation& r = w.rotations[k];
+        const auto a1 = a.segment<3>(r.dof);
+        w.x_alpha.segment<3>(r.velocity) = w.x_new.segment<3>(r.velocity) + da_v * a1;
+        const Vec3 theta = w.rotation_base.segment<3>(3 * static_cast<Eigen::Index>(k)) + da_r * a1;
+        detail::turn_attitude(kind_of(r), x_n.data() + r.attitude, theta,
+                              w.x_alpha.data() + r.attitude);
       }
     };
     const auto end_state = [&](const Eigen::VectorXd& a) {
@@ -343,6 +415,14 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
             r0 + h * v0 + (h * h * (0.5 - ga.beta)) * an + (h * h * ga.beta) * a1;
         w.x_new.segment(c.velocity, c.size) =
             v0 + (h * (1.0 - ga.gamma)) * an + (h * ga.gamma) * a1;
+      }
+      for (const detail::ImplicitWork::Rotation& r : w.rotations) {
+        const auto an = a_n.segment<3>(r.dof), a1 = a.segment<3>(r.dof);
+        const auto w0 = x_n.segment<3>(r.velocity);
+        w.x_new.segment<3>(r.velocity) = w0 + (h * (1.0 - ga.gamma)) * an + (h * ga.gamma) * a1;
+        const Vec3 theta = h * w0 + (h * h * (0.5 - ga.beta)) * an + (h * h * ga.beta) * a1;
+        detail::turn_attitude(kind_of(r), x_n.data() + r.attitude, theta,
+                              w.x_new.data() + r.attitude);
       }
     };
     // Residual R = (1 - alpha_m) a_(n+1) + alpha_m a_n - M^-1 F(x_(n+1-alpha_f)) for a trial
@@ -357,6 +437,11 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
         w.residual.segment(c.dof, c.size) = (1.0 - ga.alpha_m) * a.segment(c.dof, c.size) - acc;
         scale = std::max(scale, acc.cwiseAbs().maxCoeff());
       }
+      for (const detail::ImplicitWork::Rotation& r : w.rotations) {
+        const auto acc = w.dxdt.segment<3>(r.velocity);
+        w.residual.segment<3>(r.dof) = (1.0 - ga.alpha_m) * a.segment<3>(r.dof) - acc;
+        scale = std::max(scale, acc.cwiseAbs().maxCoeff());
+      }
       if (ga.alpha_m != 0.0) w.residual += ga.alpha_m * a_n;
       norm2 = w.residual.norm();
       return std::isfinite(norm2) ? w.residual.cwiseAbs().maxCoeff() / scale
@@ -369,6 +454,9 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
     const auto factor = [&](bool assemble) {
       if (assemble) {
         assemble_jacobian(s, drag_scale, w);
+        if (rigid_) {
+          assemble_rigid_jacobian(t_alpha, w.x_alpha, w.coupled_alpha, w.dxdt, drag_scale, s, w);
+        }
         w.jacobian->assembled = true;  // the history's (w.jacobian is &m.jacobian)
         ++s.integrator.jacobians;
         w.jacobian_id = m.jacobian_id = detail::new_jacobian_id();
@@ -626,6 +714,7 @@ void DynamicModel::integrate_implicit(DynamicState& s, const CoupledKinematics& 
   } else if (!next.orientations.empty()) {
     s.coupled.orientations = next.orientations;
   }
+  if (!next.rigid.empty()) std::copy(next.rigid.begin(), next.rigid.end(), s.coupled.rigid.begin());
   m.accel_x = s.x;
   m.accel_time = s.time;
   m.accel_valid = true;

@@ -93,6 +93,24 @@ struct ImplicitWork {
     Eigen::Index dof = 0, position = 0, velocity = 0, size = 0;
   };
   std::vector<Chunk> chunks;
+  /// Bodies and rods (docs/theory.md, "Implicit time integration", rigid degrees of freedom): their
+  /// blocks follow the free points' (from rigid_first_block on). A translation block is a chunk as
+  /// a free point's; a rotation block's attitude (a quaternion or a rod axis) is turned by the
+  /// rotation vector of the Newmark formula, its angular velocity is a chunk's velocity.
+  int rigid_first_block = 0;
+  struct Rotation {
+    Eigen::Index dof = 0, attitude = 0, velocity = 0;
+    bool quaternion = true;  ///< false: a rod axis (3 entries)
+  };
+  std::vector<Rotation> rotations;
+  Eigen::VectorXd rotation_base;  ///< per rotation: the part of the rotation vector without a
+  /// The rigid finite differences (rigid_jacobian.cpp): the blocks, a perturbed x, the
+  /// derivatives for the three directions of a position and of a velocity, the blocks coupled to
+  /// a rigid block.
+  std::vector<int> rigid_block_kind;  ///< per rigid block: RigidDofBlock::Kind as int
+  Eigen::VectorXd fd_x, fd_dxdt;
+  std::vector<Eigen::VectorXd> fd_columns;
+  std::vector<int> fd_neighbours;
 
   std::size_t line_nodes = 0;  // N+1 per line, summed
 

@@ -257,11 +257,6 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
   }
   if (system_.has_rigid_objects()) {
     // Bodies and rods (body.cpp): their states follow the free points'.
-    if (options_.scheme == TimeScheme::GenAlpha) {
-      throw InputError(
-          "bodies and rods are not supported with tScheme GenAlpha yet (use RK2 or "
-          "RK4)");
-    }
     rigid_ =
         std::make_shared<const detail::RigidSystem>(system_, offset, options_.moordyn_rigid_bodies);
     offset += rigid_->size();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -195,11 +196,6 @@ TEST(BodiesDynamics, WhatTheModelDoesNotSupportIsRefused) {
   EXPECT_TRUE(moorsim::testing::contains_pattern(
       error_of([&] { DynamicModel(pinned.system, pinned.dynamics); }),
       R"(^c\.dat:\d+: body 1: a pinned body turns freely: it needs inertia)"));
-  Deck genalpha = parse_moordyn_deck(
-      deck("Can 1 100 0.6 1 1.2 1\n", "", "1 Can Free 0 0 -5 0 0 -6 2 -\n"), "g.dat");
-  genalpha.dynamics.scheme = TimeScheme::GenAlpha;
-  EXPECT_NE(error_of([&] { DynamicModel(genalpha.system, genalpha.dynamics); }).find("GenAlpha"),
-            std::string::npos);
   // Dynamic relaxation moves the free rod with the lines and runs around a fixed one.
   for (const char* kind : {"Free", "Fixed"}) {
     const Deck d =
@@ -401,6 +397,137 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
   still_model.evaluate(c);
   EXPECT_EQ(c.results().rods[0].force.x(), 0.0);
   EXPECT_EQ(c.results().rods[1].submerged, 0.5);
+}
+
+// ---- GenAlpha with bodies and rods (docs/theory.md, "Implicit time integration", 15.6: the rigid
+// degrees of freedom, (G8), (G9)) ----
+
+// Newton's tolerance of the closed-form tests: the default 1e-3 of max(|M^-1 F|, g) lets the
+// angular accelerations of a small swing (0.05 rad/s^2 at 2 deg) stop at a few per cent of their
+// value in a step, which shifts a period by 1.7e-4 (measured); at 1e-6 what remains is the
+// scheme's own error, which the tests bound.
+constexpr double kClosedFormNewtonTolerance = 1e-6;
+
+// The deck's model with GenAlpha at step h.
+DynamicModel genalpha_model(Deck d, double h) {
+  d.dynamics.scheme = TimeScheme::GenAlpha;
+  d.dynamics.time_step = h;
+  d.dynamics.newton_tolerance = kClosedFormNewtonTolerance;
+  return DynamicModel(d.system, d.dynamics);
+}
+
+// The floating body of FloatingBodyHeavePeriod under GenAlpha at 10 ms (ten times the RK4 step of
+// that test): the heave period against the closed form, and the attitude a unit quaternion.
+TEST(BodiesGenAlpha, FloatingBodyHeavePeriod) {
+  const double rho = 1025.0, g = 9.80665, dia = 1.0, draft = 5.0, rod_mass = 100.0 * 10.0;
+  const double area = std::numbers::pi * dia * dia / 4.0;
+  const double body_mass = rho * area * draft - rod_mass;
+  const std::string bodies =
+      fmt::format("1 Free 0 0 0.2 0 0 0 {:.17g} 0 1e6 0 0 0\n", body_mass);  // 0.2 m out
+  const Deck d = parse_moordyn_deck(
+      deck("Can 1.0 100 0 1.0 0 1.0\n", bodies, "1 Can Body1 0 0 -5 0 0 5 10 -\n"), "h.dat");
+  const double h = 0.01;
+  const DynamicModel model = genalpha_model(d, h);
+  DynamicState s = model.make_state({});
+  const auto crossings = upward_crossings(model, s, 40.0, h, [](const DynamicState& st) {
+    return st.results().bodies[0].position.z();
+  });
+  ASSERT_GE(crossings.size(), 3u);
+  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
+  const double added = rho * 1.0 * std::numbers::pi * dia * dia * dia / 12.0;
+  const double exact =
+      2.0 * std::numbers::pi * std::sqrt((body_mass + rod_mass + added) / (rho * g * area));
+  const double omega_h = 2.0 * std::numbers::pi / exact * h;
+  std::printf(
+      "GenAlpha floating body heave (h = %g s): period %.7f s, exact %.7f s (%+.2e), %ld steps, "
+      "%.2f Newton iterations per step\n",
+      h, period, exact, period / exact - 1.0, s.integrator.steps,
+      static_cast<double>(s.integrator.newton_iterations) / s.integrator.steps);
+  // Generalized-alpha lengthens the period by O((omega h)^2) (Chung and Hulbert 1993: below
+  // (omega h)^2 / 12 (1 + ...) for rho_infinity in [0.5, 1]; here (omega h)^2 = 1.9e-4): the
+  // tolerance is (omega h)^2, about ten times the trapezoidal rule's elongation.
+  EXPECT_NEAR(period, exact, omega_h * omega_h * exact);
+  const auto q = s.x.segment<4>(model.state_size() - 13 + 3);
+  EXPECT_NEAR(q.norm(), 1.0, 1e-14);
+}
+
+// The pinned rod pendulum of PinnedRodPendulumPeriodSmallAndLargeAmplitude under GenAlpha at 5 ms
+// (a rod axis state turned by the rotation vector): the period against the exact one.
+TEST(BodiesGenAlpha, PinnedRodPendulumPeriod) {
+  const double length = 10.0, dia = 0.2, g = 9.80665, h = 0.005;
+  for (const double amplitude_deg : {2.0, 60.0}) {
+    SCOPED_TRACE(amplitude_deg);
+    const double th = amplitude_deg * std::numbers::pi / 180.0;
+    const std::string rod = fmt::format("1 Can Pinned 0 0 0 {:.17g} 0 {:.17g} 5 -\n",
+                                        length * std::sin(th), -length * std::cos(th));
+    Deck d = parse_moordyn_deck(deck(fmt::format("Can {} 50 0 0 0 0\n", dia), "", rod), "p.dat");
+    d.system.environment.water_density = 0.0;  // in air
+    const DynamicModel model = genalpha_model(d, h);
+    DynamicState s = model.make_state({});
+    const auto crossings = upward_crossings(model, s, 25.0, h, [](const DynamicState& st) {
+      return st.results().rods[0].node_positions.back().x();
+    });
+    ASSERT_GE(crossings.size(), 3u);
+    const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
+    const double i_a = length * length / 3.0 + dia * dia / 16.0;  // per unit mass
+    const double t0 = 2.0 * std::numbers::pi * std::sqrt(2.0 * i_a / (g * length));
+    const double exact = t0 * 2.0 / std::numbers::pi * elliptic_k(std::sin(th / 2.0));
+    const double omega_h = 2.0 * std::numbers::pi / exact * h;
+    std::printf(
+        "GenAlpha pinned rod at %g deg (h = %g s): period %.7f s, exact %.7f s (%+.2e), %.2f "
+        "Newton iterations per step\n",
+        amplitude_deg, h, period, exact, period / exact - 1.0,
+        static_cast<double>(s.integrator.newton_iterations) / s.integrator.steps);
+    // As the heave test: the scheme's O((omega h)^2) period error.
+    EXPECT_NEAR(period, exact, omega_h * omega_h * exact);
+    EXPECT_NEAR(s.x.segment<3>(0).norm(), 1.0, 1e-14);  // the rod axis stays a unit vector
+  }
+}
+
+// A free body tumbling in air about its three unequal principal axes while it falls (no moment:
+// the gyroscopic terms at work): GenAlpha at 10 ms against RK4 at 1 ms over 20 s, its angular
+// momentum R I R^T omega conserved, its quaternion a unit one.
+TEST(BodiesGenAlpha, TumblingBodyFollowsRk4WithAUnitQuaternion) {
+  Deck d = parse_moordyn_deck(
+      deck("Can 1 100 0.6 1 1.2 1\n", "1 Free 0 0 -50 0 0 0 1000 0 1000|2000|3000 0 0 0\n", ""),
+      "t.dat");
+  d.system.environment.water_density = 0.0;
+  const auto run = [&](const DynamicModel& model, double h) {
+    DynamicState s = model.make_state({});
+    const Eigen::Index at = model.state_size() - 13;            // the body's states: r, q, v, omega
+    s.x.segment<3>(at + 10) = Eigen::Vector3d(0.05, 0.8, 0.1);  // near the intermediate axis
+    s.x.segment<3>(at + 7) = Eigen::Vector3d(0.1, 0.0, 0.0);
+    for (int k = 0; k < static_cast<int>(std::lround(20.0 / h)); ++k)
+      model.step(s, {}, h);
+    model.evaluate(s);
+    return s;
+  };
+  Deck rk4 = d;
+  const DynamicState a = run(genalpha_model(d, 0.01), 0.01);
+  const DynamicState b = run(DynamicModel(rk4.system, rk4.dynamics), 0.001);
+  const BodyResult &ga = a.results().bodies[0], &ref = b.results().bodies[0];
+  const Eigen::Matrix3d inertia = Eigen::Vector3d(1000, 2000, 3000).asDiagonal();
+  const auto momentum = [&](const BodyResult& o) {
+    return Eigen::Vector3d(o.orientation * inertia * o.orientation.transpose() *
+                           o.angular_velocity);
+  };
+  const Eigen::Vector3d l0 = inertia * Eigen::Vector3d(0.05, 0.8, 0.1);
+  const double turn = Eigen::AngleAxisd(ga.orientation.transpose() * ref.orientation).angle();
+  std::printf(
+      "GenAlpha tumbling body (10 ms, 20 s): attitude %.3g rad from RK4 (1 ms), angular momentum "
+      "changed by %.3g (RK4 %.3g) relative, |q| - 1 = %.2g\n",
+      turn, (momentum(ga) - l0).norm() / l0.norm(), (momentum(ref) - l0).norm() / l0.norm(),
+      a.x.segment<4>(a.x.size() - 10).norm() - 1.0);
+  // Second order at omega h = 8e-3 rad per step over 20 s (16 rad turned): a phase error of order
+  // (omega h)^2 = 6.4e-5 per radian turned, 1e-3 rad.
+  EXPECT_LT(turn, 1e-3);
+  // Falling freely (g, no water) from rest with 0.1 m/s across: the Newmark formulas are exact for
+  // a constant acceleration (to round-off of the 2000 steps, and the RK4 run's).
+  EXPECT_NEAR((ga.position - ref.position).norm(), 0.0, 1e-9 * ref.position.norm());
+  // Generalized alpha conserves no momentum exactly: its dissipation at rho_infinity 0.5 is
+  // O((omega h)^3) per step (2e-5 measured over 2000 steps); bound at 1e-4.
+  EXPECT_LT((momentum(ga) - l0).norm(), 1e-4 * l0.norm());
+  EXPECT_NEAR(a.x.segment<4>(a.x.size() - 10).norm(), 1.0, 1e-14);
 }
 
 }  // namespace

@@ -145,11 +145,12 @@ std::vector<double> window_means(const OutTable& t, double from, double to) {
 struct CaseRun {
   OutTable table;
   double mooring_step = 0.0;  // s, as the runner reports it
+  IntegratorLog log;          // the steps taken
 };
 
 CaseRun run_case(const fs::path& dir) {
   const SimulationResult r = run_driver((dir / "md_driver.inp").string());
-  return {read_out_table(r.output_path), r.mooring_step};
+  return {read_out_table(r.output_path), r.mooring_step, r.integrator};
 }
 
 // Largest value of column j.
@@ -247,6 +248,58 @@ TEST(ImplicitValidation, RtestCasesWithAutomaticSteps) {
         "dividing dtC; %zu channels, means within 1%% of MoorDyn\n",
         name.c_str(), 0.5 * stable, stable, run.mooring_step, ref.names.size());
   }
+}
+
+// md_BodiesAndRods (issue 18): a free body carrying a rigid and a pinned rod on three nylon lines
+// that snap taut at 16.4 s, under GenAlpha at 10x the largest stable RK2 step (the body's six
+// degrees of freedom and the pinned rod's rotation in its Jacobian) against RK2 at the deck's 0.1
+// ms, row by row with OpenFAST's criterion (rtol 1e-2, atol from the channel's range), and the
+// means over 40-60 s against RK2's and MoorDyn's.
+TEST(ImplicitValidation, BodiesAndRodsGenAlphaAtTenTimesTheStableRk2Step) {
+  const std::string name = "md_BodiesAndRods";
+  const double stable = rk2_stable_step(name);
+  const int per_output = static_cast<int>(std::floor(0.1 / (10.0 * stable)));
+  ASSERT_GE(per_output, 1);
+  const double h = 0.1 / per_output;
+  char hs[32];
+  std::snprintf(hs, sizeof hs, "%.17g", h);
+  const CaseRun ga_run = run_case(edited_case(name, "genalpha", hs, "GenAlpha", hs));
+  const CaseRun rk2_run = run_case(edited_case(name, "rk2", "", "", ""));
+  const OutTable &ga = ga_run.table, &rk2 = rk2_run.table;
+  const OutTable ref =
+      read_out_table(testing::shared_path("validation/rtest-moordyn/" + name + "/expected.MD.out"));
+  expect_all_finite(ga, name + " GenAlpha");
+  ASSERT_EQ(ga.time.size(), rk2.time.size());
+  const auto m_ga = window_means(ga, 40, 60), m_rk2 = window_means(rk2, 40, 60),
+             m_ref = window_means(ref, 40, 60);
+  for (std::size_t c = 0; c < ref.names.size(); ++c) {
+    const int j = column_of(ga, ref.names[c]), k = column_of(rk2, ref.names[c]);
+    ASSERT_GE(j, 0) << ref.names[c];
+    ASSERT_GE(k, 0) << ref.names[c];
+    const Eigen::VectorXd a = ga.values.col(j), b = rk2.values.col(k);
+    const double range = b.maxCoeff() - b.minCoeff();
+    const double atol =
+        range > 0 ? std::max(1e-6, std::pow(10.0, std::floor(std::log10(range)) - 1.9)) : 1e-6;
+    int passing = 0;
+    double worst = 0.0;
+    for (Eigen::Index r = 0; r < a.size(); ++r) {
+      const double ratio = std::abs(a[r] - b[r]) / (atol + 1e-2 * std::abs(b[r]));
+      worst = std::max(worst, ratio);
+      if (ratio <= 1.0) ++passing;
+    }
+    const auto jj = static_cast<std::size_t>(j), kk = static_cast<std::size_t>(k);
+    std::printf(
+        "%s GenAlpha at %.4g s (%.1fx the RK2 stable step %.4g s): %s rows within OpenFAST's "
+        "criterion of RK2 (0.1 ms) %d/%ld (worst %.3g of it); mean 40-60 s %.6g, RK2 %.6g "
+        "(%+.3f%%), MoorDyn %.6g (%+.3f%%)\n",
+        name.c_str(), h, h / stable, stable, ref.names[c].c_str(), passing,
+        static_cast<long>(a.size()), worst, m_ga[jj], m_rk2[kk], 100 * (m_ga[jj] / m_rk2[kk] - 1),
+        m_ref[c], 100 * (m_ga[jj] / m_ref[c] - 1));
+    EXPECT_EQ(passing, a.size()) << ref.names[c] << ": worst " << worst;
+    EXPECT_NEAR(m_ga[jj], m_rk2[kk], kMeanRtol * std::abs(m_rk2[kk])) << ref.names[c];
+  }
+  std::printf("%s GenAlpha: %ld steps, %ld Newton iterations, %ld Jacobians\n", name.c_str(),
+              ga_run.log.steps, ga_run.log.newton_iterations, ga_run.log.jacobians);
 }
 
 }  // namespace
