@@ -374,6 +374,9 @@ class DynamicModel {
   /// coupled through free points), a line search, and, when plain Newton fails, the
   /// artificial-force continuation of eq. 27-28 (beta from 1 to 0). Starts from the state's
   /// positions (the catenary start of make_state); leaves the state at rest and re-evaluated.
+  /// With free or pinned bodies and rods: Newton on their degrees of freedom (the net load on each
+  /// to the force tolerance, N and N m, or 1e-9 of the largest load), each evaluation a solve of
+  /// the lines with what they carry held (docs/theory.md, Section 10, (S1)).
   LumpedMassStaticsSummary solve_static(DynamicState& state,
                                         const LumpedMassStaticsOptions& options = {}) const;
 
@@ -503,6 +506,13 @@ class DynamicModel {
                                const Eigen::VectorXd& dxdt, double drag_scale, DynamicState& s,
                                detail::ImplicitWork& work) const;
   double initial_mooring_step() const;
+  /// The static solve of the lines and free points with the bodies and rods held where the state
+  /// has them (lumped_mass_statics.cpp), and Newton on the bodies' and rods' degrees of freedom
+  /// around it (rigid_statics.cpp).
+  LumpedMassStaticsSummary solve_line_static(DynamicState& state,
+                                             const LumpedMassStaticsOptions& options) const;
+  LumpedMassStaticsSummary solve_rigid_static(DynamicState& state,
+                                              const LumpedMassStaticsOptions& options) const;
   /// The largest explicit step the quadratic drag allows at `state`'s velocities (infinite without
   /// drag); automatic explicit steps stay below auto_step_safety times it.
   double drag_step_limit(const DynamicState& state, double drag_scale) const;

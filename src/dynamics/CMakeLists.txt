@@ -1,4 +1,4 @@
-moorsim_add_library(moorsim_dynamics SOURCES options.cpp axial.cpp rope.cpp failure.cpp lumped_mass.cpp body.cpp rod.cpp lumped_mass_statics.cpp bending.cpp implicit.cpp jacobian.cpp rigid_jacobian.cpp DEPS moorsim_statics moorsim_model moorsim_waves)
+moorsim_add_library(moorsim_dynamics SOURCES options.cpp axial.cpp rope.cpp failure.cpp lumped_mass.cpp body.cpp rod.cpp lumped_mass_statics.cpp bending.cpp implicit.cpp jacobian.cpp rigid_jacobian.cpp rigid_statics.cpp DEPS moorsim_statics moorsim_model moorsim_waves)
 if(MOORSIM_BUILD_TESTS)
   moorsim_add_test(lumped_mass_test SOURCES lumped_mass_test.cpp failure_test.cpp rope_test.cpp DEPS moorsim_dynamics LABELS unit GROUP unit)
   moorsim_add_test(implicit_test SOURCES implicit_test.cpp DEPS moorsim_dynamics LABELS unit GROUP unit)

@@ -12,6 +12,7 @@
 
 #include "axial.hpp"
 #include "bending.hpp"
+#include "body.hpp"
 #include "common/vectors.hpp"
 #include "moorsim/dynamics.hpp"
 #include "moorsim/error.hpp"
@@ -68,13 +69,25 @@ void LumpedMassStaticsOptions::validate() const {
 
 LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
                                                     const LumpedMassStaticsOptions& opt) const {
-  if (rigid_) {
-    throw InputError(
-        "the lumped-mass static solve with bodies or rods is not supported yet (give "
-        "DynamicsOptions::ic_max_time 0 to start from the deck's poses)");
-  }
   opt.validate();
+  // With bodies and rods: Newton on their degrees of freedom around this solve of the lines
+  // (rigid_statics.cpp).
+  if (rigid_) return solve_rigid_static(state, opt);
+  return solve_line_static(state, opt);
+}
+
+LumpedMassStaticsSummary DynamicModel::solve_line_static(
+    DynamicState& state, const LumpedMassStaticsOptions& opt) const {
   LumpedMassStaticsSummary sum;
+  // The points carried by bodies and rods are held where the state's bodies and rods put them.
+  std::vector<Vec3> held;
+  if (rigid_) {
+    evaluate(state);
+    held = state.results().point_positions;
+  }
+  const auto carried = [&](int p) {
+    return !held.empty() && system_.points[static_cast<std::size_t>(p)].attached();
+  };
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
   // Seabed contact normal to the local seabed (plane or grid): penetration (height of the seabed
@@ -161,6 +174,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
     const int b = node_unknown[l][static_cast<std::size_t>(i)];
     if (b >= 0) return {ref.segment<3>(3 * b), u.segment<3>(3 * b)};
     const int p = i == 0 ? lines_[l].anchor : lines_[l].fairlead;
+    if (carried(p)) return {held[static_cast<std::size_t>(p)], Vec3::Zero()};
     const int c = coupled_index_[static_cast<std::size_t>(p)];
     return {c >= 0 ? state.coupled.positions[static_cast<std::size_t>(c)]
                    : system_.points[static_cast<std::size_t>(p)].position,
@@ -380,6 +394,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
       const LineType& type = system_.line_types[static_cast<std::size_t>(line.type)];
       const auto end = [&](int p) -> Vec3 {
         const auto k = static_cast<std::size_t>(p);
+        if (carried(p)) return held[k];
         if (coupled_index_[k] >= 0)
           return state.coupled.positions[static_cast<std::size_t>(coupled_index_[k])];
         if (free_offset_[k] >= 0) return state.x.segment<3>(free_offset_[k]);
@@ -660,6 +675,7 @@ LumpedMassStaticsSummary DynamicModel::solve_static(DynamicState& state,
   }
   for (auto& v : state.coupled.velocities)
     v.setZero();
+  if (rigid_) rigid_->at_rest(state.x);
   evaluate(state);
   // Viscoelastic lines at rest on the solved shape: their static springs carry the static tension.
   if (std::any_of(lines_.begin(), lines_.end(),

@@ -530,5 +530,155 @@ TEST(BodiesGenAlpha, TumblingBodyFollowsRk4WithAUnitQuaternion) {
   EXPECT_NEAR(a.x.segment<4>(a.x.size() - 10).norm(), 1.0, 1e-14);
 }
 
+// ---- Lumped-mass statics with bodies and rods (docs/theory.md, Section 10.8) ----
+
+// A buoy (a free body, volume V, mass m) on `lines` lines of a chain from anchors at radius
+// `radius` on the seabed (100 m deep) to a point 1 m below its reference point.
+Deck buoy_deck(int lines, double radius, double length, const std::string& body_pose,
+               const std::string& options = "") {
+  std::string points = "1 Body1 0 0 -1 0 0 0 0\n";
+  std::string rows;
+  for (int k = 0; k < lines; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / lines;
+    points += fmt::format("{} Fixed {:.17g} {:.17g} -100 0 0 0 0\n", k + 2, radius * std::cos(a),
+                          radius * std::sin(a));
+    rows += fmt::format("{} chain {} 1 {} 15 -\n", k + 1, k + 2, length);
+  }
+  const std::string text =
+      "buoy test deck\n"
+      "--- LINE TYPES ---\n"
+      "TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx\n"
+      "(-) (m) (kg/m) (N) (-) (N-m^2) (-) (-) (-) (-)\n"
+      "chain 0.1 20.0 1e8 -0.8 0.0 1.2 1.0 0.2 0.0\n"
+      "--- BODIES ---\n"
+      "ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca\n"
+      "(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)\n"
+      "1 Free " +
+      body_pose +
+      " 2000 0 1e4 10 5 1\n"
+      "--- POINTS ---\n"
+      "ID Attachment X Y Z Mass Volume CdA Ca\n"
+      "(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)\n" +
+      points +
+      "--- LINES ---\n"
+      "ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs\n"
+      "(#) (name) (#) (#) (m) (-) (-)\n" +
+      rows +
+      "--- OPTIONS ---\n"
+      "0.001 dtM\n"
+      "100 WtrDpth\n"
+      "0 TmaxIC\n"
+      "RK4 tScheme\n" +
+      options + "--- OUTPUTS ---\nEND\n";
+  return parse_moordyn_deck(text, "buoy.dat");
+}
+
+// A buoy on one vertical line, started 3 m off and tilted: the static solve brings it over the
+// anchor, upright, with the net buoyancy carried by the top segment and the end node's half
+// segment, and each segment stretched by the tension it carries (the discrete line's exact
+// equilibrium).
+TEST(BodiesStatics, BuoyOnOneVerticalLine) {
+  const Deck d = buoy_deck(1, 0.0, 75.0, "3 -2 -22 5 -4 10");
+  const DynamicModel model(d.system, d.dynamics);
+  DynamicState s = model.make_state({});
+  const LumpedMassStaticsSummary sum = model.solve_static(s);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+  const Environment& env = d.system.environment;
+  const double g = env.gravity, rho = env.water_density;
+  const double net = (rho * 10.0 - 2000.0) * g;
+  const double area = std::numbers::pi * 0.1 * 0.1 / 4.0, l0 = 75.0 / 15;
+  const double w = (20.0 - rho * area) * g;  // wet weight per length
+  const std::vector<double>& t = s.results().segment_tensions[0];
+  double z = -100.0;
+  for (int k = 0; k < 15; ++k) {
+    const double tk = net - 0.5 * w * l0 - w * l0 * (14 - k);  // segment k from the anchor
+    EXPECT_NEAR(t[static_cast<std::size_t>(k)], tk, 1e-6 * net) << "segment " << k;
+    z += l0 * (1.0 + tk / 1e8);
+  }
+  const BodyResult& b = s.results().bodies[0];
+  std::printf(
+      "buoy on a vertical line: %d iterations, %d continuation steps; top tension %.6f N, net "
+      "buoyancy less half a segment %.6f N; reference point (%.3g, %.3g, %.9f), closed form z "
+      "%.9f; tilt %.2g rad\n",
+      sum.iterations, sum.continuation_steps, t.back(), net - 0.5 * w * l0, b.position.x(),
+      b.position.y(), b.position.z(), z + 1.0,
+      Eigen::AngleAxisd(b.orientation).axis().head<2>().norm() *
+          Eigen::AngleAxisd(b.orientation).angle());
+  // The force tolerance (1e-6 N) over the line's axial stiffness EA / L (1.3e6 N/m) and the
+  // moment's over the pendulum stiffness T * 1 m: far below these bounds.
+  EXPECT_NEAR(b.position.x(), 0.0, 1e-9);
+  EXPECT_NEAR(b.position.y(), 0.0, 1e-9);
+  EXPECT_NEAR(b.position.z(), z + 1.0, 1e-9);
+  EXPECT_NEAR((b.orientation * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0,
+              1e-9);
+  // Converged to the round-off floor of the loads on bodies, 1e-9 of the largest load (the
+  // buoyancy, 1.0e5 N), above the 1e-6 N force tolerance here.
+  EXPECT_LE(b.force.cwiseAbs().maxCoeff(), 1e-9 * rho * 10.0 * g);
+  EXPECT_LE(b.moment.cwiseAbs().maxCoeff(), 1e-9 * rho * 10.0 * g);
+}
+
+// A buoy on three catenary lines, started 5 m off: the static solve against a long dynamic
+// relaxation from the same start (200 s of GenAlpha at 20 ms with the drag scaled by 10, until the
+// end tensions change by less than 1e-7 per 1 s). The lines meet at one point of the buoy, so its
+// yaw is indifferent: the tilt is compared.
+TEST(BodiesStatics, BuoyOnThreeLinesAgreesWithADynamicRelaxation) {
+  Deck d = buoy_deck(3, 80.0, 110.0, "5 3 -15 0 0 0",
+                     "200 TmaxIC\n10 CdScaleIC\n1e-7 threshIC\n1 dtIC\n");
+  d.dynamics.scheme = TimeScheme::GenAlpha;
+  d.dynamics.time_step = 0.02;
+  const DynamicModel model(d.system, d.dynamics);
+  DynamicState a = model.make_state({});
+  DynamicState b = a;
+  const LumpedMassStaticsSummary sum = model.solve_static(a);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+  const InitialConditionSummary relaxed = model.relax(b, 0.02);
+  model.evaluate(b);
+  const BodyResult &sa = a.results().bodies[0], &sb = b.results().bodies[0];
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const double turn = std::acos(std::min(1.0, (sa.orientation * up).dot(sb.orientation * up)));
+  std::printf(
+      "buoy on three lines: static in %d iterations at (%.6f, %.6f, %.6f); relaxation (%s, %.1f s) "
+      "at (%.6f, %.6f, %.6f): %.3g m, tilts %.3g rad apart; fairlead tensions %.3f / %.3f N\n",
+      sum.iterations, sa.position.x(), sa.position.y(), sa.position.z(),
+      relaxed.converged() ? "converged" : "not converged", relaxed.simulated_time, sb.position.x(),
+      sb.position.y(), sb.position.z(), (sa.position - sb.position).norm(), turn,
+      a.results().segment_tensions[0].back(), b.results().segment_tensions[0].back());
+  // The relaxation stops at TmaxIC before its 1e-7 per second: its pose is that close to the
+  // equilibrium as the slowest mode has decayed (measured 3.4e-4 m and 4.7e-4 rad of tilt apart,
+  // the fairlead tensions 3.1e-5 of theirs); 1 mm and 1 mrad bound it.
+  EXPECT_LT((sa.position - sb.position).norm(), 1e-3);
+  EXPECT_LT(turn, 1e-3);
+  EXPECT_NEAR(a.results().segment_tensions[0].back(), b.results().segment_tensions[0].back(),
+              1e-4 * b.results().segment_tensions[0].back());
+}
+
+// md_BodiesAndRods (a free body with a rigid and a body-pinned rod, whose spin about its axis the
+// loads do not see, on three slack nylon lines meeting at one point): the static solve converges
+// and a run from it stays there (RK2 at the deck's 0.1 ms for 1 s).
+TEST(BodiesStatics, BodiesAndRodsCaseStartsFromEquilibrium) {
+  const Deck d = read_moordyn_deck(kRtest + "/md_BodiesAndRods/moordyn.dat");
+  const DynamicModel model(d.system, d.dynamics);
+  DynamicState s = model.make_state({});
+  const LumpedMassStaticsSummary sum = model.solve_static(s);
+  ASSERT_TRUE(sum.converged()) << sum.message;
+  const Eigen::Vector3d body = s.results().bodies[0].position;
+  const Eigen::Vector3d rod_b = s.results().rods[1].node_positions.back();
+  for (int k = 0; k < 100; ++k)
+    model.step(s, {}, 0.01);
+  model.evaluate(s);
+  const double moved = (s.results().bodies[0].position - body).norm();
+  const double rod_moved = (s.results().rods[1].node_positions.back() - rod_b).norm();
+  std::printf(
+      "md_BodiesAndRods static: %d iterations, residual %.3g N; body at (%.6f, %.6f, %.6f), "
+      "pitch %.4f deg, moved %.3g m in 1 s, the pinned rod's end B %.3g m\n",
+      sum.iterations, sum.residual, body.x(), body.y(), body.z(),
+      std::asin(-s.results().bodies[0].orientation(2, 0)) * 180.0 / std::numbers::pi, moved,
+      rod_moved);
+  // The loads are balanced to 1e-9 of the body's weight (9.8e6 N): accelerations of 1e-9 g, which
+  // move it by 1e-8 m in 1 s; RK2's step leaves the lines' axial noise of a few 1e-7 m.
+  EXPECT_LT(moved, 1e-6);
+  EXPECT_LT(rod_moved, 1e-6);
+}
+
 }  // namespace
 }  // namespace moorsim
