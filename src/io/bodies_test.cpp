@@ -103,6 +103,20 @@ double elliptic_k(double k) {
   return std::numbers::pi / (2.0 * a);
 }
 
+// Newton's tolerance of the closed-form tests: the default 1e-3 of max(|M^-1 F|, g) lets the
+// angular accelerations of a small swing (0.05 rad/s^2 at 2 deg) stop at a few per cent of their
+// value in a step, which shifts a period by 1.7e-4 (measured); at 1e-6 what remains is the
+// scheme's own error, which the tests bound.
+constexpr double kClosedFormNewtonTolerance = 1e-6;
+
+// The deck's model with GenAlpha at step h.
+DynamicModel genalpha_model(Deck d, double h) {
+  d.dynamics.scheme = TimeScheme::GenAlpha;
+  d.dynamics.time_step = h;
+  d.dynamics.newton_tolerance = kClosedFormNewtonTolerance;
+  return DynamicModel(d.system, d.dynamics);
+}
+
 // --- reading
 // ----------------------------------------------------------------------------------------------
 
@@ -229,21 +243,36 @@ TEST(BodiesDynamics, PinnedRodPendulumPeriodSmallAndLargeAmplitude) {
                                         length * std::sin(th), -length * std::cos(th));
     Deck d = parse_moordyn_deck(deck(fmt::format("Can {} 50 0 0 0 0\n", dia), "", rod), "p.dat");
     d.system.environment.water_density = 0.0;  // in air
-    const DynamicModel model(d.system, d.dynamics);
-    DynamicState s = model.make_state({});
-    const auto crossings = upward_crossings(model, s, 25.0, 0.01, [](const DynamicState& st) {
-      return st.results().rods[0].node_positions.back().x();
-    });
-    ASSERT_GE(crossings.size(), 3u);
-    const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
-    const double i_a = length * length / 3.0 + dia * dia / 16.0;  // per unit mass
-    const double t0 = 2.0 * std::numbers::pi * std::sqrt(2.0 * i_a / (g * length));
-    const double exact = t0 * 2.0 / std::numbers::pi * elliptic_k(std::sin(th / 2.0));
-    std::printf("pinned rod at %g deg: period %.7f s, exact %.7f s (%+.2e)\n", amplitude_deg,
-                period, exact, period / exact - 1.0);
-    // RK4 at 1 ms on a 5.2-6 s period: its phase error is far below 1e-6; the crossings are
-    // interpolated linearly between 10 ms outputs (at the largest speed, an error below 1e-7 s).
-    EXPECT_NEAR(period, exact, 1e-6 * exact);
+    // RK4 at the deck's 1 ms, and GenAlpha at 5 ms (the rod axis turned by (G8)).
+    for (const bool implicit : {false, true}) {
+      SCOPED_TRACE(implicit ? "GenAlpha" : "RK4");
+      const double h = implicit ? 0.005 : 0.01;
+      const DynamicModel model =
+          implicit ? genalpha_model(d, h) : DynamicModel(d.system, d.dynamics);
+      DynamicState s = model.make_state({});
+      const auto crossings = upward_crossings(model, s, 25.0, h, [](const DynamicState& st) {
+        return st.results().rods[0].node_positions.back().x();
+      });
+      ASSERT_GE(crossings.size(), 3u);
+      const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
+      const double i_a = length * length / 3.0 + dia * dia / 16.0;  // per unit mass
+      const double t0 = 2.0 * std::numbers::pi * std::sqrt(2.0 * i_a / (g * length));
+      const double exact = t0 * 2.0 / std::numbers::pi * elliptic_k(std::sin(th / 2.0));
+      std::printf("%spinned rod at %g deg: period %.7f s, exact %.7f s (%+.2e)\n",
+                  implicit ? "GenAlpha (5 ms) " : "", amplitude_deg, period, exact,
+                  period / exact - 1.0);
+      if (!implicit) {
+        // RK4 at 1 ms on a 5.2-6 s period: its phase error is far below 1e-6; the crossings are
+        // interpolated linearly between 10 ms outputs (at the largest speed, an error below 1e-7
+        // s).
+        EXPECT_NEAR(period, exact, 1e-6 * exact);
+        continue;
+      }
+      // As the heave test: the scheme's O((omega h)^2) period error.
+      const double omega_h = 2.0 * std::numbers::pi / exact * h;
+      EXPECT_NEAR(period, exact, omega_h * omega_h * exact);
+      EXPECT_NEAR(s.x.segment<3>(0).norm(), 1.0, 1e-14);  // the rod axis stays a unit vector
+    }
   }
 }
 
@@ -308,19 +337,33 @@ TEST(BodiesDynamics, FloatingBodyHeavePeriod) {
       fmt::format("1 Free 0 0 0.2 0 0 0 {:.17g} 0 1e6 0 0 0\n", body_mass);  // 0.2 m out
   const Deck d = parse_moordyn_deck(
       deck("Can 1.0 100 0 1.0 0 1.0\n", bodies, "1 Can Body1 0 0 -5 0 0 5 10 -\n"), "h.dat");
-  const DynamicModel model(d.system, d.dynamics);
-  DynamicState s = model.make_state({});
-  const auto crossings = upward_crossings(model, s, 40.0, 0.01, [](const DynamicState& st) {
-    return st.results().bodies[0].position.z();
-  });
-  ASSERT_GE(crossings.size(), 3u);
-  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
-  const double added = rho * 1.0 * std::numbers::pi * dia * dia * dia / 12.0;
-  const double exact =
-      2.0 * std::numbers::pi * std::sqrt((body_mass + rod_mass + added) / (rho * g * area));
-  std::printf("floating body heave: period %.7f s, exact %.7f s (%+.2e)\n", period, exact,
-              period / exact - 1.0);
-  EXPECT_NEAR(period, exact, 1e-6 * exact);
+  // RK4 at the deck's 1 ms, and GenAlpha at the 10 ms coupling step (theory 15.6).
+  for (const bool implicit : {false, true}) {
+    SCOPED_TRACE(implicit ? "GenAlpha" : "RK4");
+    const double h = 0.01;
+    const DynamicModel model = implicit ? genalpha_model(d, h) : DynamicModel(d.system, d.dynamics);
+    DynamicState s = model.make_state({});
+    const auto crossings = upward_crossings(model, s, 40.0, h, [](const DynamicState& st) {
+      return st.results().bodies[0].position.z();
+    });
+    ASSERT_GE(crossings.size(), 3u);
+    const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
+    const double added = rho * 1.0 * std::numbers::pi * dia * dia * dia / 12.0;
+    const double exact =
+        2.0 * std::numbers::pi * std::sqrt((body_mass + rod_mass + added) / (rho * g * area));
+    std::printf("%sfloating body heave: period %.7f s, exact %.7f s (%+.2e)\n",
+                implicit ? "GenAlpha (10 ms) " : "", period, exact, period / exact - 1.0);
+    if (!implicit) {
+      EXPECT_NEAR(period, exact, 1e-6 * exact);
+      continue;
+    }
+    // Generalized alpha lengthens the period by O((omega h)^2) (Chung and Hulbert 1993: below
+    // (omega h)^2 / 12 (1 + ...) for rho_infinity in [0.5, 1]; here (omega h)^2 = 1.8e-4): the
+    // tolerance is (omega h)^2, about ten times the trapezoidal rule's elongation.
+    const double omega_h = 2.0 * std::numbers::pi / exact * h;
+    EXPECT_NEAR(period, exact, omega_h * omega_h * exact);
+    EXPECT_NEAR(s.x.segment<4>(model.state_size() - 13 + 3).norm(), 1.0, 1e-14);  // unit q
+  }
 }
 
 // A free rod sinking end-on reaches the velocity at which the end drag of both caps,
@@ -401,88 +444,6 @@ TEST(BodiesDynamics, FixedRodInARegularWave) {
 
 // ---- GenAlpha with bodies and rods (docs/theory.md, "Implicit time integration", 15.6: the rigid
 // degrees of freedom, (G8), (G9)) ----
-
-// Newton's tolerance of the closed-form tests: the default 1e-3 of max(|M^-1 F|, g) lets the
-// angular accelerations of a small swing (0.05 rad/s^2 at 2 deg) stop at a few per cent of their
-// value in a step, which shifts a period by 1.7e-4 (measured); at 1e-6 what remains is the
-// scheme's own error, which the tests bound.
-constexpr double kClosedFormNewtonTolerance = 1e-6;
-
-// The deck's model with GenAlpha at step h.
-DynamicModel genalpha_model(Deck d, double h) {
-  d.dynamics.scheme = TimeScheme::GenAlpha;
-  d.dynamics.time_step = h;
-  d.dynamics.newton_tolerance = kClosedFormNewtonTolerance;
-  return DynamicModel(d.system, d.dynamics);
-}
-
-// The floating body of FloatingBodyHeavePeriod under GenAlpha at 10 ms (ten times the RK4 step of
-// that test): the heave period against the closed form, and the attitude a unit quaternion.
-TEST(BodiesGenAlpha, FloatingBodyHeavePeriod) {
-  const double rho = 1025.0, g = 9.80665, dia = 1.0, draft = 5.0, rod_mass = 100.0 * 10.0;
-  const double area = std::numbers::pi * dia * dia / 4.0;
-  const double body_mass = rho * area * draft - rod_mass;
-  const std::string bodies =
-      fmt::format("1 Free 0 0 0.2 0 0 0 {:.17g} 0 1e6 0 0 0\n", body_mass);  // 0.2 m out
-  const Deck d = parse_moordyn_deck(
-      deck("Can 1.0 100 0 1.0 0 1.0\n", bodies, "1 Can Body1 0 0 -5 0 0 5 10 -\n"), "h.dat");
-  const double h = 0.01;
-  const DynamicModel model = genalpha_model(d, h);
-  DynamicState s = model.make_state({});
-  const auto crossings = upward_crossings(model, s, 40.0, h, [](const DynamicState& st) {
-    return st.results().bodies[0].position.z();
-  });
-  ASSERT_GE(crossings.size(), 3u);
-  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
-  const double added = rho * 1.0 * std::numbers::pi * dia * dia * dia / 12.0;
-  const double exact =
-      2.0 * std::numbers::pi * std::sqrt((body_mass + rod_mass + added) / (rho * g * area));
-  const double omega_h = 2.0 * std::numbers::pi / exact * h;
-  std::printf(
-      "GenAlpha floating body heave (h = %g s): period %.7f s, exact %.7f s (%+.2e), %ld steps, "
-      "%.2f Newton iterations per step\n",
-      h, period, exact, period / exact - 1.0, s.integrator.steps,
-      static_cast<double>(s.integrator.newton_iterations) / s.integrator.steps);
-  // Generalized-alpha lengthens the period by O((omega h)^2) (Chung and Hulbert 1993: below
-  // (omega h)^2 / 12 (1 + ...) for rho_infinity in [0.5, 1]; here (omega h)^2 = 1.9e-4): the
-  // tolerance is (omega h)^2, about ten times the trapezoidal rule's elongation.
-  EXPECT_NEAR(period, exact, omega_h * omega_h * exact);
-  const auto q = s.x.segment<4>(model.state_size() - 13 + 3);
-  EXPECT_NEAR(q.norm(), 1.0, 1e-14);
-}
-
-// The pinned rod pendulum of PinnedRodPendulumPeriodSmallAndLargeAmplitude under GenAlpha at 5 ms
-// (a rod axis state turned by the rotation vector): the period against the exact one.
-TEST(BodiesGenAlpha, PinnedRodPendulumPeriod) {
-  const double length = 10.0, dia = 0.2, g = 9.80665, h = 0.005;
-  for (const double amplitude_deg : {2.0, 60.0}) {
-    SCOPED_TRACE(amplitude_deg);
-    const double th = amplitude_deg * std::numbers::pi / 180.0;
-    const std::string rod = fmt::format("1 Can Pinned 0 0 0 {:.17g} 0 {:.17g} 5 -\n",
-                                        length * std::sin(th), -length * std::cos(th));
-    Deck d = parse_moordyn_deck(deck(fmt::format("Can {} 50 0 0 0 0\n", dia), "", rod), "p.dat");
-    d.system.environment.water_density = 0.0;  // in air
-    const DynamicModel model = genalpha_model(d, h);
-    DynamicState s = model.make_state({});
-    const auto crossings = upward_crossings(model, s, 25.0, h, [](const DynamicState& st) {
-      return st.results().rods[0].node_positions.back().x();
-    });
-    ASSERT_GE(crossings.size(), 3u);
-    const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
-    const double i_a = length * length / 3.0 + dia * dia / 16.0;  // per unit mass
-    const double t0 = 2.0 * std::numbers::pi * std::sqrt(2.0 * i_a / (g * length));
-    const double exact = t0 * 2.0 / std::numbers::pi * elliptic_k(std::sin(th / 2.0));
-    const double omega_h = 2.0 * std::numbers::pi / exact * h;
-    std::printf(
-        "GenAlpha pinned rod at %g deg (h = %g s): period %.7f s, exact %.7f s (%+.2e), %.2f "
-        "Newton iterations per step\n",
-        amplitude_deg, h, period, exact, period / exact - 1.0,
-        static_cast<double>(s.integrator.newton_iterations) / s.integrator.steps);
-    // As the heave test: the scheme's O((omega h)^2) period error.
-    EXPECT_NEAR(period, exact, omega_h * omega_h * exact);
-    EXPECT_NEAR(s.x.segment<3>(0).norm(), 1.0, 1e-14);  // the rod axis stays a unit vector
-  }
-}
 
 // A free body tumbling in air about its three unequal principal axes while it falls (no moment:
 // the gyroscopic terms at work): GenAlpha at 10 ms against RK4 at 1 ms over 20 s, its angular
