@@ -140,20 +140,24 @@ class SeaState {
  private:
   friend struct detail::FieldList<SeaState>;
   void finish();
-  // Sums the components at r and t; z_eval is the height the depth factors are taken at.
-  // With with_elevation, every component adds to the elevation (and its rate), not only those
-  // whose depth factor is above the cut-off.
-  template <bool Rates>
+  // Sums the components at r and t; z_eval is the height the depth factors are taken at (-inf:
+  // none). With with_elevation, every component adds to the elevation (and its rate), not only
+  // those whose depth factor is above the cut-off.
+  template <bool Rates, bool Pressure>
   void sum(const Eigen::Vector3d& r, double z_eval, double t, FluidSample& out, double* pressure,
            bool with_elevation) const;
+  // How many components (in ascending k) have a depth factor exp(k z_eval) above the cut-off.
+  std::size_t live_components(double z_eval) const;
   // The height the depth factors are taken at for a point at z under a surface at eta (W6).
   double stretched(double z, double eta) const;
 
   WaveOptions options_;
   std::vector<WaveComponent> components_;  // sorted by ascending k
-  // Per component: cos theta, sin theta, exp(-2 k h), 1 / (1 - exp(-2 k h)),
-  // 1 / (1 + exp(-2 k h)).
-  std::vector<double> cos_dir_, sin_dir_, decay_, inv_sinh_, inv_cosh_;
+  // Per component, padded with zero-amplitude ones to an even count (the sums take pairs): k,
+  // k cos theta, k sin theta, omega, phase, A, A w, A w^2, A w^3, cos theta, sin theta,
+  // exp(-2 k h), 1 / (1 - exp(-2 k h)), 1 / (1 + exp(-2 k h)).
+  std::vector<double> k_, kx_, ky_, w_, phase_, amp_, aw_, aw2_, aw3_, cos_dir_, sin_dir_, decay_,
+      inv_sinh_, inv_cosh_;
   double depth_ = 1.0, gravity_ = 9.80665, rho_ = 1025.0;
   double max_elevation_ = 0.0, kinematics_step_ = 0.0;
 };
@@ -161,27 +165,42 @@ class SeaState {
 /// Line-node kinematics on a time grid (SeaState::kinematics_step): the values and rates at the
 /// two grid times around t, each at the node's position extrapolated from where it was when that
 /// grid time was first needed (r + v (t_grid - t)), interpolated by cubic Hermite polynomials in
-/// between. Holds its own storage: after the first use with a given node count, refresh() and
-/// interpolate() allocate nothing.
+/// between. Holds its own storage: after the first use with a given node count, update()
+/// allocates nothing. Its samples depend on the positions it was given when they were made, so
+/// they are part of a run's state (DynamicState::waves): save() and restore() carry them.
 class WaveTrack {
  public:
-  /// Makes the grid interval hold t (computing one or both of its ends), then fills elevation(),
-  /// velocity() and acceleration() for the n nodes at t.
+  /// Makes the grid interval hold t (computing one or both of its ends), then interpolates the
+  /// velocity, acceleration and, with `with_elevation`, the elevation of the n nodes at t (the
+  /// elevation is left as it was otherwise).
   void update(const SeaState& sea, double t, const Eigen::Vector3d* r, const Eigen::Vector3d* v,
-              std::size_t n);
-  const double* elevation() const { return eta_.data(); }
-  const Eigen::Vector3d* velocity() const { return u_.data(); }
-  const Eigen::Vector3d* acceleration() const { return a_.data(); }
-  std::size_t size() const { return eta_.size(); }
+              std::size_t n, bool with_elevation = true);
+  /// Node i's values at the last update().
+  Eigen::Map<const Eigen::Vector3d> velocity(std::size_t i) const {
+    return Eigen::Map<const Eigen::Vector3d>(out_.data() + kWidth * i);
+  }
+  Eigen::Map<const Eigen::Vector3d> acceleration(std::size_t i) const {
+    return Eigen::Map<const Eigen::Vector3d>(out_.data() + kWidth * i + 3);
+  }
+  double elevation(std::size_t i) const { return out_[kWidth * i + 6]; }
+  /// The values packed per node: velocity, acceleration, elevation and a pad (kWidth doubles).
+  const double* data() const { return out_.data(); }
+  static constexpr std::size_t kWidth = 8;
+  std::size_t size() const { return out_.size() / kWidth; }
   /// Bytes held.
   std::size_t memory() const;
+  /// Appends the track's state (its grid interval and samples) to `out` as doubles.
+  void save(std::vector<double>& out) const;
+  /// Reads a state that save() wrote, from in[at]; returns the index after it. Throws InputError
+  /// when it is cut short or malformed.
+  std::size_t restore(const std::vector<double>& in, std::size_t at);
 
  private:
   double t0_ = 0.0, t1_ = -1.0;
   long index_ = 0;  // t0 = index * step
-  std::vector<FluidSample> s0_, s1_;
-  std::vector<double> eta_;
-  std::vector<Eigen::Vector3d> u_, a_;
+  // Per node at t0 (s0_) and t1 (s1_): the values (velocity, acceleration, elevation, 0) then their
+  // rates (acceleration, jerk, elevation rate, 0), 2 kWidth doubles.
+  std::vector<double> s0_, s1_, out_;
 };
 
 }  // namespace moorsim

@@ -406,7 +406,7 @@ void DynamicModel::assemble_jacobian(const DynamicState& evaluated, double drag_
       // Waves: the drag acts on the relative velocity to the wave's as well (its slope in space is
       // left out: the grid's kinematics do not follow the node within a step).
       if (!wave_tracks.empty() && wave_tracks[l].size() == r.size())
-        u += wave_tracks[l].velocity()[k];
+        u += wave_tracks[l].velocity(k);
       const double uq = u.dot(q);
       const Vec3 un = u - uq * q;
       const double dn = drag_n * scale, dt = drag_t * scale;

@@ -787,15 +787,15 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
       vp[i] = Eigen::Map<const Vec3>(xp + vel_base + 3 * (i - 1));
     }
     // Waves: the nodes' fluid velocity, acceleration and surface elevation at t (W10).
-    const double* etap = nullptr;
-    const Vec3 *fluid_u = nullptr, *fluid_a = nullptr;
+    // Per node, packed: velocity, acceleration, elevation (WaveTrack::data); the elevation only
+    // where the surface can reach the line.
+    const double* fluid = nullptr;
+    constexpr std::size_t fw = WaveTrack::kWidth;
     if (sea != nullptr) {
-      WaveTrack& track = space.wave_tracks[l];
-      track.update(*sea, t, rp, vp, static_cast<std::size_t>(n) + 1);
-      etap = track.elevation();
-      fluid_u = track.velocity();
-      fluid_a = track.acceleration();
       z_top += sea->max_elevation();  // the surface may be that far above z = 0
+      WaveTrack& track = space.wave_tracks[l];
+      track.update(*sea, t, rp, vp, static_cast<std::size_t>(n) + 1, z_top > 0.0);
+      fluid = track.data();
     }
     const double l0 = d.segment_length;
     const double area = std::numbers::pi * d.diameter * d.diameter / 4.0;
@@ -853,7 +853,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
     // std::false_type, so that still water costs no test per node.
     const auto height = [&](std::size_t k, auto wavy) MOORSIM_ALWAYS_INLINE {
       if constexpr (decltype(wavy)::value) {
-        return rp[k].z() - etap[k];
+        return rp[k].z() - fluid[fw * k + 6];
       } else {
         return rp[k].z();
       }
@@ -880,11 +880,11 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
       Vec3 u = -vk;
       if (has_current) u += current_at(env, rk.z());
       if constexpr (decltype(wavy)::value) {
-        u += fluid_u[k];
-        const Vec3& af = fluid_a[k];
-        const double aq = af.dot(q);
-        fi += (inertia_n_full * scale * sub) * (af - aq * q) +
-              (inertia_t_full * scale * sub * aq) * q;
+        u += Eigen::Map<const Vec3>(fluid + fw * k);
+        const Eigen::Map<const Vec3> af(fluid + fw * k + 3);
+        // (W11) rho V ((1 + Ca) a_n + (1 + CaAx) a_t), a_n = a - (a.q) q.
+        const double cn = inertia_n_full * scale * sub;
+        fi += cn * af + ((inertia_t_full * scale * sub - cn) * af.dot(q)) * q;
       }
       const double uq = u.dot(q);
       const Vec3 ut = uq * q;
@@ -970,8 +970,12 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
         interior_nodes(under_water, wavy, std::false_type{});
       }
     };
-    if (fluid_u != nullptr) {
-      nodes_of(std::false_type{}, std::true_type{});
+    if (fluid != nullptr) {
+      if (surface) {
+        nodes_of(std::false_type{}, std::true_type{});
+      } else {
+        nodes_of(std::true_type{}, std::true_type{});
+      }
     } else if (surface) {
       nodes_of(std::false_type{}, std::false_type{});
     } else {
@@ -984,7 +988,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
       const double qn = q.norm();
       q = qn > 0.0 ? Vec3(q / qn) : Vec3::UnitZ();
       double sub;
-      if (fluid_u != nullptr) {
+      if (fluid != nullptr) {
         sub = submerged(k, std::true_type{});
         node_loads(k, q, 0.5, sub, f[k], std::true_type{});
       } else {

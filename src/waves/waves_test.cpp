@@ -268,9 +268,9 @@ TEST(Waves, TrackInterpolatesBetweenGridTimes) {
     track.update(sea, t, r, vel, 2);
     for (int n = 0; n < 2; ++n) {
       const FluidKinematics exact = sea.kinematics(r[n], t);
-      worst_u = std::max(worst_u, (track.velocity()[n] - exact.velocity).norm());
-      worst_a = std::max(worst_a, (track.acceleration()[n] - exact.acceleration).norm());
-      worst_eta = std::max(worst_eta, std::abs(track.elevation()[n] - exact.elevation));
+      worst_u = std::max(worst_u, (track.velocity(n) - exact.velocity).norm());
+      worst_a = std::max(worst_a, (track.acceleration(n) - exact.acceleration).norm());
+      worst_eta = std::max(worst_eta, std::abs(track.elevation(n) - exact.elevation));
       scale_u = std::max(scale_u, exact.velocity.norm());
       scale_a = std::max(scale_a, exact.acceleration.norm());
     }
