@@ -282,8 +282,8 @@ void on_own_states(moorsim_system& s, Body&& body) {
   }
 }
 
-// on_own_states for a step of x_next, which took x's GenAlpha history (exchanged, not copied):
-// when it fails, the history goes back to x, forgotten (the step did not happen).
+// on_own_states for a step of x_next, which took x's GenAlpha history and wave tracks (exchanged,
+// not copied): when it fails, they go back to x, the history forgotten (the step did not happen).
 template <class Body>
 void on_own_step(moorsim_system& s, Body&& body) {
   try {
@@ -291,6 +291,7 @@ void on_own_step(moorsim_system& s, Body&& body) {
   } catch (...) {
     s.x.genalpha.swap(s.x_next.genalpha);
     s.x.genalpha.clear();
+    s.x.wave_tracks.swap(s.x_next.wave_tracks);
     throw;
   }
 }
@@ -834,6 +835,7 @@ int moorsim_dynamics_step(moorsim_system* system, double t, double dt, const dou
     s.x_next.x = s.x.x;
     s.x_next.friction_anchors = s.x.friction_anchors;
     s.x_next.genalpha.swap(s.x.genalpha);  // exchanged, not copied (see on_own_step)
+    s.x_next.wave_tracks.swap(s.x.wave_tracks);
     s.z_next.splines = s.z.splines;
     // This call's coupling step, for this call only (the handle's stays, e.g. for checkpoints).
     const double coupling_step = s.p.options.coupling_step;
@@ -1449,6 +1451,7 @@ int moorsim_module_update_states(moorsim_system* system, double t, int count, co
     s.x_next.x = s.x.x;  // copied in place
     s.x_next.friction_anchors = s.x.friction_anchors;
     s.x_next.genalpha.swap(s.x.genalpha);  // exchanged, not copied (see on_own_step)
+    s.x_next.wave_tracks.swap(s.x.wave_tracks);
     s.z_next.splines = s.z.splines;
     const double t_next = t + s.p.options.coupling_step;
     on_own_step(s, [&] {

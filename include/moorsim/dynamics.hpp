@@ -28,6 +28,7 @@
 #include "moorsim/dynamics_options.hpp"
 #include "moorsim/model.hpp"
 #include "moorsim/statics.hpp"
+#include "moorsim/waves.hpp"
 
 namespace moorsim {
 
@@ -237,6 +238,11 @@ struct DynamicState {
   std::vector<std::array<int, 2>> line_ends;
   /// GenAlpha: the integrator's discrete states (see GenAlphaHistory).
   GenAlphaHistory genalpha;
+  /// Waves (Environment::waves): per line, its nodes' fluid kinematics on the sea state's time grid
+  /// (WaveTrack), sampled where the nodes were when each grid time was first needed, so discrete
+  /// states too; empty before the first force evaluation in waves. Cleared by relax() (dynamic
+  /// relaxation runs in still water).
+  std::vector<WaveTrack> wave_tracks;
 
   /// The results of the last force evaluation (DynamicResults; empty before make_state).
   const DynamicResults& results() const {

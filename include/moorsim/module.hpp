@@ -88,6 +88,8 @@ struct ContinuousStates {
   std::vector<std::vector<Eigen::Vector3d>> friction_anchors;
   GenAlphaHistory genalpha;
   std::vector<FailureEvent> failures;
+  /// Waves: the line nodes' wave kinematics on the sea's time grid (DynamicState::wave_tracks).
+  std::vector<WaveTrack> wave_tracks;
 };
 
 /// One element of a line's cubic spline (paper eq. 22): q(s) = a + b s + c s^2 + d s^3 for s from 0
@@ -300,8 +302,9 @@ Eigen::VectorXd pack_outputs(const Outputs& y);
 /// GenAlpha's history (ContinuousStates::genalpha; version 4 is read with an empty one), version 6
 /// the line failures so far (ContinuousStates::failures; older versions are read with none).
 /// Version 7 the motions of the coupled bodies and rods (CoupledKinematics::rigid; older versions
-/// are read without them).
-inline constexpr std::uint32_t kCheckpointVersion = 7;
+/// are read without them), version 8 the line nodes' wave tracks (ContinuousStates::wave_tracks;
+/// older versions are read without them, which a run in waves then samples anew).
+inline constexpr std::uint32_t kCheckpointVersion = 8;
 
 /// What a checkpoint's header says.
 struct CheckpointInfo {

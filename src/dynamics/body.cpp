@@ -359,6 +359,8 @@ void RigidSystem::dynamics(const Eigen::VectorXd& x, const CoupledKinematics& co
   };
   const Environment& env = system_.environment;
   const double rho = env.water_density, g = env.gravity;
+  const SeaState* const sea =
+      env.waves && !env.waves->still() && !space.waves_off ? env.waves.get() : nullptr;
   // Rod loads, and each rod's sums about its end A (in the workspace: no allocation).
   std::vector<Lumped6>& about_a = space.rod_sums;
   if (about_a.size() != rods_.size()) about_a.resize(rods_.size());
@@ -419,25 +421,34 @@ void RigidSystem::dynamics(const Eigen::VectorXd& x, const CoupledKinematics& co
     acc.add_lump(cg, body.mass * Mat3::Identity() + added,
                  Vec3(0.0, 0.0, (rho * body.volume - body.mass) * g), body.mass * Mat3::Identity());
     acc.add_inertia(rot * body.inertia * rot.transpose());
-    // Quadratic drag per body-frame degree of freedom (still water: the relative velocity is the
-    // body's own, less the current at the reference point).
+    // (W16) Waves at the reference point (none above the instantaneous surface): Froude-Krylov
+    // plus added mass on the fluid acceleration, rho V (I + R diag(Ca) R^T) du/dt, there, and the
+    // wave velocity in the drag's relative velocity below.
+    Vec3 u = Vec3::Zero();
+    if (sea != nullptr) {
+      const FluidKinematics k = sea->kinematics(o.position, t);
+      u = k.velocity;
+      if (body.volume > 0.0)
+        acc.force.head<3>() += rho * body.volume * k.acceleration + added * k.acceleration;
+    }
+    // Quadratic drag per body-frame degree of freedom (the relative velocity is the body's own,
+    // less the current and the waves' velocity at the reference point).
     if (body.drag_area.any()) {
       Vector6 v;
-      Vec3 u = Vec3::Zero();
       if (!env.current.empty()) {
         // The current at the reference point's depth, linearly interpolated.
         const auto& c = env.current;
         const double z = o.position.z();
         if (c.size() == 1 || z <= c.front().first) {
-          u = c.front().second;
+          u += c.front().second;
         } else if (z >= c.back().first) {
-          u = c.back().second;
+          u += c.back().second;
         } else {
           std::size_t j = 1;
           while (c[j].first < z)
             ++j;
           const double f = (z - c[j - 1].first) / (c[j].first - c[j - 1].first);
-          u = (1 - f) * c[j - 1].second + f * c[j].second;
+          u += (1 - f) * c[j - 1].second + f * c[j].second;
         }
       }
       v.head<3>() = rot.transpose() * (u - o.velocity);

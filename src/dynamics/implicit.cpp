@@ -49,7 +49,6 @@ DynamicWorkspace::DynamicWorkspace(const DynamicWorkspace& o)
       spline_slope(o.spline_slope),
       spline_chord(o.spline_chord),
       spline_sweep(o.spline_sweep),
-      wave_tracks(o.wave_tracks),
       rod_fluid(o.rod_fluid),
       evaluated_time(o.evaluated_time),
       implicit(o.implicit ? std::make_unique<ImplicitWork>(*o.implicit) : nullptr) {

@@ -314,7 +314,7 @@ void DynamicModel::assemble_jacobian(const DynamicState& evaluated, double drag_
   // Points: their own drag (0.5 rho CdA |u| u, u = U(z) - v) and their mass (at the evaluation of
   // `out`, which made its workspace).
   const std::vector<Mat3>& point_mass = evaluated.workspace.get()->point_mass;
-  const std::vector<WaveTrack>& wave_tracks = evaluated.workspace.get()->wave_tracks;
+  const std::vector<WaveTrack>& wave_tracks = evaluated.wave_tracks;
   for (std::size_t i = 0; i < system_.points.size(); ++i) {
     const int pb = w.point_block[i];
     if (pb < 0) continue;

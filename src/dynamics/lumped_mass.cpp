@@ -441,7 +441,6 @@ DynamicWorkspace& workspace(const DynamicModel& model, DynamicState& state) {
   w.coupled_tmp = state.coupled;
   w.coupled_start = state.coupled;
   w.point_mass.assign(model.system().points.size() + model.system().failures.size(), Mat3::Zero());
-  w.wave_tracks.assign(model.system().environment.waves ? nl : 0, WaveTrack{});
   return w;
 }
 
@@ -595,15 +594,14 @@ namespace {
 // no external node forces (see DynamicWorkspace::evaluated). The time is not compared: derivative()
 // depends on it only through x and the coupled kinematics, and a caller that sets the time to an
 // exact multiple of its coupling step (run_core) would otherwise miss by a rounding.
-bool derivative_is_cached(const DynamicState& s) {
+bool derivative_is_cached(const DynamicState& s, bool waves) {
   const detail::DynamicWorkspace* w = s.workspace.get();
   if (w == nullptr) return false;
   const detail::DynamicWorkspace& space = *w;
   if (!space.evaluated || !s.external_node_forces.empty() || space.evaluated_x.size() != s.x.size())
     return false;
   // With waves the time matters (to a rounding of the caller's time: 1e-9 s moves no wave).
-  if (!space.wave_tracks.empty() &&
-      !(std::abs(space.evaluated_time - s.time) <= 1e-9 * std::max(1.0, std::abs(s.time))))
+  if (waves && !(std::abs(space.evaluated_time - s.time) <= 1e-9 * std::max(1.0, std::abs(s.time))))
     return false;
   if (std::memcmp(space.evaluated_x.data(), s.x.data(),
                   sizeof(double) * static_cast<std::size_t>(s.x.size())) != 0)
@@ -630,7 +628,8 @@ bool derivative_is_cached(const DynamicState& s) {
 }  // namespace
 
 bool DynamicModel::ensure_evaluated(DynamicState& state) const {
-  if (derivative_is_cached(state)) return false;
+  if (derivative_is_cached(state, system_.environment.waves && !system_.environment.waves->still()))
+    return false;
   evaluate(state);
   return true;
 }
@@ -702,7 +701,10 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
   };
   const Vec3 normal = env.seabed_normal();
   const bool has_current = !env.current.empty();
-  const SeaState* const sea = env.waves && !env.waves->still() ? env.waves.get() : nullptr;
+  const SeaState* const sea =
+      env.waves && !env.waves->still() && !space.waves_off ? env.waves.get() : nullptr;
+  if (sea != nullptr && state.wave_tracks.size() != lines_.size())
+    state.wave_tracks.assign(lines_.size(), WaveTrack{});
   const auto np = system_.points.size();
   // Bodies and rods first: the points they carry move with them (body.cpp).
   if (rigid_) rigid_->kinematics(x, coupled, out);
@@ -793,7 +795,7 @@ void DynamicModel::derivative(double t, const Eigen::VectorXd& x, const CoupledK
     constexpr std::size_t fw = WaveTrack::kWidth;
     if (sea != nullptr) {
       z_top += sea->max_elevation();  // the surface may be that far above z = 0
-      WaveTrack& track = space.wave_tracks[l];
+      WaveTrack& track = state.wave_tracks[l];
       track.update(*sea, t, rp, vp, static_cast<std::size_t>(n) + 1, z_top > 0.0);
       fluid = track.data();
     }
@@ -1108,7 +1110,9 @@ void DynamicModel::integrate(DynamicState& s, const CoupledKinematics& next, dou
     interpolate(tau, s.coupled);
     // The first stage of the first substep is the derivative the last evaluate() computed (step()
     // ends with one), unless the state changed since.
-    const bool cached = tau == 0.0 && drag_scale == 1.0 && derivative_is_cached(s);
+    const bool cached =
+        tau == 0.0 && drag_scale == 1.0 &&
+        derivative_is_cached(s, system_.environment.waves && !system_.environment.waves->still());
     if (cached) space.k1.swap(space.k4);  // k4 is written again before it is read
     if (options_.scheme == TimeScheme::RK2) {
       // Midpoint rule: k1 at the start, k2 at the half step, x += h k2.
@@ -1367,11 +1371,14 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling)
   detail::DynamicWorkspace& space = detail::workspace(*this, s);
   // No VIV lift while relaxing (the lift would keep the line from settling); cleared on every way
   // out.
+  // Nor waves (currents stay), as MoorDyn documents for its IC generation.
   struct VivOff {
     bool& flag;
     ~VivOff() { flag = false; }
-  } viv_off{space.viv_off};
+  } viv_off{space.viv_off}, waves_off{space.waves_off};
   space.viv_off = true;
+  space.waves_off = true;
+  s.wave_tracks.clear();  // nor their velocity in GenAlpha's Jacobian
   derivative(s.time, s.x, s.coupled, space.k4, s, options_.ic_drag_scale);
   std::vector<double> previous = end_tensions();
   int calm_checks = 0;
@@ -1416,6 +1423,8 @@ InitialConditionSummary DynamicModel::relax(DynamicState& s, double dt_coupling)
     if (d.viv_offset >= 0) s.x.segment(d.viv_offset, d.segments - 1).setZero();
   }
   space.viv_off = false;
+  space.waves_off = false;
+  s.wave_tracks.clear();  // sampled anew where the relaxed nodes are
   s.time = 0.0;
   evaluate(s);
   return sum;

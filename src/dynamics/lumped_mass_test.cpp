@@ -589,6 +589,44 @@ TEST(LumpedMass, ACopiedStateInWavesStepsAsTheOriginal) {
   EXPECT_GT((a.x - c.x).norm(), 0.0);
 }
 
+// Dynamic relaxation runs without the waves and with the current, as MoorDyn documents for its IC
+// generation ("Unlike waves, currents are included in dynamic relaxation"): the relaxed state in
+// waves is that in still water with the same current, bit for bit; the waves start with the run.
+TEST(LumpedMass, RelaxationKeepsTheCurrentAndLeavesTheWavesOut) {
+  System s = oc3_dynamic(10);
+  s.environment.current = {{-320.0, Eigen::Vector3d(0.2, 0.0, 0.0)},
+                           {0.0, Eigen::Vector3d(0.6, 0.1, 0.0)}};
+  DynamicsOptions o = options(2e-3);
+  o.ic_max_time = 2.0;
+  o.ic_check_interval = 0.5;
+  o.ic_threshold = 1e-12;  // runs to TmaxIC
+  const System current_only = s;
+  System calm = s;
+  calm.environment.current.clear();
+  WaveOptions w;
+  w.kind = WaveKind::Jonswap;
+  w.height = 6.0;
+  w.period = 10.0;
+  w.components = 30;
+  const Environment& e = s.environment;
+  s.environment.waves = std::make_shared<SeaState>(w, e.depth, e.gravity, e.water_density);
+  const DynamicModel waves(s, o), current(current_only, o), still(calm, o);
+  const CoupledKinematics at_rest = waves.vessel_kinematics(Pose{});
+  DynamicState a = waves.make_state(at_rest), b = current.make_state(at_rest),
+               c = still.make_state(at_rest);
+  waves.relax(a, 0.01);
+  current.relax(b, 0.01);
+  still.relax(c, 0.01);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  for (Eigen::Index i = 0; i < a.x.size(); ++i)
+    ASSERT_EQ(a.x[i], b.x[i]) << "state " << i;
+  EXPECT_GT((b.x - c.x).norm(), 1e-3) << "the current acts in the relaxation";
+  EXPECT_EQ(a.wave_tracks.size(), 3u);  // sampled anew at t = 0 where the nodes settled
+  waves.step(a, at_rest, 0.01);
+  current.step(b, at_rest, 0.01);
+  EXPECT_GT((a.x - b.x).norm(), 0.0) << "the waves act in the run";
+}
+
 // The dynamics' options name their bad setting: DynamicsOptions when the model is made,
 // LumpedMassStaticsOptions when solve_static starts.
 TEST(LumpedMass, BadOptionsNameTheSetting) {

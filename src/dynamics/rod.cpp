@@ -65,7 +65,8 @@ void RigidSystem::rod_loads(std::size_t index, DynamicResults& out,
   // (W13) In waves every height is taken above the instantaneous surface over the node (the
   // elevation at its (x, y)), and the nodes feel the waves' velocity, acceleration and dynamic
   // pressure (Morison with Froude-Krylov); in still water the surface is z = 0.
-  const SeaState* const sea = env.waves && !env.waves->still() ? env.waves.get() : nullptr;
+  const SeaState* const sea =
+      env.waves && !env.waves->still() && !space.waves_off ? env.waves.get() : nullptr;
   // Kept in the state's workspace (sized once: no allocation per evaluation).
   if (sea != nullptr && space.rod_fluid.size() < rods_.size()) space.rod_fluid.resize(rods_.size());
   std::vector<FluidKinematics> no_fluid;

@@ -47,10 +47,9 @@ struct DynamicWorkspace {
   /// sweep factors of its tridiagonal solve (the constraint states z of eq. 34 follow from them).
   std::vector<std::vector<Eigen::Vector3d>> spline_second, spline_slope;
   std::vector<std::vector<double>> spline_chord, spline_sweep;
-  /// Waves (Environment::waves): per line, its nodes' fluid kinematics on the sea state's time
-  /// grid (moorsim/waves.hpp), and the time of the last evaluate() (with waves the forces depend
-  /// on the time, so the cached derivative is reused only at the same time).
-  std::vector<WaveTrack> wave_tracks;
+  /// Waves: the time of the last evaluate() (with waves the forces depend on the time, so the
+  /// cached derivative is reused only at the same time). The line nodes' wave kinematics are state
+  /// (DynamicState::wave_tracks).
   /// In waves, per rod and node: the sea's kinematics at the last evaluation (rod.cpp, (W13)).
   std::vector<std::vector<FluidKinematics>> rod_fluid;
   /// Per rod: its loads and masses summed about its end A at the last evaluation (body.cpp; sized
@@ -60,6 +59,9 @@ struct DynamicWorkspace {
   /// Set by relax() while it runs (and cleared when it returns; copies start cleared): the VIV lift
   /// is off in dynamic relaxation and the lift phases are held, as in MoorDyn's IC generation.
   bool viv_off = false;
+  /// Set by relax() while it runs, like viv_off: no waves in dynamic relaxation (currents stay), as
+  /// MoorDyn documents for its IC generation.
+  bool waves_off = false;
   /// GenAlpha's layout, iteration matrix and per-step vectors (implicit.hpp); null until its first
   /// step.
   std::unique_ptr<ImplicitWork> implicit;

@@ -641,5 +641,52 @@ TEST(BodiesStatics, BodiesAndRodsCaseStartsFromEquilibrium) {
   EXPECT_LT(rod_moved, 1e-6);
 }
 
+// Issue 19, theory (W16): a fixed body under water in a regular wave carries, at its reference
+// point, the drag on the wave velocity relative to its own (zero) and Froude-Krylov plus added mass
+// on the wave acceleration, rho V (1 + Ca) du/dt, per body axis, against the closed-form Airy
+// kinematics there; above the surface it feels no wave.
+TEST(BodiesDynamics, FixedBodyInARegularWave) {
+  const double rho = 1025.0, g = 9.80665, depth = 1000.0, z0 = -6.0, mass = 400.0;
+  const double volume = 0.5, cda = 0.8, ca = 0.7, height = 3.0, period = 7.0;
+  const std::string body =
+      fmt::format("1 Fixed 0 0 {} 0 0 0 {} 0 100 {} {} {}\n", z0, mass, volume, cda, ca);
+  const Deck d = parse_moordyn_deck(
+      deck("Can 1.0 100 0 1.0 0 1.0\n", body + "2 Fixed 0 0 3 0 0 0 10 0 100 0.1 0.8 0.7\n", "",
+           fmt::format("waves regular {} {}\n", height, period)),
+      "b.dat");
+  ASSERT_EQ(d.system.bodies.size(), 2u);
+  ASSERT_EQ(d.system.bodies[0].drag_area[0], cda);
+  ASSERT_EQ(d.system.bodies[0].added_mass[0], ca);
+  ASSERT_EQ(d.system.bodies[0].drag_area[2], cda);
+  ASSERT_EQ(d.system.bodies[0].added_mass[2], ca);
+  const DynamicModel model(d.system, d.dynamics);
+  DynamicState s = model.make_state({});
+  const double w = 2.0 * std::numbers::pi / period, k = wave_number(w, depth, g);
+  const double a = 0.5 * height;
+  const double ch = std::cosh(k * (z0 + depth)) / std::sinh(k * depth);
+  const double sh = std::sinh(k * (z0 + depth)) / std::sinh(k * depth);
+  double peak = 0.0;
+  for (int m = 0; m < 10; ++m) {
+    s.time = 0.77 * m;
+    model.evaluate(s);
+    const double psi = -w * s.time;  // x = 0, phase 0
+    const double ux = a * w * ch * std::cos(psi), uz = a * w * sh * std::sin(psi);
+    const double ax = a * w * w * ch * std::sin(psi), az = -a * w * w * sh * std::cos(psi);
+    const double fx = 0.5 * rho * cda * std::abs(ux) * ux + rho * volume * (1.0 + ca) * ax;
+    const double fz = (rho * volume - mass) * g + 0.5 * rho * cda * std::abs(uz) * uz +
+                      rho * volume * (1.0 + ca) * az;
+    const Eigen::Vector3d f = s.results().bodies[0].force;
+    const double scale = rho * volume * (1.0 + ca) * a * w * w;
+    EXPECT_NEAR(f.x(), fx, 1e-9 * scale) << "t = " << s.time;
+    EXPECT_NEAR(f.y(), 0.0, 1e-9 * scale);
+    EXPECT_NEAR(f.z(), fz, 1e-9 * scale) << "t = " << s.time;
+    EXPECT_EQ(s.results().bodies[0].moment, Eigen::Vector3d::Zero());  // at the reference point
+    // Body 2, 3 m above the still surface, stays out of waves of 1.5 m amplitude.
+    EXPECT_EQ(s.results().bodies[1].force.x(), 0.0);
+    peak = std::max(peak, std::abs(fx));
+  }
+  EXPECT_GT(peak, 100.0);
+}
+
 }  // namespace
 }  // namespace moorsim

@@ -259,7 +259,7 @@ std::vector<std::uint8_t> edited(std::vector<std::uint8_t> bytes, std::size_t at
 TEST(ModuleBending, OlderAndNewerCheckpointFormatsAreRefused) {
   Riser m(true);
   const std::vector<std::uint8_t> bytes = save_checkpoint(0.0, m.u, m.p, m.x, m.z);
-  ASSERT_EQ(kCheckpointVersion, 7u);
+  ASSERT_EQ(kCheckpointVersion, 8u);
   // Versions 2 and 3 identified the model by a hash that missed fields (moorsim issue 16).
   for (const std::uint8_t version : {2, 3}) {
     // The version is the low byte of the u32 after the 8 magic bytes.
@@ -271,15 +271,16 @@ TEST(ModuleBending, OlderAndNewerCheckpointFormatsAreRefused) {
                              version)))
         << message;
   }
-  for (const std::uint8_t version : {1, 8}) {
+  for (const std::uint8_t version : {1, 9}) {
     EXPECT_EQ(moorsim::testing::input_error_message(
                   [&] { (void)read_checkpoint_info(edited(bytes, 8, version)); }),
-              fmt::format("checkpoint format version {} is not supported (this reads 7)", version));
+              fmt::format("checkpoint format version {} is not supported (this reads 8)", version));
   }
-  // Older versions, made from this one: 6 without the bodies' and rods' motions (a u64 count, 0
-  // here, just before the description's u64 length), 5 also without the failure events' u64 count
-  // (0, before it), 4 also without the GenAlpha history's flag (0, before that): all restore,
-  // without motions or failures and with an empty history.
+  // Older versions, made from this one: 7 without the wave tracks (a u64 count, 0 here, just before
+  // the description's u64 length), 6 also without the bodies' and rods' motions (a u64 count, 0,
+  // before it), 5 also without the failure events' u64 count (0, before that), 4 also without the
+  // GenAlpha history's flag (0, before that): all restore, without tracks, motions or failures and
+  // with an empty history.
   // The offset of the description's u64 length (the u64 that counts the bytes after it).
   const auto length_at = [](const std::vector<std::uint8_t>& v) {
     for (std::size_t k = v.size() - 8; k > 8; --k) {
@@ -301,10 +302,11 @@ TEST(ModuleBending, OlderAndNewerCheckpointFormatsAreRefused) {
     older[8] = version;
     return older;
   };
-  const std::vector<std::uint8_t> v6 = drop({bytes.begin(), bytes.end() - 8}, 8, 6);
+  const std::vector<std::uint8_t> v7 = drop({bytes.begin(), bytes.end() - 8}, 8, 7);
+  const std::vector<std::uint8_t> v6 = drop(v7, 8, 6);
   const std::vector<std::uint8_t> v5 = drop(v6, 8, 5);
   const std::vector<std::uint8_t> v4 = drop(v5, 1, 4);
-  for (const std::vector<std::uint8_t>* older : {&v6, &v5, &v4}) {
+  for (const std::vector<std::uint8_t>* older : {&v7, &v6, &v5, &v4}) {
     Inputs u;
     ContinuousStates x;
     ConstraintStates z;
@@ -314,6 +316,7 @@ TEST(ModuleBending, OlderAndNewerCheckpointFormatsAreRefused) {
     EXPECT_TRUE(x.genalpha.empty());
     EXPECT_TRUE(x.failures.empty());
     EXPECT_TRUE(u.coupled.rigid.empty());
+    EXPECT_TRUE(x.wave_tracks.empty());
   }
   // The model description is the identity's source: an edited one (the last byte of the options'
   // last record) is corrupt, even resealed.

@@ -14,6 +14,9 @@
 //     f64 time, f64 tension
 //   | (version 7) u64 coupled bodies and rods | per one: position 3 f64, orientation 9 f64 row by
 //   row, velocity 3 f64, angular velocity 3 f64, acceleration 3 f64
+//   | (version 8) u64 lines with wave tracks (0: none) | per line: u64 count, count f64 (the
+//   track's
+//     WaveTrack::save)
 //   | u64 description bytes | the model description (below)
 //   | u64 checksum of everything before it
 // The GenAlpha history (moorsim::detail::GenAlphaMemory, every field but the Jacobian's identity,
@@ -515,6 +518,17 @@ Contents read_all(std::span<const std::uint8_t> bytes) {
       m.acceleration = r.vec3();
     }
   }
+  if (c.info.version >= 8) {
+    c.x.wave_tracks.resize(r.count(8, "wave track"));
+    std::vector<double> values;
+    for (WaveTrack& track : c.x.wave_tracks) {
+      values.resize(r.count(8, "wave track value"));
+      for (double& v : values)
+        v = r.f64();
+      if (track.restore(values, 0) != values.size())
+        throw InputError("checkpoint is corrupt: a wave track's length");
+    }
+  }
   c.description = r.take(r.count(1, "model description byte"));
   if (detail::fnv1a(c.description) != c.info.model_identity)
     throw InputError("checkpoint is corrupt: its model identity is not that of its description");
@@ -636,6 +650,15 @@ std::vector<std::uint8_t> save_checkpoint(double t, const Inputs& u, const Param
     w.vec3(m.angular_velocity);
     w.vec3(m.acceleration);
   }
+  w.u64(x.wave_tracks.size());
+  std::vector<double> values;
+  for (const WaveTrack& track : x.wave_tracks) {
+    values.clear();
+    track.save(values);
+    w.u64(values.size());
+    for (const double v : values)
+      w.f64(v);
+  }
   w.u64(description.size());
   w.append(description);
   w.u64(detail::fnv1a(w.bytes()));
@@ -663,6 +686,7 @@ double restore_checkpoint(std::span<const std::uint8_t> bytes, const Parameters&
   detail::check_inputs(p, c.u, "checkpoint inputs");
   DynamicState& w = detail::prepare_work(p, c.u, other);
   detail::load_states(p, c.info.time, c.x, c.u, w);
+  w.wave_tracks = c.x.wave_tracks;
   p.model->evaluate(w);
   u = std::move(c.u);
   x = std::move(c.x);

@@ -325,6 +325,7 @@ Linearization linearize(double t, const Inputs& u, const Parameters& p, const Co
   if (detail::has_friction(m) && xs.friction_anchors.empty()) {
     DynamicState& w = detail::prepare_work(p, u, other);
     detail::load_states(p, t, x, u, w);
+    w.wave_tracks = x.wave_tracks;
     xs.friction_anchors = w.friction_anchors;
   }
   Outputs ys;

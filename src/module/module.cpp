@@ -116,6 +116,19 @@ void check_states(const Parameters& p, const ContinuousStates& x) {
       throw InputError("continuous states: the GenAlpha history was not made for this model");
   }
   moorsim::detail::check_failure_events(m, x.failures);
+  if (!x.wave_tracks.empty()) {
+    if (x.wave_tracks.size() != m.lines().size()) {
+      throw InputError(fmt::format("wave tracks for {} lines given, the system has {}",
+                                   x.wave_tracks.size(), m.lines().size()));
+    }
+    for (std::size_t l = 0; l < x.wave_tracks.size(); ++l) {
+      const auto nodes = static_cast<std::size_t>(m.lines()[l].segments) + 1;
+      if (x.wave_tracks[l].size() != 0 && x.wave_tracks[l].size() != nodes) {
+        throw InputError(fmt::format("line {}: a wave track of {} nodes given, it has {}",
+                                     m.system().lines[l].id, x.wave_tracks[l].size(), nodes));
+      }
+    }
+  }
   const auto& anchors = x.friction_anchors;
   if (anchors.empty()) return;
   if (anchors.size() != m.lines().size()) {
@@ -410,6 +423,7 @@ void init(const InitInput& in, Parameters& p, Inputs& u, ContinuousStates& x, Co
   if (detail::has_friction(m)) x0.friction_anchors = o.work.friction_anchors;
   x0.genalpha = o.work.genalpha;
   x0.failures = o.work.failures;
+  x0.wave_tracks = o.work.wave_tracks;
   Outputs y0;
   calc_output(in.time, u0, params, x0, z, o, y0);
   for (const OutputChannel& c : params.channels) {
@@ -554,6 +568,7 @@ void advance_states(double t, const Inputs& u0, const Inputs& u1, const Paramete
   load_states(p, t, x, u0, w, x_in_work);
   // GenAlpha's history goes into the step and back, exchanged (no copy): x's is the one stepped.
   w.genalpha.swap(x.genalpha);
+  w.wave_tracks.swap(x.wave_tracks);  // so are the wave tracks
   try {
     p.model->step(w, u1.coupled, dt);
   } catch (...) {
@@ -561,9 +576,11 @@ void advance_states(double t, const Inputs& u0, const Inputs& u1, const Paramete
     // starts from M^-1 F), x itself is unchanged.
     w.genalpha.swap(x.genalpha);
     x.genalpha.clear();
+    w.wave_tracks.swap(x.wave_tracks);
     throw;
   }
   w.genalpha.swap(x.genalpha);
+  w.wave_tracks.swap(x.wave_tracks);
   // Only once the step succeeded.
   if (!x_in_work) copy_values(w.x, x.x);
   constraint_states(p, w, z);
@@ -597,7 +614,7 @@ namespace {
 
 // True when other's work state holds an evaluation at bitwise these states and inputs (the end of
 // the last update_states): they were checked when it was made, and its outputs are those wanted.
-bool at_last_evaluation(const Parameters& p, const ContinuousStates& x, const Inputs& u,
+bool at_last_evaluation(double t, const Parameters& p, const ContinuousStates& x, const Inputs& u,
                         const OtherStates& other) {
   const DynamicState& w = other.work;
   const moorsim::detail::DynamicWorkspace* space = w.workspace.get();
@@ -607,6 +624,12 @@ bool at_last_evaluation(const Parameters& p, const ContinuousStates& x, const In
     return false;
   if (detail::has_friction(*p.model) && x.friction_anchors != w.friction_anchors) return false;
   if (x.failures != w.failures) return false;
+  // In waves the forces depend on the time too (to a rounding of the caller's time, as
+  // DynamicModel's own test).
+  const auto& sea = p.model->system().environment.waves;
+  if (sea && !sea->still() &&
+      !(std::abs(space->evaluated_time - t) <= 1e-9 * std::max(1.0, std::abs(t))))
+    return false;
   const CoupledKinematics &a = space->evaluated_coupled, &b = u.coupled;
   if (a.positions != b.positions || a.velocities != b.velocities ||
       a.orientations != b.orientations || a.rigid.size() != b.rigid.size())
@@ -628,7 +651,7 @@ void calc_output(double t, const Inputs& u, const Parameters& p, const Continuou
   (void)z;
   detail::check_parameters(p);
   if (!std::isfinite(t)) throw InputError(fmt::format("calc_output: non-finite time {}", t));
-  if (at_last_evaluation(p, x, u, other)) {  // right after update_states: nothing to evaluate
+  if (at_last_evaluation(t, p, x, u, other)) {  // right after update_states: nothing to evaluate
     detail::fill_outputs(p, other.work, y);
     return;
   }
@@ -636,7 +659,8 @@ void calc_output(double t, const Inputs& u, const Parameters& p, const Continuou
   detail::check_inputs(p, u, detail::InputLabel{"", -1, t});
   DynamicState& w = detail::prepare_work(p, u, other);
   detail::load_states(p, t, x, u, w);
-  p.model->ensure_evaluated(w);  // nothing to do right after a step to (x, u)
+  w.wave_tracks = x.wave_tracks;  // x's samples, not the scratch state's
+  p.model->ensure_evaluated(w);   // nothing to do right after a step to (x, u)
   detail::fill_outputs(p, w, y);
 }
 
@@ -672,6 +696,7 @@ void calc_continuous_state_derivative(double t, const Inputs& u, const Parameter
   detail::check_inputs(p, u, detail::InputLabel{"", -1, t});
   DynamicState& w = detail::prepare_work(p, u, other);
   detail::load_states(p, t, x, u, w);
+  w.wave_tracks = x.wave_tracks;
   p.model->state_derivative(t, x.x, u.coupled, dxdt.x, w);
 }
 

@@ -719,6 +719,68 @@ TEST(Module, GenAlphaCheckpointAndCopyContinueBitIdentically) {
   EXPECT_TRUE(bitwise_equal(copy.y, straight.y));
 }
 
+TEST(Module, WaveTracksCheckpointAndCopyContinueBitIdentically) {
+  // The line nodes' wave kinematics are sampled on a time grid at the positions the nodes had when
+  // each grid time was first needed (WaveTrack): history, carried in the states. A checkpoint
+  // restored into a new instance, and a copy of the states stepped with fresh other states,
+  // continue bit for bit, with RK2 and GenAlpha; the restore is taken within a grid interval.
+  for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::GenAlpha}) {
+    SCOPED_TRACE(scheme == TimeScheme::RK2 ? "RK2" : "GenAlpha");
+    DynamicsOptions o;
+    o.time_step = scheme == TimeScheme::RK2 ? 0.002 : kDt;
+    o.ic_max_time = 0.0;
+    o.scheme = scheme;
+    System s = oc3_dynamic(10);
+    WaveOptions w;
+    w.kind = WaveKind::Jonswap;
+    w.height = 6.0;
+    w.period = 10.0;
+    w.components = 40;
+    const Environment& e = s.environment;
+    s.environment.waves = std::make_shared<SeaState>(w, e.depth, e.gravity, e.water_density);
+    const auto model = std::make_shared<const DynamicModel>(s, o);
+    ASSERT_GT(std::fmod(30 * kDt, model->system().environment.waves->kinematics_step()), 0.01);
+    Instance straight(model);
+    for (int k = 0; k < 60; ++k)
+      straight.step();
+    Instance first(model);
+    for (int k = 0; k < 30; ++k)
+      first.step();
+    ASSERT_EQ(first.x.wave_tracks.size(), 3u);
+    const std::vector<std::uint8_t> bytes =
+        save_checkpoint(first.t, first.u, first.p, first.x, first.z);
+    Instance copy = first;
+    copy.other = OtherStates{};  // nothing carried over in the scratch space
+    Parameters p = make_parameters(model, first.p.options, first.p.channels);
+    Inputs u;
+    ContinuousStates x;
+    ConstraintStates z;
+    OtherStates other;
+    double time = restore_checkpoint(bytes, p, u, x, z, other);
+    Outputs y;
+    calc_output(time, u, p, x, z, other, y);
+    EXPECT_TRUE(bitwise_equal(y, first.y)) << "outputs at the restored time";
+    for (int n = 30; n < 60; ++n) {
+      const Inputs next = surge(*model, time + kDt);
+      const Inputs inputs[2] = {u, next};
+      const double times[2] = {time, time + kDt};
+      update_states(time, n, inputs, times, p, x, z, other);
+      time = (n + 1) * kDt;
+      u = next;
+      copy.step();
+    }
+    calc_output(time, u, p, x, z, other, y);
+    EXPECT_TRUE(bitwise_equal(x.x, straight.x.x)) << "restored from the checkpoint";
+    EXPECT_TRUE(bitwise_equal(y, straight.y));
+    EXPECT_TRUE(bitwise_equal(copy.x.x, straight.x.x)) << "a copy of the states";
+    EXPECT_TRUE(bitwise_equal(copy.y, straight.y));
+    // Tracks of the wrong shape are refused.
+    ContinuousStates bad = first.x;
+    bad.wave_tracks.pop_back();
+    EXPECT_THROW((void)save_checkpoint(first.t, first.u, first.p, bad, first.z), InputError);
+  }
+}
+
 TEST(Module, FrictionAnchorsAreCarriedInTheStates) {
   // With seabed friction the grounded nodes' anchors are history: they travel with x, so a copy of
   // the states steps identically and a checkpoint continues bit for bit.

@@ -24,6 +24,7 @@ RunLoop::RunLoop(std::shared_ptr<const DynamicModel> model, DynamicState start, 
   if (e.friction_axial > 0.0 || e.friction_transverse > 0.0)
     x_.friction_anchors = start.friction_anchors;
   x_.genalpha.swap(start.genalpha);  // the history goes with the states (update_states swaps it)
+  x_.wave_tracks.swap(start.wave_tracks);  // so do the wave tracks
   inputs_[0].coupled = start.coupled;
   inputs_[1].coupled = start.coupled;  // sized as the coupled points
   // Checked once here: every step after checks only the kinematics it is given, and its states are

@@ -249,6 +249,31 @@ TEST(Waves, BadSettingsAreNamed) {
   EXPECT_NE(message(o).find("waves: height must be"), std::string::npos) << message(o);
 }
 
+// (W15) The pairwise sums' own sine and cosine against libm's: the elevation of 41 components (an
+// odd count: one zero-amplitude pad) at phases up to 1e5 rad. Tolerance 1e-10 of the amplitudes'
+// sum: at |psi| = 1e5 the phase itself is rounded to about 1e-11 rad, differently in the two sums.
+TEST(Waves, ElevationHoldsAtLargePhases) {
+  std::vector<WaveComponent> components;
+  for (int j = 0; j < 41; ++j)
+    components.push_back({0.1 + 0.01 * j, 0.3 + 0.07 * j, 0.0, 0.1 * j, 0.37 * j});
+  const SeaState sea = SeaState::from_components(components, 200.0, g, 1025.0);
+  double amplitudes = 0.0;
+  for (const WaveComponent& c : sea.components())
+    amplitudes += c.amplitude;
+  const double where[5][3] = {
+      {0.0, 0.0, 0.0}, {1e3, -20.0, 7.5}, {-4e3, 300.0, 1e3}, {2e4, 5.0, 3e4}, {-7.0, 3e3, 2.9e4}};
+  for (const auto& p : where) {
+    double exact = 0.0;
+    for (const WaveComponent& c : sea.components()) {
+      exact += c.amplitude *
+               std::cos(c.k * (p[0] * std::cos(c.direction) + p[1] * std::sin(c.direction)) -
+                        c.omega * p[2] + c.phase);
+    }
+    EXPECT_NEAR(sea.elevation(p[0], p[1], p[2]), exact, 1e-10 * amplitudes)
+        << p[0] << ", " << p[1] << ", t = " << p[2];
+  }
+}
+
 // The time grid of the line nodes against the exact kinematics, a node at rest and one moving.
 TEST(Waves, TrackInterpolatesBetweenGridTimes) {
   WaveOptions o = jonswap(5);
