@@ -166,6 +166,15 @@ TEST(Module, TrialCalcOutputLeavesTheStateUnchanged) {
   EXPECT_TRUE(bitwise_equal(a.y, b.y));
 }
 
+// The options of the scheme tests: RK2 at 2 ms, GenAlpha at the coupling step, no relaxation.
+DynamicsOptions scheme_options(TimeScheme scheme) {
+  DynamicsOptions o;
+  o.time_step = scheme == TimeScheme::RK2 ? 0.002 : kDt;
+  o.ic_max_time = 0.0;
+  o.scheme = scheme;
+  return o;
+}
+
 // A coupling step through update_states and calc_output costs the scheme's stages alone: RK2, 5
 // mooring steps of 2 evaluations per 0.01 s, the outputs the last stage's end evaluation (the next
 // step's first stage), calc_output at the step's inputs none; GenAlpha, its Newton residuals and
@@ -174,10 +183,7 @@ TEST(Module, TrialCalcOutputLeavesTheStateUnchanged) {
 TEST(Module, CouplingStepCostsOnlyTheSchemesStages) {
   for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::GenAlpha}) {
     SCOPED_TRACE(scheme == TimeScheme::RK2 ? "RK2" : "GenAlpha");
-    DynamicsOptions o;
-    o.time_step = scheme == TimeScheme::RK2 ? 0.002 : kDt;
-    o.ic_max_time = 0.0;
-    o.scheme = scheme;
+    const DynamicsOptions o = scheme_options(scheme);
     Instance a(std::make_shared<const DynamicModel>(oc3_dynamic(10), o));
     a.step();
     const IntegratorLog before = a.other.work.integrator;
@@ -688,27 +694,25 @@ TEST(Module, TwoInstancesInterleavedMatchEachAlone) {
   EXPECT_TRUE(bitwise_equal(c.x.x, xa));
 }
 
-TEST(Module, GenAlphaCheckpointAndCopyContinueBitIdentically) {
-  // GenAlpha carries its algorithmic accelerations, its predictor's history, its step and the
-  // Jacobian its modified Newton iterates with from step to step: they are part of the states, so
-  // a checkpoint restored into a new instance, or a copy of the states stepped with fresh other
-  // states, continues bit for bit (not only to the Newton tolerance).
-  DynamicsOptions o;
-  o.time_step = kDt;
-  o.ic_max_time = 0.0;
-  o.scheme = TimeScheme::GenAlpha;
-  const auto model = std::make_shared<const DynamicModel>(oc3_dynamic(10), o);
+// Runs `model` 60 coupling steps straight, and 30 then on from a checkpoint restored into a new
+// instance and from a copy of the states with fresh other states: all three end bit for bit alike.
+// `first_steps` checks the instance after its first 30 steps.
+template <class Check>
+void expect_restored_and_copied_runs_continue(const std::shared_ptr<const DynamicModel>& model,
+                                              const Check& first_steps) {
   Instance straight(model);
   for (int k = 0; k < 60; ++k)
     straight.step();
   Instance first(model);
   for (int k = 0; k < 30; ++k)
     first.step();
+  first_steps(first);
   const std::vector<std::uint8_t> bytes =
       save_checkpoint(first.t, first.u, first.p, first.x, first.z);
   Instance copy = first;
   copy.other = OtherStates{};  // nothing carried over in the scratch space
   Instance restored(model, first.p, bytes, 30);
+  EXPECT_TRUE(bitwise_equal(restored.y, first.y)) << "outputs at the restored time";
   while (restored.n < 60) {
     restored.step();
     copy.step();
@@ -719,6 +723,19 @@ TEST(Module, GenAlphaCheckpointAndCopyContinueBitIdentically) {
   EXPECT_TRUE(bitwise_equal(copy.y, straight.y));
 }
 
+TEST(Module, GenAlphaCheckpointAndCopyContinueBitIdentically) {
+  // GenAlpha carries its algorithmic accelerations, its predictor's history, its step and the
+  // Jacobian its modified Newton iterates with from step to step: they are part of the states, so
+  // a checkpoint restored into a new instance, or a copy of the states stepped with fresh other
+  // states, continues bit for bit (not only to the Newton tolerance).
+  DynamicsOptions o;
+  o.time_step = kDt;
+  o.ic_max_time = 0.0;
+  o.scheme = TimeScheme::GenAlpha;
+  expect_restored_and_copied_runs_continue(std::make_shared<const DynamicModel>(oc3_dynamic(10), o),
+                                           [](const Instance&) {});
+}
+
 TEST(Module, WaveTracksCheckpointAndCopyContinueBitIdentically) {
   // The line nodes' wave kinematics are sampled on a time grid at the positions the nodes had when
   // each grid time was first needed (WaveTrack): history, carried in the states. A checkpoint
@@ -726,10 +743,7 @@ TEST(Module, WaveTracksCheckpointAndCopyContinueBitIdentically) {
   // continue bit for bit, with RK2 and GenAlpha; the restore is taken within a grid interval.
   for (const TimeScheme scheme : {TimeScheme::RK2, TimeScheme::GenAlpha}) {
     SCOPED_TRACE(scheme == TimeScheme::RK2 ? "RK2" : "GenAlpha");
-    DynamicsOptions o;
-    o.time_step = scheme == TimeScheme::RK2 ? 0.002 : kDt;
-    o.ic_max_time = 0.0;
-    o.scheme = scheme;
+    const DynamicsOptions o = scheme_options(scheme);
     System s = oc3_dynamic(10);
     WaveOptions w;
     w.kind = WaveKind::Jonswap;
@@ -740,44 +754,13 @@ TEST(Module, WaveTracksCheckpointAndCopyContinueBitIdentically) {
     s.environment.waves = std::make_shared<SeaState>(w, e.depth, e.gravity, e.water_density);
     const auto model = std::make_shared<const DynamicModel>(s, o);
     ASSERT_GT(std::fmod(30 * kDt, model->system().environment.waves->kinematics_step()), 0.01);
-    Instance straight(model);
-    for (int k = 0; k < 60; ++k)
-      straight.step();
-    Instance first(model);
-    for (int k = 0; k < 30; ++k)
-      first.step();
-    ASSERT_EQ(first.x.wave_tracks.size(), 3u);
-    const std::vector<std::uint8_t> bytes =
-        save_checkpoint(first.t, first.u, first.p, first.x, first.z);
-    Instance copy = first;
-    copy.other = OtherStates{};  // nothing carried over in the scratch space
-    Parameters p = make_parameters(model, first.p.options, first.p.channels);
-    Inputs u;
-    ContinuousStates x;
-    ConstraintStates z;
-    OtherStates other;
-    double time = restore_checkpoint(bytes, p, u, x, z, other);
-    Outputs y;
-    calc_output(time, u, p, x, z, other, y);
-    EXPECT_TRUE(bitwise_equal(y, first.y)) << "outputs at the restored time";
-    for (int n = 30; n < 60; ++n) {
-      const Inputs next = surge(*model, time + kDt);
-      const Inputs inputs[2] = {u, next};
-      const double times[2] = {time, time + kDt};
-      update_states(time, n, inputs, times, p, x, z, other);
-      time = (n + 1) * kDt;
-      u = next;
-      copy.step();
-    }
-    calc_output(time, u, p, x, z, other, y);
-    EXPECT_TRUE(bitwise_equal(x.x, straight.x.x)) << "restored from the checkpoint";
-    EXPECT_TRUE(bitwise_equal(y, straight.y));
-    EXPECT_TRUE(bitwise_equal(copy.x.x, straight.x.x)) << "a copy of the states";
-    EXPECT_TRUE(bitwise_equal(copy.y, straight.y));
-    // Tracks of the wrong shape are refused.
-    ContinuousStates bad = first.x;
-    bad.wave_tracks.pop_back();
-    EXPECT_THROW((void)save_checkpoint(first.t, first.u, first.p, bad, first.z), InputError);
+    expect_restored_and_copied_runs_continue(model, [](const Instance& first) {
+      ASSERT_EQ(first.x.wave_tracks.size(), 3u);
+      // Tracks of the wrong shape are refused.
+      ContinuousStates bad = first.x;
+      bad.wave_tracks.pop_back();
+      EXPECT_THROW((void)save_checkpoint(first.t, first.u, first.p, bad, first.z), InputError);
+    });
   }
 }
 

@@ -234,7 +234,7 @@ def test_module_checkpoints_keep_the_orientations(riser):
 
     run(0, 3)
     saved = module.save_checkpoint(3 * DT)
-    assert moorsim.Module.checkpoint_info(saved)["version"] == 7
+    assert moorsim.Module.checkpoint_info(saved)["version"] == 8
     first = run(3, 3)
     other = moorsim.Module(riser, TOP, coupling_step=DT)  # unturned until the restore
     np.testing.assert_array_equal(other.orientations, np.eye(3)[np.newaxis])
