@@ -212,13 +212,14 @@ def test_bodies_and_rods(tmp_path):
     assert moordyn.Close(system) == 0
 
 
-def coupled_body_deck(tmp_path, attachment, fairleads):
-    """test_coupled_bodies.py's massless coupled body with three lines on it (attachment "Body1"),
-    or the same lines with coupled points as fairleads (attachment "Vessel", at `fairleads`), in a
-    folder of its own."""
+def coupled_body_deck(tmp_path, attachment, fairleads=None):
+    """test_coupled_bodies.py's massless coupled body with three lines on it (attachment "Body1",
+    tests/data/moordyn/coupled_body.dat), or the same lines with coupled points as fairleads
+    (attachment "Vessel", at `fairleads`), in a folder of its own."""
     path = tmp_path / attachment / "lines.txt"
     path.parent.mkdir()
-    path.write_text(test_coupled_bodies.deck(attachment, fairleads))
+    body = attachment == "Body1"
+    path.write_text(test_coupled_bodies.BODY_DECK if body else test_coupled_bodies.points_deck(fairleads))
     return path
 
 
@@ -237,7 +238,7 @@ def test_a_coupled_body_carries_the_loads_of_its_fairleads(tmp_path):
     def motion(t):
         return test_coupled_bodies.position(t), test_coupled_bodies.velocity(t)
 
-    body = moordyn.Create(str(coupled_body_deck(tmp_path, "Body1", fairleads)))
+    body = moordyn.Create(str(coupled_body_deck(tmp_path, "Body1")))
     assert moordyn.NCoupledDOF(body) == 6
     assert moordyn.GetBodyType(moordyn.GetBody(body, 1)) == moordyn.BODY_TYPE_COUPLED
     r0, v0 = motion(0.0)
