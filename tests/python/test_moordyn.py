@@ -223,6 +223,24 @@ def coupled_body_deck(tmp_path, attachment, fairleads=None):
     return path
 
 
+def test_free_bodies_relax_with_the_lines_at_init(tmp_path):
+    """md_float's free body with the deck's TmaxIC raised to 10 s: MoorDyn_Init relaxes it with the
+    lines (docs/migration.md), leaving it off its deck pose and at rest."""
+    deck = tmp_path / "moordyn.dat"
+    source = SHARED_DIR / "validation" / "rtest-moordyn" / "md_float" / "moordyn.dat"
+    text = source.read_text()
+    assert "0.0      TmaxIC" in text
+    deck.write_text(text.replace("0.0      TmaxIC", "10.0      TmaxIC"))
+    system = moordyn.Create(str(deck))
+    body = moordyn.GetBody(system, 1)
+    before, _ = moordyn.GetBodyState(body)
+    assert moordyn.Init(system, [], []) == moordyn.ERRCODE_SUCCESS
+    after, rates = moordyn.GetBodyState(body)
+    assert max(abs(a - b) for a, b in zip(after, before)) > 0.1  # it moved (m or rad)
+    assert rates == (0.0,) * 6  # the relaxation ends at rest
+    assert moordyn.Close(system) == moordyn.ERRCODE_SUCCESS
+
+
 def test_a_coupled_body_carries_the_loads_of_its_fairleads(tmp_path):
     """A coupled body driven through moorsim.moordyn with its 6 DOFs (surging and heaving at fixed
     MoorDyn angles a, b, c): its load is that of the same lines with their fairleads as coupled
