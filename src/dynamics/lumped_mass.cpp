@@ -9,6 +9,7 @@
 #include <complex>
 #include <cstring>
 #include <numbers>
+#include <string_view>
 #include <type_traits>
 
 #include "axial.hpp"
@@ -263,17 +264,18 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
     coupled_bodies_ = rigid_->coupled_bodies();
     coupled_rods_ = rigid_->coupled_rods();
   }
+  // Line states GenAlpha does not integrate: their lines need an explicit scheme.
+  const auto explicit_only = [&](std::size_t l, std::string_view what, std::string_view why) {
+    if (options_.scheme != TimeScheme::GenAlpha) return;
+    throw InputError(system_.lines[l].source,
+                     fmt::format("line {}: {} needs an explicit time scheme (RK2 or RK4; {})",
+                                 system_.lines[l].id, what, why));
+  };
   // Viscoelastic lines: one static-spring strain per segment, after every other state.
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     LineData& d = lines_[l];
     if (!(d.ea_dynamic > 0.0)) continue;
-    if (options_.scheme == TimeScheme::GenAlpha) {
-      throw InputError(system_.lines[l].source,
-                       fmt::format("line {}: a viscoelastic line type needs an explicit time "
-                                   "scheme (RK2 or RK4; GenAlpha does not integrate its states "
-                                   "yet)",
-                                   system_.lines[l].id));
-    }
+    explicit_only(l, "a viscoelastic line type", "GenAlpha does not integrate its states yet");
     d.viscoelastic_offset = offset;
     offset += d.segments;
   }
@@ -282,13 +284,8 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     LineData& d = lines_[l];
     if (!(d.viv_lift_full > 0.0)) continue;
-    if (options_.scheme == TimeScheme::GenAlpha) {
-      throw InputError(system_.lines[l].source,
-                       fmt::format("line {}: a line type with a VIV lift coefficient Cl needs an "
-                                   "explicit time scheme (RK2 or RK4; GenAlpha does not integrate "
-                                   "the lift phases)",
-                                   system_.lines[l].id));
-    }
+    explicit_only(l, "a line type with a VIV lift coefficient Cl",
+                  "GenAlpha does not integrate the lift phases");
     d.viv_offset = offset;
     offset += d.segments - 1;
   }
@@ -297,13 +294,8 @@ DynamicModel::DynamicModel(System system, DynamicsOptions options)
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     LineData& d = lines_[l];
     if (!d.rope) continue;
-    if (options_.scheme == TimeScheme::GenAlpha) {
-      throw InputError(system_.lines[l].source,
-                       fmt::format("line {}: a SYROPE line type or a damping table needs an "
-                                   "explicit time scheme (RK2 or RK4; GenAlpha has no Jacobian "
-                                   "of their forces yet)",
-                                   system_.lines[l].id));
-    }
+    explicit_only(l, "a SYROPE line type or a damping table",
+                  "GenAlpha has no Jacobian of their forces yet");
     if (d.syrope.original_curve.empty()) continue;
     d.syrope_offset = offset;
     offset += 2 * d.segments;

@@ -99,7 +99,8 @@ struct Instance {
   // with the outputs at the restored state: it continues the surge from there.
   Instance(std::shared_ptr<const DynamicModel> model, const Parameters& like,
            const std::vector<std::uint8_t>& bytes, int steps, double amplitude = 5.0)
-      : p(make_parameters(std::move(model), like.options, like.channels)), n(steps),
+      : p(make_parameters(std::move(model), like.options, like.channels)),
+        n(steps),
         amplitude_(amplitude) {
     t = restore_checkpoint(bytes, p, u, x, z, other);
     calc_output(t, u, p, x, z, other, y);
